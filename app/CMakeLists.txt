@@ -1,5 +1,6 @@
 # One folder, one layer. Dependencies point one way:
-#   gl <- render <- live <- ui <- main;  io and platform sit beside them.
+#   gl <- render <- live <- export <- commands <- ui <- main;  io and platform
+#   sit beside them (export writes through io).
 # gl, render and live must not see GLFW, ImGui or OpenImageIO, so that a binary
 # built from them alone can travel to a machine without those libraries.
 add_subdirectory(base)
@@ -7,6 +8,7 @@ add_subdirectory(gl)
 add_subdirectory(render)
 add_subdirectory(live)
 add_subdirectory(io)
+add_subdirectory(export)
 add_subdirectory(platform)
 add_subdirectory(cli)
 add_subdirectory(commands)

@@ -6,6 +6,10 @@
 #include "render/image.h"
 
 #include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace ps::io {
 
@@ -23,7 +27,16 @@ struct WriteOptions {
   // formats get the nearest depth they have.
   int bitsPerChannel = 0;
   int jpegQuality = 95;  // 1..100
+  // Name/value text stored with the pixels: PNG text chunks, EXR and TIFF
+  // string attributes, JPEG comments where the format allows.
+  std::vector<std::pair<std::string, std::string>> metadata;
+  // False: fail with "... already exists" instead of replacing a file that
+  // is there (the final rename refuses to replace, so no check-then-write
+  // race); existsError() tells that failure from others.
+  bool overwrite = true;
 };
+
+using Metadata = std::vector<std::pair<std::string, std::string>>;
 
 // Writes `image` in the format named by the file's extension. Integer outputs
 // clamp to [0,1] and round (v*max + 0.5). JPEG cannot hold alpha, so a 2- or
@@ -35,6 +48,15 @@ struct WriteOptions {
 // target is left untouched.
 Status writeImage(const std::filesystem::path& file, const render::Image& image,
                   const WriteOptions& options = {});
+
+// True when a writeImage failure was only that the file exists and
+// overwrite was false.
+bool existsError(const Status& status);
+
+// The string metadata of an image file, name -> value (what WriteOptions::
+// metadata wrote, and whatever else the file holds as text). Fails in words
+// when the file cannot be opened as an image.
+Result<std::map<std::string, std::string>> readImageMetadata(const std::filesystem::path& file);
 
 // True for formats that keep linear floats (.exr, .hdr), where a renderer
 // writes linear values rather than tone-mapped display values.

@@ -5,12 +5,13 @@
 
 namespace ps::render {
 
-void applyUniforms(const gl::Program& program, const OrbitCamera& camera, const SceneParams& params, float aspect) {
+void applyUniforms(const gl::Program& program, const OrbitCamera& camera, const SceneParams& params, float aspect,
+                   const glm::mat4& clipTransform) {
   // Both meshes are modelled in world units already (the teapot is scaled to
   // the plane at load), so the model matrix is the identity.
   const glm::mat4 model(1.0f);
   const glm::mat4 view = camera.view();
-  const glm::mat4 projection = camera.projection(aspect);
+  const glm::mat4 projection = clipTransform * camera.projection(aspect);
   const glm::mat4 modelView = view * model;
 
   program.set("modelMatrix", model);
@@ -39,7 +40,7 @@ void applyUniforms(const gl::Program& program, const OrbitCamera& camera, const 
 
 void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms) {
   target.bindForDrawing();
-  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClearColor(in.clearColor.r, in.clearColor.g, in.clearColor.b, in.clearColor.a);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -52,7 +53,8 @@ void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformH
   if (target.samples() > 0) glEnable(GL_MULTISAMPLE);
 
   in.program.use();
-  applyUniforms(in.program, in.camera, in.params, float(target.width()) / float(target.height()));
+  const float aspect = in.aspect > 0.0f ? in.aspect : float(target.width()) / float(target.height());
+  applyUniforms(in.program, in.camera, in.params, aspect, in.clipTransform);
   if (userUniforms) userUniforms(in.program);
   in.textures.normalMap.bind(kNormalMapUnit);
   in.textures.lightProbe.bind(kLightProbeUnit);

@@ -1,0 +1,32 @@
+#pragma once
+// A still at any size up to kMaxStillSize, with optional supersampling.
+// The image is drawn at supersample times the size asked for and filtered
+// down (downsample.h); when that is larger than one render target may be, it
+// is drawn in tiles, each through the full image's projection cut to the
+// tile, and the tiles are put together. What a tile cannot reproduce is a
+// shader that reads gl_FragCoord as if it were the whole image.
+#include "base/result.h"
+#include "render/image.h"
+#include "render/scene_renderer.h"
+
+namespace ps::render {
+
+inline constexpr int kMaxStillSize = 8192;
+
+struct StillSettings {
+  int width = 0;
+  int height = 0;
+  int supersample = 1;   // 1, 2 or 4: samples per pixel along each axis
+  int samples = 4;       // multisampling of each drawn tile (0 or 1: none)
+  bool transparent = false;  // clear to alpha 0 instead of opaque black
+  int maxTile = 4096;    // largest tile side drawn at once, in drawn pixels
+};
+
+// RGBA floats, top row first, premultiplied by alpha as the GPU blends
+// (only transparent images have alpha below 1). Fails in words on a size
+// out of range, a supersample not in {1, 2, 4}, or a target the driver
+// cannot make. in.clipTransform and in.aspect are set per tile and ignored.
+Result<Image> renderStill(const FrameInputs& in, const StillSettings& settings,
+                          const UniformHook& userUniforms = {});
+
+}  // namespace ps::render
