@@ -39,15 +39,25 @@ struct WindowOptions {
   std::optional<int> pollMs;  // poll files at this interval instead of inotify
 };
 
+enum class ReadbackChoice { Async, Sync };
+
 struct RenderOptions {
   SceneFiles files;
   UniformOverrides uniforms;
-  std::string out;
+  std::string out;             // a file, a pattern with %04d for --frames, or - for raw RGBA on stdout
   MeshChoice mesh = MeshChoice::Plane;
   Size size{1024, 768};
-  float time = 0.0f;
+  float time = 0.0f;           // the first frame's time
   int samples = 4;
   int planeQuads = 256;
+  int supersample = 1;         // 1, 2 or 4
+  bool transparent = false;
+  int bits = 0;                // bits per channel; 0: the format's default
+  int quality = 95;            // JPEG quality
+  std::optional<int> frames;   // a sequence of this many frames
+  double fps = 30.0;
+  ReadbackChoice readback = ReadbackChoice::Async;
+  std::string fromImage;       // render again from this image's metadata
 };
 
 struct ProbeOptions {

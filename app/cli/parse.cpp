@@ -67,6 +67,34 @@ void addRenderQuality(CLI::App& app, int& samples, int& planeQuads) {
       ->capture_default_str();
 }
 
+// Export settings, and --from-image, which takes the whole scene from an
+// image's metadata and so excludes every option that would describe it.
+void addExportOptions(CLI::App& cmd, RenderOptions& r) {
+  cmd.add_option("--supersample", r.supersample, "draw at N times the size and filter down: 1, 2 or 4")
+      ->check(CLI::IsMember({1, 2, 4}))
+      ->capture_default_str();
+  cmd.add_flag("--transparent", r.transparent, "transparent background (PNG, EXR, TIFF and raw output)");
+  cmd.add_option("--bits", r.bits, "bits per channel: PNG 8|16, EXR 16 (half)|32 (float), TIFF 8|16|32")
+      ->check(CLI::IsMember({8, 16, 32}));
+  cmd.add_option("--quality", r.quality, "JPEG quality")->check(CLI::Range(1, 100))->capture_default_str();
+  cmd.add_option("--frames", r.frames, "render a sequence of N frames; --out needs a frame number (%04d) or -")
+      ->check(CLI::Range(1, 1000000));
+  cmd.add_option("--fps", r.fps, "frames per second of a sequence (time advances 1/fps per frame)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd.add_option("--readback", r.readback, "how sequence frames come back: async (pixel buffers) or sync")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, ReadbackChoice>{{"async", ReadbackChoice::Async},
+                                                                               {"sync", ReadbackChoice::Sync}},
+                                          CLI::ignore_case)
+                      .description(""))
+      ->type_name("async|sync");
+  CLI::Option* from =
+      cmd.add_option("--from-image", r.fromImage, "render again from the metadata of an image this program wrote");
+  for (const char* name : {"VERT", "FRAG", "LIGHTPROBE", "NORMALMAP", "--mesh", "--size", "--time", "--samples",
+                           "--plane-quads", "--preset", "--set", "--supersample", "--transparent"})
+    from->excludes(cmd.get_option(name));
+}
+
 struct Parser {
   CLI::App app{"ProgrammableShading: a live GLSL shader-authoring IDE (CS 148 Programmable Shading)",
                "ProgrammableShading"};
@@ -90,9 +118,10 @@ struct Parser {
                    "watch files by polling every N ms (for file systems where inotify sees nothing)")
         ->check(CLI::Range(1, 60000));
 
-    renderCmd = app.add_subcommand("render", "render one image headlessly through EGL (no display needed)");
+    renderCmd = app.add_subcommand("render", "render an image or a frame sequence headlessly through EGL (no display needed)");
     addSceneFiles(*renderCmd, render.files);
-    renderCmd->add_option("--out,-o", render.out, "output image; the extension picks the format")->required();
+    renderCmd->add_option("--out,-o", render.out, "output image (the extension picks the format), or - for raw RGBA")
+        ->required();
     renderCmd->add_option("--mesh", render.mesh, "plane (default) or teapot")
         ->transform(CLI::CheckedTransformer(std::map<std::string, MeshChoice>{{"plane", MeshChoice::Plane},
                                                                              {"teapot", MeshChoice::Teapot}},
@@ -103,6 +132,7 @@ struct Parser {
     renderCmd->add_option("--time", render.time, "the 'time' uniform, in seconds")->capture_default_str();
     addRenderQuality(*renderCmd, render.samples, render.planeQuads);
     addUniformOverrides(*renderCmd, render.uniforms);
+    addExportOptions(*renderCmd, render);
 
     probeCmd = app.add_subcommand("probe", "convert an equirectangular environment into a mirror-ball light probe");
     probeCmd->add_option("IN", probe.in, "equirectangular image (EXR, HDR, ...)")->required();

@@ -91,7 +91,9 @@ class SequenceExport {
   std::optional<render::AsyncReadback> readback_;
   std::unique_ptr<EncoderPool> pool_;
   int next_ = 0;
+  int syncWritten_ = 0;  // frames the plain path wrote on this thread
   bool cancelled_ = false;
+  std::string error_;    // the plain path's first failure
   std::chrono::steady_clock::time_point started_;
 };
 

@@ -21,6 +21,10 @@ struct StillRequest {
   bool overwrite = true;
 };
 
+// Divides colour by alpha where 0 < alpha < 1: straight alpha, what PNG,
+// TIFF and raw RGBA streams mean by RGBA.
+void unpremultiply(render::Image& image);
+
 // Turns premultiplied colour into what the file format expects: straight
 // alpha for PNG, TIFF and the rest, premultiplied for EXR (its convention).
 // Opaque images are left alone.

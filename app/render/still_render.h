@@ -19,7 +19,9 @@ struct StillSettings {
   int supersample = 1;   // 1, 2 or 4: samples per pixel along each axis
   int samples = 4;       // multisampling of each drawn tile (0 or 1: none)
   bool transparent = false;  // clear to alpha 0 instead of opaque black
-  int maxTile = 4096;    // largest tile side drawn at once, in drawn pixels
+  // Largest tile side drawn at once, in drawn pixels: 2048 keeps one
+  // multisampled tile near 200 MB, which llvmpipe and any GPU can hold.
+  int maxTile = 2048;
 };
 
 // RGBA floats, top row first, premultiplied by alpha as the GPU blends

@@ -1,0 +1,174 @@
+#include "export/sequence_export.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <thread>
+#include <vector>
+
+#include "export/still_export.h"
+#include "render/downsample.h"
+#include "render/still_render.h"
+
+namespace ps::exporting {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Frames in flight between drawing and reading: enough that the copy of one
+// overlaps drawing the next two, few enough to stay small at 4K.
+constexpr int kReadbackDepth = 3;
+
+Status checkSettings(const SequenceSettings& s, const std::ostream* stream) {
+  if (s.frames < 1) return fail("a sequence needs at least one frame, not " + std::to_string(s.frames));
+  if (!(s.fps > 0.0) || !std::isfinite(s.fps)) return fail("the frame rate must be above 0");
+  if (s.supersample != 1 && s.supersample != 2 && s.supersample != 4)
+    return fail("supersampling is 1, 2 or 4, not " + std::to_string(s.supersample));
+  const int limit = render::kMaxStillSize;
+  if (s.width < 1 || s.height < 1 || s.width * s.supersample > limit || s.height * s.supersample > limit)
+    return fail("a sequence frame is drawn at " + std::to_string(s.width * s.supersample) + "x" +
+                std::to_string(s.height * s.supersample) + ", outside 1x1 .. " + std::to_string(limit) + "x" +
+                std::to_string(limit) + " (size times supersampling)");
+  if (s.out == "-" && stream == nullptr) return fail("raw output needs a stream to write to");
+  return {};
+}
+
+// 8-bit RGBA with straight alpha, what ffmpeg's rgba pixel format means.
+std::vector<std::uint8_t> rgba8(const render::Image& image) {
+  std::vector<std::uint8_t> bytes(image.pixels.size());
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    const float v = image.pixels[i];
+    bytes[i] = std::uint8_t(std::clamp(std::isnan(v) ? 0.0f : v, 0.0f, 1.0f) * 255.0f + 0.5f);
+  }
+  return bytes;
+}
+
+}  // namespace
+
+double SequenceProgress::framesPerSecond() const {
+  return elapsed.count() > 0.0 ? double(written) / elapsed.count() : 0.0;
+}
+
+std::chrono::duration<double> SequenceProgress::remaining() const {
+  const double rate = framesPerSecond();
+  return std::chrono::duration<double>(rate > 0.0 ? double(total - written) / rate : 0.0);
+}
+
+SequenceExport::SequenceExport(SequenceSettings settings, SceneRecord record, std::ostream* stream)
+    : settings_(std::move(settings)), record_(std::move(record)), stream_(stream) {}
+
+SequenceExport::~SequenceExport() {
+  // The encoders read record_ and write through stream_: stop them before
+  // anything they use goes away.
+  if (pool_) pool_->cancel();
+  pool_.reset();
+}
+
+Result<std::unique_ptr<SequenceExport>> SequenceExport::start(const SequenceSettings& settings, SceneRecord record,
+                                                              std::ostream* stream) {
+  if (auto ok = checkSettings(settings, stream); !ok) return fail(ok.error());
+  std::unique_ptr<SequenceExport> self(new SequenceExport(settings, std::move(record), stream));
+  if (settings.out != "-") {
+    auto pattern = FramePattern::parse(settings.out);
+    if (!pattern) return fail(pattern.error());
+    // A new folder for the frames is the usual case; make it rather than fail.
+    const fs::path dir = pattern->format(0).parent_path();
+    std::error_code ec;
+    if (!dir.empty() && !fs::is_directory(dir, ec) && !fs::create_directories(dir, ec))
+      return fail("cannot make the directory " + dir.string() + ": " + ec.message());
+    self->pattern_ = std::move(*pattern);
+  }
+  const int k = settings.supersample;
+  auto target = render::RenderTarget::create(settings.width * k, settings.height * k, settings.samples);
+  if (!target) return fail(target.error());
+  self->target_ = std::move(*target);
+  if (settings.readback == Readback::Async) {
+    auto readback = render::AsyncReadback::create(settings.width * k, settings.height * k, kReadbackDepth);
+    if (!readback) return fail(readback.error());
+    self->readback_ = std::move(*readback);
+    // A stream must stay in frame order, so it gets one encoder.
+    const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = settings.out == "-" ? 1 : (settings.encoderThreads > 0 ? settings.encoderThreads : cores);
+    SequenceExport* raw = self.get();
+    self->pool_ = std::make_unique<EncoderPool>(
+        threads, threads * 2, [raw](std::int64_t index, const render::Image& image) { return raw->encode(index, image); });
+  }
+  self->record_.width = settings.width;
+  self->record_.height = settings.height;
+  self->record_.samples = settings.samples;
+  self->record_.supersample = settings.supersample;
+  self->record_.transparent = settings.transparent;
+  self->started_ = std::chrono::steady_clock::now();
+  return self;
+}
+
+Status SequenceExport::encode(std::int64_t index, const render::Image& drawn) {
+  render::Image image = render::downsample(drawn, settings_.supersample);
+  if (!pattern_) {
+    unpremultiply(image);
+    const auto bytes = rgba8(image);
+    stream_->write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    stream_->flush();
+    if (!*stream_) return fail("cannot write frame " + std::to_string(index) + " to the output stream");
+    return {};
+  }
+  SceneRecord record = record_;
+  record.time = float(settings_.startTime + double(index) / settings_.fps);
+  const fs::path file = pattern_->format(int(index));
+  StillRequest request{file, {}, settings_.write, true};
+  if (auto written = writeExport(std::move(image), request, record); !written) return fail(written.error());
+  return {};
+}
+
+void SequenceExport::collect(bool wait) {
+  while (readback_ && readback_->pending() > 0) {
+    auto frame = readback_->collect(wait);
+    if (!frame) return;
+    pool_->submit(frame->tag, std::move(frame->image));
+  }
+}
+
+bool SequenceExport::step(const DrawAt& draw) {
+  if (cancelled_ || !error_.empty() || next_ >= settings_.frames || (pool_ && pool_->failed())) return false;
+  const int index = next_++;
+  draw(float(settings_.startTime + double(index) / settings_.fps), *target_);
+  if (!readback_) {
+    // The plain path: wait for the frame, then encode it here.
+    if (auto ok = encode(index, target_->readPixels()); !ok) error_ = ok.error();
+    else ++syncWritten_;
+  } else {
+    if (readback_->full()) {
+      auto oldest = readback_->collect(true);
+      pool_->submit(oldest->tag, std::move(oldest->image));
+    }
+    readback_->start(*target_, index);
+    collect(false);
+  }
+  return next_ < settings_.frames && error_.empty() && !(pool_ && pool_->failed());
+}
+
+void SequenceExport::cancel() {
+  cancelled_ = true;
+  if (pool_) pool_->cancel();
+}
+
+Status SequenceExport::finish() {
+  if (!cancelled_) collect(true);
+  if (pool_) {
+    if (auto ok = pool_->finish(); !ok && error_.empty()) error_ = ok.error();
+  }
+  if (!error_.empty()) return fail(error_);
+  return {};
+}
+
+SequenceProgress SequenceExport::progress() const {
+  SequenceProgress p;
+  p.total = settings_.frames;
+  p.drawn = next_;
+  p.written = pool_ ? pool_->written() : syncWritten_;
+  p.elapsed = std::chrono::steady_clock::now() - started_;
+  return p;
+}
+
+}  // namespace ps::exporting
