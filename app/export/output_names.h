@@ -24,7 +24,9 @@ class FramePattern {
   int width_ = 0;               // 0: no padding
 };
 
-// True when the text holds a % conversion at all (a sequence pattern).
+// True when the text holds a % conversion at all (a sequence pattern),
+// valid or not, so that parse() can say what is wrong with it; a text whose
+// only % signs are %% pairs is a plain name.
 bool looksLikePattern(const std::string& text);
 
 // `wanted` when nothing is there yet; else the first of stem_0001.ext,
