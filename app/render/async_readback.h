@@ -8,6 +8,7 @@
 // glReadPixels into client memory, the plain path (RenderTarget::
 // readPixels), makes the CPU wait for the frame to finish drawing and for
 // the copy; with these buffers it waits only when the ring is full.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "base/result.h"
 #include "gl/buffer.h"
 #include "gl/fence.h"
+#include "gl/framebuffer.h"
 #include "render/image.h"
 #include "render/render_target.h"
 
@@ -41,7 +43,8 @@ class AsyncReadback {
   void start(const RenderTarget& target, std::int64_t tag);
   // The oldest frame in flight. With wait=false, nothing unless its copy has
   // finished; with wait=true it blocks until it has. Frames come out in the
-  // order they were started.
+  // order they were started. Should the driver refuse to map the buffer
+  // (out of memory), the frame comes out with an empty image.
   std::optional<ReadbackFrame> collect(bool wait);
 
  private:
@@ -50,8 +53,12 @@ class AsyncReadback {
     gl::Fence fence;
     std::int64_t tag = 0;
   };
+  std::size_t bytes() const;
   int width_ = 0;
   int height_ = 0;
+  // Reads the target's resolved texture: RenderTarget keeps its own
+  // framebuffer private, and attaching the texture here is as fast.
+  gl::Framebuffer readFbo_;
   std::vector<Slot> slots_;
   int next_ = 0;     // slot start() fills next
   int pending_ = 0;  // slots between the oldest in flight and next_
