@@ -3,59 +3,106 @@
 #include <iostream>
 
 #include "commands/exit_codes.h"
-#include "commands/scene_files.h"
+#include "commands/render_job.h"
+#include "commands/render_sequence.h"
 #include "commands/uniform_overrides.h"
+#include "export/still_export.h"
 #include "io/image_io.h"
+#include "live/preset.h"
 #include "platform/egl_context.h"
 #include "render/scene_renderer.h"
 
 namespace ps::commands {
 
-int runRender(const cli::RenderOptions& options) {
-  auto files = resolveSceneFiles(options.files);
-  if (!files) {
-    std::cerr << "ProgrammableShading render: " << files.error() << "\n";
-    return kExitInput;
-  }
-  auto context = platform::EglContext::create();
-  if (!context) {
-    std::cerr << "ProgrammableShading render: " << context.error() << "\n";
-    return kExitEnvironment;
-  }
-  auto session = live::SceneSession::load({*files, options.planeQuads}, io::loadImage);
-  if (!session) {
-    std::cerr << "ProgrammableShading render: " << session.error();
-    if (session.error().back() != '\n') std::cerr << "\n";
-    return kExitInput;
-  }
-  const auto& shaders = session->shaders();
-  std::cerr << shaders.lastOutcome().report();
-  if (!shaders.history().back().ok) {
-    std::cerr << "ProgrammableShading render: the shaders do not build; no image written\n";
-    return kExitInput;
-  }
+namespace {
 
-  for (const auto& problem : applyUniformOverrides(options.uniforms, session->shaders())) {
-    std::cerr << "ProgrammableShading render: " << problem << "\n";
-  }
+constexpr const char* kPrefix = "ProgrammableShading render: ";
 
-  auto target = render::RenderTarget::create(options.size.width, options.size.height, options.samples);
-  if (!target) {
-    std::cerr << "ProgrammableShading render: " << target.error() << "\n";
-    return kExitInput;
+void say(const std::string& message) {
+  std::cerr << kPrefix << message;
+  if (message.empty() || message.back() != '\n') std::cerr << "\n";
+}
+
+// The job's uniform values: from the record's JSON, or from --preset/--set.
+// Problems are reported and the other values still apply.
+void applyUniforms(const RenderJob& job, live::ShaderSession& shaders) {
+  if (!job.uniformsWhere.empty()) {
+    for (const auto& problem : live::applyPresetJson(job.uniformsJson, job.uniformsWhere, shaders.uniforms()).problems)
+      say(problem);
+    return;
   }
-  render::OrbitCamera camera;
-  render::SceneParams params = render::defaultSceneParams();
-  params.time = options.time;
-  render::drawFrame({shaders.program(), session->mesh(meshKind(options.mesh)), camera, params, session->textures()},
-                    *target, [&](const gl::Program& program) { shaders.uniforms().apply(program); });
-  // writeImage goes through a temporary file and a rename, so a failure here
-  // leaves no partial image behind.
-  if (auto written = io::writeImage(options.out, target->readPixels()); !written) {
-    std::cerr << "ProgrammableShading render: " << written.error() << "\n";
+  for (const auto& problem : applyUniformOverrides(job.overrides, shaders)) say(problem);
+}
+
+exporting::SceneRecord recordFor(const live::SceneSession& session, const RenderJob& job) {
+  exporting::SceneRecord record = exporting::captureScene(session, cli::versionString());
+  record.camera = job.camera.pose();
+  record.fovY = job.camera.fovY;
+  record.nearPlane = job.camera.nearPlane;
+  record.farPlane = job.camera.farPlane;
+  record.mesh = job.mesh;
+  record.planeQuads = job.planeQuads;
+  record.time = job.time;
+  record.width = job.width;
+  record.height = job.height;
+  record.samples = job.samples;
+  record.supersample = job.supersample;
+  record.transparent = job.transparent;
+  return record;
+}
+
+int renderStill(const cli::RenderOptions& options, const RenderJob& job, const render::FrameInputs& in,
+                const render::UniformHook& hook, exporting::SceneRecord record) {
+  exporting::StillRequest request;
+  request.out = options.out;
+  request.settings = {job.width, job.height, job.supersample, job.samples, job.transparent};
+  request.write.bitsPerChannel = options.bits;
+  request.write.jpegQuality = options.quality;
+  // Written through a temporary file and a rename: a failure leaves no
+  // partial image behind.
+  auto written = exporting::exportStill(in, hook, request, std::move(record));
+  if (!written) {
+    say(written.error());
     return kExitInput;
   }
   return kExitOk;
+}
+
+}  // namespace
+
+int runRender(const cli::RenderOptions& options) {
+  auto job = options.fromImage.empty() ? jobFromOptions(options) : jobFromImage(options.fromImage);
+  if (!job) {
+    say(job.error());
+    return kExitInput;
+  }
+  for (const auto& warning : job->warnings) say("warning: " + warning);
+  auto context = platform::EglContext::create();
+  if (!context) {
+    say(context.error());
+    return kExitEnvironment;
+  }
+  auto session = live::SceneSession::load({job->files, job->planeQuads}, io::loadImage);
+  if (!session) {
+    say(session.error());
+    return kExitInput;
+  }
+  auto& shaders = session->shaders();
+  std::cerr << shaders.lastOutcome().report();
+  if (!shaders.history().back().ok) {
+    say("the shaders do not build; no image written");
+    return kExitInput;
+  }
+  applyUniforms(*job, shaders);
+
+  render::SceneParams params = render::defaultSceneParams();
+  params.time = job->time;
+  const render::FrameInputs in{shaders.program(), session->mesh(job->mesh), job->camera, params, session->textures()};
+  const render::UniformHook hook = [&](const gl::Program& program) { shaders.uniforms().apply(program); };
+  exporting::SceneRecord record = recordFor(*session, *job);
+  if (options.frames || options.out == "-")
+    return runSequence(options, in, hook, std::move(record), job->transparent, job->supersample);
+  return renderStill(options, *job, in, hook, std::move(record));
 }
 
 }  // namespace ps::commands

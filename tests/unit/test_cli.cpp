@@ -367,3 +367,45 @@ TEST(CliVersion, VersionStringIsNameThenDottedNumbers) {
 }
 
 }  // namespace
+
+TEST(CliRender, ExportOptionsHaveTheirDefaults) {
+  const auto r = commandAs<RenderOptions>(parse({"render", "--out", "a.png"}));
+  EXPECT_EQ(r.supersample, 1);
+  EXPECT_FALSE(r.transparent);
+  EXPECT_EQ(r.bits, 0);
+  EXPECT_EQ(r.quality, 95);
+  EXPECT_FALSE(r.frames.has_value());
+  EXPECT_DOUBLE_EQ(r.fps, 30.0);
+  EXPECT_EQ(r.readback, ps::cli::ReadbackChoice::Async);
+  EXPECT_TRUE(r.fromImage.empty());
+}
+
+TEST(CliRender, ExportAndSequenceOptions) {
+  const auto r = commandAs<RenderOptions>(parse({"render", "--out", "f_%04d.exr", "--supersample", "4",
+                                                 "--transparent", "--bits", "32", "--frames", "120", "--fps", "24",
+                                                 "--readback", "sync", "--quality", "70"}));
+  EXPECT_EQ(r.supersample, 4);
+  EXPECT_TRUE(r.transparent);
+  EXPECT_EQ(r.bits, 32);
+  EXPECT_EQ(r.frames, 120);
+  EXPECT_DOUBLE_EQ(r.fps, 24.0);
+  EXPECT_EQ(r.readback, ps::cli::ReadbackChoice::Sync);
+  EXPECT_EQ(r.quality, 70);
+}
+
+TEST(CliRender, BadExportValuesAreUsageErrors) {
+  expectUsageError(parse({"render", "--out", "a.png", "--supersample", "3"}));
+  expectUsageError(parse({"render", "--out", "a.png", "--bits", "12"}));
+  expectUsageError(parse({"render", "--out", "a.png", "--fps", "0"}));
+  expectUsageError(parse({"render", "--out", "a.png", "--frames", "0"}));
+  expectUsageError(parse({"render", "--out", "a.png", "--quality", "101"}));
+  expectUsageError(parse({"render", "--out", "a.png", "--readback", "later"}));
+}
+
+TEST(CliRender, FromImageExcludesTheOptionsThatDescribeAScene) {
+  const auto r = commandAs<RenderOptions>(parse({"render", "--from-image", "shot.png", "--out", "again.png"}));
+  EXPECT_EQ(r.fromImage, "shot.png");
+  expectUsageError(parse({"render", "--from-image", "shot.png", "--out", "b.png", "--mesh", "teapot"}));
+  expectUsageError(parse({"render", "--from-image", "shot.png", "--out", "b.png", "--set", "shininess=2"}));
+  expectUsageError(parse({"render", "my.vert", "--from-image", "shot.png", "--out", "b.png"}));
+}

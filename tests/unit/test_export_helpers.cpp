@@ -1,0 +1,79 @@
+// The export pieces that need no GL: the supersampling filter, alpha for
+// each format, and the progress line's words.
+#include <gtest/gtest.h>
+
+#include "commands/progress_line.h"
+#include "export/still_export.h"
+#include "render/downsample.h"
+
+namespace {
+
+using namespace ps;
+
+TEST(Downsample, EachPixelIsTheMeanOfItsBlock) {
+  render::Image in(4, 2, 2);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) {
+      in.at(x, y)[0] = float(x + 4 * y);  // 0..7
+      in.at(x, y)[1] = x < 2 ? 1.0f : 0.0f;
+    }
+  const render::Image out = render::downsample(in, 2);
+  ASSERT_EQ(out.width, 2);
+  ASSERT_EQ(out.height, 1);
+  EXPECT_FLOAT_EQ(out.at(0, 0)[0], (0 + 1 + 4 + 5) / 4.0f);
+  EXPECT_FLOAT_EQ(out.at(1, 0)[0], (2 + 3 + 6 + 7) / 4.0f);
+  EXPECT_FLOAT_EQ(out.at(0, 0)[1], 1.0f);
+  EXPECT_FLOAT_EQ(out.at(1, 0)[1], 0.0f);
+}
+
+TEST(Downsample, FactorOneIsTheSameImageAndFourAveragesSixteen) {
+  render::Image in(4, 4, 1);
+  for (int i = 0; i < 16; ++i) in.pixels[std::size_t(i)] = float(i);
+  EXPECT_EQ(render::downsample(in, 1).pixels, in.pixels);
+  const render::Image out = render::downsample(in, 4);
+  ASSERT_EQ(out.pixels.size(), 1u);
+  EXPECT_FLOAT_EQ(out.pixels[0], 7.5f);
+}
+
+TEST(ExportAlpha, PngGetsStraightAlphaAndExrKeepsPremultiplied) {
+  render::Image image(2, 1, 4);
+  float* edge = image.at(0, 0);
+  edge[0] = 0.25f, edge[1] = 0.1f, edge[2] = 0.0f, edge[3] = 0.5f;  // half-covered, premultiplied
+  float* empty = image.at(1, 0);
+  empty[3] = 0.0f;
+  render::Image png = image, exr = image;
+  exporting::prepareAlpha(png, "a.png");
+  exporting::prepareAlpha(exr, "a.EXR");
+  EXPECT_FLOAT_EQ(png.at(0, 0)[0], 0.5f);
+  EXPECT_FLOAT_EQ(png.at(0, 0)[1], 0.2f);
+  EXPECT_FLOAT_EQ(png.at(0, 0)[3], 0.5f);
+  EXPECT_FLOAT_EQ(png.at(1, 0)[0], 0.0f) << "no colour to recover at alpha 0";
+  EXPECT_EQ(exr.pixels, image.pixels);
+}
+
+TEST(ProgressLine, SaysFramesRateAndTimeLeft) {
+  exporting::SequenceProgress p;
+  p.total = 120;
+  p.written = 30;
+  p.elapsed = std::chrono::seconds(3);
+  EXPECT_EQ(commands::progressText(p), "frame 30/120  10.0 fps  9.0 s left");
+  p.written = 0;
+  EXPECT_EQ(commands::progressText(p), "frame 0/120");
+}
+
+TEST(ProgressLine, IntoAFileItWritesWholeLinesAndAFinalSummary) {
+  std::ostringstream out;
+  commands::ProgressLine line(out, false);
+  exporting::SequenceProgress p;
+  p.total = 2;
+  p.written = 1;
+  p.elapsed = std::chrono::milliseconds(500);
+  line.update(p);
+  line.update(p);  // within a second of the last: not repeated
+  p.written = 2;
+  p.elapsed = std::chrono::seconds(1);
+  line.finish(p, "done");
+  EXPECT_EQ(out.str(), "frame 1/2  2.0 fps  0.5 s left\n2/2 frames in 1.00 s (2.0 fps), done\n");
+}
+
+}  // namespace
