@@ -1,5 +1,9 @@
 #include "render/window_frame.h"
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "gl/gl.h"
 
 namespace ps::render {
@@ -12,5 +16,30 @@ void clearWindowFramebuffer(int width, int height) {
 }
 
 void finishGpuWork() { glFinish(); }
+
+Result<Image> readWindowPixels(int width, int height) {
+  if (width <= 0 || height <= 0)
+    return fail("the window has no pixels to read (" + std::to_string(width) + "x" + std::to_string(height) + ")");
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  // A sequence export may have left a pixel buffer bound, which would turn
+  // the read into a copy into that buffer.
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  std::vector<float> bottomUp(std::size_t(width) * height * 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, bottomUp.data());
+  if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+    return fail("cannot read the window back: GL error " + std::to_string(error));
+  Image image(width, height, 4);
+  const std::size_t row = std::size_t(width) * 4;
+  for (int y = 0; y < height; ++y) {
+    std::copy_n(bottomUp.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row), row,
+                image.pixels.begin() + std::ptrdiff_t(std::size_t(y) * row));
+  }
+  for (std::size_t p = 3; p < image.pixels.size(); p += 4) image.pixels[p] = 1.0f;
+  return image;
+}
 
 }  // namespace ps::render

@@ -1,6 +1,9 @@
 #pragma once
 // The few things a window's frame needs from GL besides the scene: the UI
 // layer calls no gl* itself, so it asks for these here.
+#include "base/result.h"
+#include "render/image.h"
+
 namespace ps::render {
 
 // Binds the window's framebuffer (0), sets the viewport and clears it.
@@ -9,5 +12,11 @@ void clearWindowFramebuffer(int width, int height);
 // Waits until the GPU has finished everything queued, so a reload's latency
 // ends when the frame really exists and not when it was merely submitted.
 void finishGpuWork();
+
+// What the window's back buffer holds now (the scene and the UI drawn over
+// it), before the swap: RGBA floats, top row first, alpha 1 (the window is
+// opaque whatever its buffer's alpha says). Fails in words on an empty size
+// or a GL error.
+Result<Image> readWindowPixels(int width, int height);
 
 }  // namespace ps::render
