@@ -4,7 +4,6 @@
 
 #include <iostream>
 
-#include "io/image_io.h"
 #include "live/text_file.h"
 #include "render/scene_renderer.h"
 #include "render/window_frame.h"
@@ -36,15 +35,28 @@ bool IdeApp::overViewport(double x, double y) const {
          !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
 }
 
+// A press and its release can land in one frame. ImGui 1.86's backend
+// then shows the button down for that frame, sees the release in the next
+// (where a button acts) and shows what changed (a tab switched, a message)
+// in the one after: so every input event asks for three frames.
+namespace {
+constexpr int kFramesAfterInput = 3;
+}  // namespace
+
 void IdeApp::onKey(platform::Key key, bool pressed, bool /*repeat*/) {
   input_.push_back({InputEvent::Kind::Key, key, {}, pressed, 0.0, 0.0});
+  framesPending_ = std::max(framesPending_, kFramesAfterInput);
 }
 
 void IdeApp::onMouseButton(platform::MouseButton button, bool pressed, double x, double y) {
   input_.push_back({InputEvent::Kind::Button, {}, button, pressed, x, y});
+  framesPending_ = std::max(framesPending_, kFramesAfterInput);
 }
 
-void IdeApp::onCursor(double x, double y) { input_.push_back({InputEvent::Kind::Cursor, {}, {}, false, x, y}); }
+void IdeApp::onCursor(double x, double y) {
+  input_.push_back({InputEvent::Kind::Cursor, {}, {}, false, x, y});
+  framesPending_ = std::max(framesPending_, kFramesAfterInput);
+}
 
 void IdeApp::replayInput() {
   const ImGuiIO& io = ImGui::GetIO();
@@ -86,7 +98,7 @@ int IdeApp::run() {
     } else {
       window_.waitEvents(0.0);  // until an event; the watcher posts one on a change
       // ImGui settles hover and focus one frame after the input that moved them.
-      framesPending_ = 2;
+      framesPending_ = std::max(framesPending_, 2);
     }
     frame();
     if (framesPending_ > 0) --framesPending_;
@@ -104,6 +116,7 @@ void IdeApp::frame() {
   for (const auto& e : step.textureErrors) ws_.imageErrors.push_back(e);
   if (!step.texturesReloaded.empty() && step.textureErrors.empty()) ws_.imageErrors.clear();
 
+  stepSequence();
   drawScene();
   imgui_.beginFrame();
   drawPanels();
@@ -113,6 +126,7 @@ void IdeApp::frame() {
   window_.framebufferSize(width, height);
   render::clearWindowFramebuffer(width, height);
   imgui_.endFrame();
+  if (exportPending_) runPendingExport();
   if (screenshotPending_) saveScreenshot();
   if (step.shadersRebuilt) render::finishGpuWork();  // the latency ends when the frame exists
   window_.swapBuffers();
@@ -210,9 +224,11 @@ void IdeApp::drawPanels() {
   drawLogPanel(ws_, showRawLog_);
   place(leftW, 0, display.x - leftW, shadersH);
   drawShadersPanel(ws_);
-  const float uniformsH = (bodyH - shadersH) * 0.42f;
+  // The Export tab has more rows than the Uniforms panel needs to start
+  // with, so while it is open the editor below gives up some height.
+  const float uniformsH = (bodyH - shadersH) * (exportTabOpen_ ? 0.7f : 0.42f);
   place(leftW, shadersH, display.x - leftW, uniformsH);
-  if (drawUniformsPanel(ws_, time_)) framesPending_ = std::max(framesPending_, 2);
+  drawRightColumnTabs();
   place(leftW, shadersH + uniformsH, display.x - leftW, bodyH - shadersH - uniformsH);
   drawEditorPanel(ws_);
   place(0, bodyH, display.x, statusH);
@@ -260,22 +276,96 @@ void IdeApp::apply(ViewerAction action) {
 void IdeApp::saveScreenshot() {
   screenshotPending_ = false;
   // The handout's screenshot is the scene at the window's framebuffer size,
-  // rendered offscreen for it rather than cut out of the UI.
+  // rendered offscreen for it rather than cut out of the UI; it goes
+  // through the export path so that it carries the scene record too.
   int width = 0, height = 0;
   window_.framebufferSize(width, height);
-  auto target = render::RenderTarget::create(std::max(1, width), std::max(1, height), samples_);
-  if (!target) {
-    std::cerr << "ProgrammableShading: screenshot failed: " << target.error() << "\n";
-    return;
-  }
-  render::drawFrame({scene_.shaders().program(), scene_.mesh(mesh_), camera_, params_, scene_.textures()}, *target,
-                    userUniforms());
-  const auto image = target->readPixels();
-  if (auto written = io::writeImage("screenshot.jpg", image); !written) {
+  auto written = exportScreenshot(exportScene(), {width, height});
+  if (!written) {
     std::cerr << "ProgrammableShading: screenshot failed: " << written.error() << "\n";
     return;
   }
-  std::cout << "saved screenshot.jpg (" << image.width << "x" << image.height << ")" << std::endl;
+  std::cout << "saved " << written->string() << " (" << std::max(1, width) << "x" << std::max(1, height) << ")"
+            << std::endl;
+}
+
+ExportScene IdeApp::exportScene() const { return {scene_, mesh_, camera_, params_, userUniforms(), samples_}; }
+
+void IdeApp::drawRightColumnTabs() {
+  // drawUniformsPanel opens the "Uniforms" window itself; ImGui appends a
+  // later Begin of the same name to the same window, so the tab bar goes in
+  // first and the chosen tab's contents follow it.
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+  bool exportTab = false;
+  if (ImGui::Begin("Uniforms", nullptr, flags) && ImGui::BeginTabBar("##rightColumn")) {
+    if (ImGui::BeginTabItem("Uniforms")) ImGui::EndTabItem();
+    if (ImGui::BeginTabItem("Export")) {
+      exportTab = true;
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+  if (exportTab != exportTabOpen_) {
+    exportTabOpen_ = exportTab;
+    framesPending_ = std::max(framesPending_, 2);  // lay out again at the new height
+  }
+  if (!exportTab) {
+    if (drawUniformsPanel(ws_, time_)) framesPending_ = std::max(framesPending_, 2);
+    return;
+  }
+  ExportPanelView view;
+  view.viewport = {viewportWidth_, viewportHeight_};
+  window_.framebufferSize(view.window.width, view.window.height);
+  view.running = sequence_.progress();
+  ExportAction action = ExportAction::None;
+  if (ImGui::Begin("Uniforms", nullptr, flags)) action = drawExportControls(exportPanel_, view);
+  ImGui::End();
+  handleExport(action);
+}
+
+void IdeApp::handleExport(ExportAction action) {
+  switch (action) {
+    case ExportAction::None: return;
+    case ExportAction::Still:
+      exportPanel_.clampNote.clear();
+      exportPending_ = true;
+      break;
+    case ExportAction::StartSequence:
+      if (auto started = sequence_.start(exportScene(), exportPanel_.settings, {viewportWidth_, viewportHeight_}))
+        exportPanel_.sequence = {};
+      else
+        exportPanel_.sequence = {started.error(), true};
+      break;
+    case ExportAction::CancelSequence: sequence_.cancel(); break;
+  }
+  framesPending_ = std::max(framesPending_, 2);
+}
+
+void IdeApp::runPendingExport() {
+  exportPending_ = false;
+  const ExportSettings& settings = exportPanel_.settings;
+  if (settings.source == SourceChoice::WindowWithUi) {
+    int width = 0, height = 0;
+    window_.framebufferSize(width, height);
+    exportPanel_.still = exportWindow(exportScene(), settings, {width, height});
+  } else {
+    exportPanel_.still = exportSceneStill(exportScene(), settings, {viewportWidth_, viewportHeight_});
+  }
+  (exportPanel_.still.failed ? std::cerr : std::cout) << "ProgrammableShading: export: " << exportPanel_.still.text
+                                                      << std::endl;
+  framesPending_ = std::max(framesPending_, 2);  // show the outcome
+}
+
+void IdeApp::stepSequence() {
+  if (!sequence_.running()) return;
+  // Keep the loop awake until the last frame is written; a few frames per
+  // UI frame keep the window (and Cancel) responsive meanwhile.
+  framesPending_ = std::max(framesPending_, 2);
+  if (auto done = sequence_.step(exportScene(), std::chrono::milliseconds(30))) {
+    exportPanel_.sequence = *done;
+    (done->failed ? std::cerr : std::cout) << "ProgrammableShading: sequence: " << done->text << std::endl;
+  }
 }
 
 }  // namespace ps::ui

@@ -18,6 +18,8 @@
 #include "render/render_target.h"
 #include "render/scene_params.h"
 #include "render/scene_renderer.h"
+#include "ui/export_panel.h"
+#include "ui/export_runner.h"
 #include "ui/frame_stats.h"
 #include "ui/imgui_layer.h"
 #include "ui/viewer_controls.h"
@@ -57,6 +59,12 @@ class IdeApp final : public platform::InputHandler {
   void syncEditors(const live::ReloadStep& step);
   void drawScene();
   void drawPanels();
+  // The right column's middle window: the Uniforms and Export tabs.
+  void drawRightColumnTabs();
+  void handleExport(ExportAction action);
+  void stepSequence();
+  void runPendingExport();
+  ExportScene exportScene() const;
   void drawQuitDialog();
   void apply(ViewerAction action);
   void saveScreenshot();
@@ -78,6 +86,10 @@ class IdeApp final : public platform::InputHandler {
   int viewportHeight_ = 480;
   bool firstFrame_ = true;
   bool screenshotPending_ = false;
+  // Export pressed: it runs after the UI is drawn, so With UI reads back
+  // a finished window.
+  bool exportPending_ = false;
+  bool exportTabOpen_ = false;  // as of the last frame; the layout gives it more height
   bool showRawLog_ = false;
   bool quitConfirmed_ = false;
   bool askToQuit_ = false;
@@ -86,6 +98,8 @@ class IdeApp final : public platform::InputHandler {
   std::vector<InputEvent> input_;
   FrameStats stats_;
   live::TimeControl time_;
+  ExportPanelState exportPanel_;
+  SequenceRunner sequence_;
 };
 
 }  // namespace ps::ui

@@ -1,0 +1,300 @@
+#include "ui/export_panel.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "export/output_names.h"
+#include "render/still_render.h"
+#include "ui/export_layout.h"
+
+namespace ps::ui {
+
+namespace layout = export_layout;
+namespace fs = std::filesystem;
+
+ImageFormat formatOf(const fs::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (ext == ".png") return ImageFormat::Png;
+  if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
+  if (ext == ".exr") return ImageFormat::Exr;
+  if (ext == ".tif" || ext == ".tiff") return ImageFormat::Tiff;
+  return ImageFormat::Unknown;
+}
+
+std::string describeFormat(ImageFormat format, const fs::path& file) {
+  switch (format) {
+    case ImageFormat::Png: return "PNG: lossless, keeps alpha";
+    case ImageFormat::Jpeg: return "JPEG: lossy, no alpha";
+    case ImageFormat::Exr: return "OpenEXR: linear floats, keeps alpha";
+    case ImageFormat::Tiff: return "TIFF: lossless, opaque";
+    case ImageFormat::Unknown: break;
+  }
+  const std::string ext = file.extension().string();
+  return ext.empty() ? "no extension: add .png, .jpg, .exr or .tif" : "unknown \"" + ext + "\": use png, jpg, exr, tif";
+}
+
+bool formatKeepsAlpha(ImageFormat format) { return format == ImageFormat::Png || format == ImageFormat::Exr; }
+
+PixelSize exportSize(const ExportSettings& settings, PixelSize viewport) {
+  switch (settings.size) {
+    case SizeChoice::Viewport: return viewport;
+    case SizeChoice::TwiceViewport: return {viewport.width * 2, viewport.height * 2};
+    case SizeChoice::Custom: return settings.custom;
+  }
+  return viewport;
+}
+
+std::string clampSettings(ExportSettings& settings) {
+  std::string note;
+  auto clampSide = [&note](int& side, const char* name) {
+    const int clamped = std::clamp(side, 1, render::kMaxStillSize);
+    if (clamped == side) return;
+    note += std::string(note.empty() ? "" : "; ") + name + " " + std::to_string(side) + " is outside 1.." +
+            std::to_string(render::kMaxStillSize) + ", using " + std::to_string(clamped);
+    side = clamped;
+  };
+  clampSide(settings.custom.width, "width");
+  clampSide(settings.custom.height, "height");
+  if (settings.supersample != 1 && settings.supersample != 2 && settings.supersample != 4) settings.supersample = 1;
+  settings.jpegQuality = std::clamp(settings.jpegQuality, 1, 100);
+  return note;
+}
+
+io::WriteOptions writeOptionsFor(const ExportSettings& settings, ImageFormat format) {
+  io::WriteOptions out;
+  switch (format) {
+    case ImageFormat::Png: out.bitsPerChannel = settings.pngBits; break;
+    case ImageFormat::Jpeg: out.jpegQuality = settings.jpegQuality; break;
+    case ImageFormat::Exr: out.bitsPerChannel = settings.exrFloat ? 32 : 16; break;
+    case ImageFormat::Tiff: out.bitsPerChannel = settings.tiffBits; break;
+    case ImageFormat::Unknown: break;
+  }
+  return out;
+}
+
+bool wantsTransparency(const ExportSettings& settings, ImageFormat format) {
+  return settings.transparent && formatKeepsAlpha(format) && settings.source == SourceChoice::Scene;
+}
+
+int sequenceFrames(const ExportSettings& settings) {
+  const double frames = std::round(settings.duration * settings.fps);
+  return std::isfinite(frames) ? int(std::clamp(frames, 1.0, 1.0e6)) : 1;
+}
+
+namespace {
+
+const ImVec4 kErrorColour(1.0f, 0.45f, 0.45f, 1.0f);
+
+// Every row is one frame high, so rows sit on the grid of export_layout.h.
+void rowLabel(const char* text) {
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted(text);
+}
+
+template <class T>
+void radioAt(int slot, const char* label, T& value, T choice) {
+  ImGui::SameLine(layout::kLabelColumn + float(slot) * layout::kSlotWidth);
+  if (ImGui::RadioButton(label, value == choice)) value = choice;
+}
+
+void drawFormatRows(ExportSettings& s, ImageFormat format) {
+  rowLabel("Format");
+  ImGui::SameLine(layout::kLabelColumn);
+  if (format == ImageFormat::Unknown)
+    ImGui::TextColored(kErrorColour, "%s", describeFormat(format, s.file).c_str());
+  else
+    ImGui::TextUnformatted(describeFormat(format, s.file).c_str());
+  switch (format) {
+    case ImageFormat::Png:
+      rowLabel("Depth");
+      radioAt(0, "8-bit", s.pngBits, 8);
+      radioAt(1, "16-bit", s.pngBits, 16);
+      break;
+    case ImageFormat::Jpeg:
+      rowLabel("Quality");
+      ImGui::SameLine(layout::kLabelColumn);
+      ImGui::SetNextItemWidth(2.0f * layout::kSlotWidth);
+      ImGui::SliderInt("##quality", &s.jpegQuality, 1, 100, "%d", ImGuiSliderFlags_AlwaysClamp);
+      break;
+    case ImageFormat::Exr:
+      rowLabel("Channels");
+      radioAt(0, "half", s.exrFloat, false);
+      radioAt(1, "float", s.exrFloat, true);
+      break;
+    case ImageFormat::Tiff:
+      rowLabel("Depth");
+      radioAt(0, "8-bit", s.tiffBits, 8);
+      radioAt(1, "16-bit", s.tiffBits, 16);
+      radioAt(2, "32-bit float", s.tiffBits, 32);
+      break;
+    case ImageFormat::Unknown:
+      rowLabel("Options");
+      ImGui::SameLine(layout::kLabelColumn);
+      ImGui::TextDisabled("none until the format is known");
+      break;
+  }
+}
+
+void drawSizeRows(ExportSettings& s, const ExportPanelView& view) {
+  const bool withUi = s.source == SourceChoice::WindowWithUi;
+  ImGui::BeginDisabled(withUi);
+  rowLabel("Size");
+  radioAt(0, "Viewport", s.size, SizeChoice::Viewport);
+  radioAt(1, "2x viewport", s.size, SizeChoice::TwiceViewport);
+  radioAt(2, "Custom", s.size, SizeChoice::Custom);
+  ImGui::EndDisabled();
+
+  rowLabel("Pixels");
+  const bool editable = s.size == SizeChoice::Custom && !withUi;
+  // Show the size that will be written; only Custom edits the stored one.
+  PixelSize shown = withUi ? view.window : exportSize(s, view.viewport);
+  PixelSize& edited = editable ? s.custom : shown;
+  ImGui::BeginDisabled(!editable);
+  ImGui::SameLine(layout::kLabelColumn);
+  ImGui::SetNextItemWidth(layout::kSlotWidth - 24.0f);
+  ImGui::InputInt("##width", &edited.width, 0, 0);
+  ImGui::SameLine();
+  ImGui::TextUnformatted("x");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(layout::kSlotWidth - 24.0f);
+  ImGui::InputInt("##height", &edited.height, 0, 0);
+  ImGui::EndDisabled();
+
+  ImGui::BeginDisabled(withUi);
+  rowLabel("Supersample");
+  radioAt(0, "1x", s.supersample, 1);
+  radioAt(1, "2x", s.supersample, 2);
+  radioAt(2, "4x", s.supersample, 4);
+  ImGui::EndDisabled();
+}
+
+void drawSourceRow(ExportSettings& s, ImageFormat format) {
+  rowLabel("Picture");
+  radioAt(0, "Scene only", s.source, SourceChoice::Scene);
+  radioAt(1, "With UI", s.source, SourceChoice::WindowWithUi);
+  ImGui::SameLine(layout::kLabelColumn + 2.0f * layout::kSlotWidth);
+  ImGui::BeginDisabled(!formatKeepsAlpha(format) || s.source == SourceChoice::WindowWithUi);
+  ImGui::Checkbox("Transparent", &s.transparent);
+  ImGui::EndDisabled();
+}
+
+void dimWrapped(const char* text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", text);
+  ImGui::PopStyleColor();
+}
+
+void outcomeLine(const ExportOutcome& outcome) {
+  if (outcome.text.empty()) return;
+  if (outcome.failed) ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+  ImGui::TextWrapped("%s", outcome.text.c_str());
+  if (outcome.failed) ImGui::PopStyleColor();
+}
+
+// Why something the user chose does not apply, below the Export row so
+// that the rows above never move.
+void drawNotes(const ExportPanelState& state, ImageFormat format, const ExportPanelView& view) {
+  const ExportSettings& s = state.settings;
+  if (!state.clampNote.empty()) ImGui::TextWrapped("%s", state.clampNote.c_str());
+  if (format == ImageFormat::Unknown)
+    ImGui::TextWrapped("Export needs a name ending in .png, .jpg, .jpeg, .exr, .tif or .tiff.");
+  if (s.source == SourceChoice::WindowWithUi)
+    ImGui::TextWrapped("With UI reads the window back at its size, %dx%d: the size, supersampling and "
+                       "transparency above do not apply.",
+                       view.window.width, view.window.height);
+  else if (s.transparent && !formatKeepsAlpha(format) && format != ImageFormat::Unknown)
+    ImGui::TextWrapped("Only PNG and EXR keep a transparent background; this file will be opaque.");
+}
+
+bool drawSequenceProgress(const exporting::SequenceProgress& p) {
+  const float fraction = p.total > 0 ? float(p.written) / float(p.total) : 0.0f;
+  const std::string overlay = std::to_string(p.written) + "/" + std::to_string(p.total) + " frames";
+  ImGui::ProgressBar(fraction, ImVec2(-1.0f, 0.0f), overlay.c_str());
+  ImGui::AlignTextToFramePadding();
+  ImGui::Text("%.1f frames/s, about %.0f s left", p.framesPerSecond(), p.remaining().count());
+  ImGui::SameLine();
+  return ImGui::Button("Cancel");
+}
+
+ExportAction drawSequence(ExportPanelState& state, const ExportPanelView& view) {
+  ExportSettings& s = state.settings;
+  auto number = [](const char* label, const char* id, double& value, double lo, double hi, const char* unit) {
+    rowLabel(label);
+    ImGui::SameLine(layout::kLabelColumn);
+    ImGui::SetNextItemWidth(layout::kSlotWidth);
+    ImGui::InputDouble(id, &value, 0.0, 0.0, "%.3f");
+    if (!std::isfinite(value)) value = lo;
+    value = std::clamp(value, lo, hi);
+    ImGui::SameLine();
+    ImGui::TextUnformatted(unit);
+  };
+  number("Start", "##start", s.startTime, -1.0e6, 1.0e6, "s");
+  number("Duration", "##duration", s.duration, 0.001, 3600.0, "s");
+  number("FPS", "##fps", s.fps, 1.0, 240.0, "frames per second");
+  const int frames = sequenceFrames(s);
+  rowLabel("Frames");
+  ImGui::SameLine(layout::kLabelColumn);
+  ImGui::Text("%d, at %.3f s to %.3f s", frames, s.startTime, s.startTime + double(frames - 1) / s.fps);
+  rowLabel("Pattern");
+  ImGui::SameLine(layout::kLabelColumn);
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::InputText("##pattern", &s.pattern);
+
+  const auto pattern = exporting::FramePattern::parse(s.pattern);
+  const ImageFormat format = formatOf(s.pattern);
+  if (!pattern) ImGui::TextColored(kErrorColour, "%s", pattern.error().c_str());
+  else if (format == ImageFormat::Unknown) ImGui::TextColored(kErrorColour, "%s", describeFormat(format, s.pattern).c_str());
+  else ImGui::TextDisabled("%s; first frame %s", describeFormat(format, s.pattern).c_str(),
+                           pattern->format(0).string().c_str());
+  dimWrapped("Frames use the size, supersampling, background and format options above (not With UI); "
+             "a missing folder is made.");
+
+  ExportAction action = ExportAction::None;
+  if (view.running) {
+    if (drawSequenceProgress(*view.running)) action = ExportAction::CancelSequence;
+  } else {
+    ImGui::BeginDisabled(!pattern || format == ImageFormat::Unknown);
+    if (ImGui::Button("Export sequence")) action = ExportAction::StartSequence;
+    ImGui::EndDisabled();
+  }
+  outcomeLine(state.sequence);
+  return action;
+}
+
+}  // namespace
+
+ExportAction drawExportControls(ExportPanelState& state, const ExportPanelView& view) {
+  ExportSettings& s = state.settings;
+  rowLabel("File");
+  ImGui::SameLine(layout::kLabelColumn);
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::InputText("##file", &s.file);
+  const ImageFormat format = formatOf(s.file);
+  drawFormatRows(s, format);
+  drawSizeRows(s, view);
+  drawSourceRow(s, format);
+  if (const std::string note = clampSettings(s); !note.empty()) state.clampNote = note;
+
+  ExportAction action = ExportAction::None;
+  ImGui::BeginDisabled(format == ImageFormat::Unknown || view.running.has_value());
+  if (ImGui::Button("Export", ImVec2(layout::kExportButtonWidth, 0.0f))) action = ExportAction::Still;
+  ImGui::EndDisabled();
+  ImGui::SameLine(layout::kLabelColumn);
+  ImGui::Checkbox("Overwrite an existing file", &s.overwrite);
+  outcomeLine(state.still);
+  drawNotes(state, format, view);
+
+  ImGui::Separator();
+  if (ImGui::CollapsingHeader("Sequence")) {
+    const ExportAction sequence = drawSequence(state, view);
+    if (sequence != ExportAction::None) action = sequence;
+  }
+  return action;
+}
+
+}  // namespace ps::ui
