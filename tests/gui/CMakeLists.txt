@@ -1,10 +1,12 @@
 # Tier three: the real window under a virtual X server, driven by synthetic
 # input (xdotool's XTEST events), exactly as a user's keys and mouse arrive.
-add_executable(gui_tests test_viewer_window.cpp test_ide_reload.cpp test_ide_idle.cpp test_uniforms_panel.cpp gui_session.cpp)
+add_executable(gui_tests test_viewer_window.cpp test_ide_reload.cpp test_ide_idle.cpp test_uniforms_panel.cpp test_export_panel.cpp
+  gui_session.cpp)
 ps_target_warnings(gui_tests)
 target_compile_definitions(gui_tests PRIVATE ${PS_TEST_DEFINITIONS}
   PS_BINARY="$<TARGET_FILE:ProgrammableShading>")
-target_link_libraries(gui_tests PRIVATE ps_io GTest::gtest_main)
+# ps_export for the scene record the Export tab's files carry.
+target_link_libraries(gui_tests PRIVATE ps_io ps_export GTest::gtest_main)
 add_dependencies(gui_tests ProgrammableShading)
 
 # The tests get their own X server from xvfb-run, so they never touch a real

@@ -1,0 +1,248 @@
+// The Export tab in the real window, clicked with xdotool: an export at the
+// viewport's size is the scene as the viewport shows it; "2x viewport" with
+// 2x supersampling writes twice the viewport's pixels with "supersample": 2
+// in the scene record; pressing Export again takes a counter name instead
+// of replacing the file; With UI writes the whole window.
+//
+// The widgets are found from the fixed layout (app/ui/ide_app.cpp,
+// drawPanels), the tab's grid (app/ui/export_layout.h) and ImGui's default
+// style, which the IDE does not change: 13-pixel font, frames 19 pixels
+// high, 4 pixels between rows, 8 pixels of window padding.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <thread>
+
+#include "export/scene_record.h"
+#include "gui_session.h"
+#include "io/image_io.h"
+#include "ui/export_layout.h"
+
+namespace fs = std::filesystem;
+namespace layout = ps::ui::export_layout;
+using ps::render::Image;
+using ps::test::GuiSession;
+
+namespace {
+
+constexpr float kFrameH = 19.0f;     // font 13 + 2 * frame padding 3
+constexpr float kRowPitch = 23.0f;   // a frame and the item spacing below it
+constexpr float kStatusH = 35.0f;    // the status bar: a frame and its window padding
+
+// Where things are in a window of this size.
+struct Layout {
+  int width = 0, height = 0;
+  float left = 0, top = 0;  // the right column's tabbed window
+
+  explicit Layout(int w, int h) : width(w), height(h) {
+    const float bodyH = float(h) - kStatusH;
+    left = float(w) * 0.58f;
+    top = std::min(190.0f, bodyH * 0.4f);
+  }
+  // Title bar, window padding, the tab bar and the spacing under it.
+  float contentTop() const { return top + kFrameH + 8.0f + kFrameH + 4.0f; }
+  int rowY(int row) const { return int(contentTop() + float(row) * kRowPitch + kFrameH / 2); }
+  // The circle of a radio button (or the box of a checkbox) in a slot.
+  int slotX(int slot) const { return int(left + layout::kLabelColumn + float(slot) * layout::kSlotWidth + kFrameH / 2); }
+  int exportTabX() const { return int(left + 8.0f + (8 * 7 + 8) + 4.0f + (6 * 7 + 8) / 2.0f); }
+  int exportTabY() const { return int(top + kFrameH + 8.0f + kFrameH / 2); }
+  int exportButtonX() const { return int(left + 8.0f + layout::kExportButtonWidth / 2); }
+  // The viewport's picture: the left 58% under a title bar, 66% of the body.
+  int viewportTop() const { return int(kFrameH); }
+  int viewportWidth() const { return int(float(width) * 0.58f); }
+  int viewportHeight() const { return int((float(height) - kStatusH) * 0.66f - kFrameH); }
+};
+
+float luma(const float* p) { return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]; }
+
+bool near(const float* p, float r, float g, float b, float tolerance) {
+  return std::abs(p[0] - r) < tolerance && std::abs(p[1] - g) < tolerance && std::abs(p[2] - b) < tolerance;
+}
+
+// ImGui's check mark colour (0.26, 0.59, 0.98) fills a chosen radio button.
+bool radioChosen(const Image& shot, int x, int y) {
+  return x >= 0 && y >= 0 && x < shot.width && y < shot.height && near(shot.at(x, y), 0.26f, 0.59f, 0.98f, 0.08f);
+}
+
+// Row 0 of the Export tab is a label and a text field; of the Uniforms tab,
+// a collapsing header's blue bar across the whole row. Between the label
+// and the field the Export tab shows only the window's dark background.
+bool exportTabShown(const Image& shot, const Layout& l) {
+  const int y = l.rowY(layout::kRowFile);
+  for (int x = int(l.left) + 50; x < int(l.left + layout::kLabelColumn) - 6; ++x) {
+    if (luma(shot.at(x, y)) > 0.1f) return false;
+  }
+  return true;
+}
+
+// Mean absolute difference over RGB of a w x h block of a at (ax, ay) and b at (bx, by).
+float meanDifference(const Image& a, int ax, int ay, const Image& b, int bx, int by, int w, int h) {
+  double sum = 0.0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const float* p = a.at(ax + x, ay + y);
+      const float* q = b.at(bx + x, by + y);
+      for (int c = 0; c < 3; ++c) sum += std::abs(p[c] - q[c]);
+    }
+  }
+  return float(sum / (3.0 * double(w) * double(h)));
+}
+
+Image halve(const Image& in) {
+  Image out(in.width / 2, in.height / 2, 4);
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      for (int c = 0; c < std::min(in.channels, 4); ++c) {
+        out.at(x, y)[c] = 0.25f * (in.at(2 * x, 2 * y)[c] + in.at(2 * x + 1, 2 * y)[c] +
+                                   in.at(2 * x, 2 * y + 1)[c] + in.at(2 * x + 1, 2 * y + 1)[c]);
+      }
+    }
+  }
+  return out;
+}
+
+// Not black and not one flat colour: the lit plane of phong.frag.
+float litFraction(const Image& image) {
+  int lit = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) lit += luma(image.at(x, y)) > 0.05f;
+  return float(lit) / float(image.width * image.height);
+}
+
+bool waitFor(const std::function<bool()>& done, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  return true;
+}
+
+class ExportPanel : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (auto why = GuiSession::unavailableReason()) {
+      if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true") FAIL() << "CI has no GUI: " << *why;
+      GTEST_SKIP() << *why;
+    }
+    dir_ = fs::temp_directory_path() / ("ps-export-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "shaders");
+    const fs::path src(PS_SOURCE_DIR);
+    fs::copy_file(src / "shaders/default.vert", dir_ / "shaders/default.vert");
+    fs::copy_file(src / "shaders/phong.frag", dir_ / "shaders/phong.frag");
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!HasFailure()) fs::remove_all(dir_, ec);
+  }
+
+  Image capture(GuiSession& app) {
+    const fs::path png = dir_ / "window.png";
+    if (!app.capture(png)) return {};
+    auto image = ps::io::loadImage(png);
+    return image ? std::move(*image) : Image{};
+  }
+
+  // A press and release without moving. The pointer then stays put: ImGui
+  // 1.86 reads its position once per frame, and on llvmpipe a frame can
+  // take longer than xdotool's click, so a pointer moved away before the
+  // release's frame would take the click with it. Each step below waits
+  // for the click's effect before the next one moves the pointer.
+  void click(GuiSession& app, int x, int y) {
+    app.moveMouse(x, y);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    app.drag(1, x, y, x, y);
+  }
+
+  // Clicks a radio button and waits until it shows as chosen.
+  bool choose(GuiSession& app, int x, int y) {
+    click(app, x, y);
+    return waitFor([&] { return radioChosen(capture(app), x, y); }, std::chrono::seconds(30));
+  }
+
+  bool waitForFile(const fs::path& file) {
+    return waitFor([&] { return fs::exists(file); }, std::chrono::seconds(90));
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ExportPanel, ExportsTheSceneAtTwiceTheViewportWithoutOverwriting) {
+  GuiSession app(dir_, {"shaders/default.vert", "shaders/phong.frag"});
+  ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
+  app.moveMouse(60, 700);
+  Image shot;
+  ASSERT_TRUE(waitFor([&] { return !(shot = capture(app)).empty() && litFraction(shot) > 0.05f; },
+                      std::chrono::seconds(60)))
+      << "the window never showed the scene; program log:\n" << app.log();
+  const Layout l(shot.width, shot.height);
+
+  click(app, l.exportTabX(), l.exportTabY());
+  ASSERT_TRUE(waitFor([&] { return exportTabShown(capture(app), l); }, std::chrono::seconds(30)))
+      << "the Export tab did not open after a click at (" << l.exportTabX() << ", " << l.exportTabY() << "); see "
+      << dir_ / "window.png";
+
+  // The defaults: the viewport's size, 1x, scene only, no overwriting.
+  click(app, l.exportButtonX(), l.rowY(layout::kRowExport));
+  ASSERT_TRUE(waitForFile(dir_ / "export.png")) << "Export wrote nothing; program log:\n" << app.log();
+  auto single = ps::io::loadImage(dir_ / "export.png");
+  ASSERT_TRUE(single) << single.error();
+  EXPECT_NEAR(single->width, l.viewportWidth(), 2) << "not the viewport's width";
+  EXPECT_NEAR(single->height, l.viewportHeight(), 2) << "not the viewport's height";
+  // The same picture as the viewport shows (so the scene, not black and not the UI).
+  shot = capture(app);
+  const int w = std::min(single->width, shot.width), h = std::min(single->height, shot.height - l.viewportTop());
+  EXPECT_LT(meanDifference(*single, 0, 0, shot, 0, l.viewportTop(), w, h), 0.03f)
+      << "export.png differs from the viewport in " << dir_ / "window.png";
+  EXPECT_GT(litFraction(*single), 0.2f) << "export.png is mostly black";
+
+  ASSERT_TRUE(choose(app, l.slotX(1), l.rowY(layout::kRowSize))) << "\"2x viewport\" did not take the click";
+  ASSERT_TRUE(choose(app, l.slotX(1), l.rowY(layout::kRowSupersample))) << "supersample 2x did not take the click";
+  click(app, l.exportButtonX(), l.rowY(layout::kRowExport));
+  const fs::path doubled = dir_ / "export_0001.png";
+  ASSERT_TRUE(waitForFile(doubled)) << "the 2x export wrote no export_0001.png; program log:\n" << app.log();
+  auto twice = ps::io::loadImage(doubled);
+  ASSERT_TRUE(twice) << twice.error();
+  EXPECT_EQ(twice->width, 2 * single->width);
+  EXPECT_EQ(twice->height, 2 * single->height);
+  if (twice->width == 2 * single->width && twice->height == 2 * single->height) {
+    EXPECT_LT(meanDifference(halve(*twice), 0, 0, *single, 0, 0, single->width, single->height), 0.03f)
+        << "the 2x export, halved, is not the 1x picture";
+  }
+  auto metadata = ps::io::readImageMetadata(doubled);
+  ASSERT_TRUE(metadata) << metadata.error();
+  const auto entry = metadata->find(ps::exporting::kSceneRecordKey);
+  ASSERT_NE(entry, metadata->end()) << "no scene record in " << doubled;
+  auto record = ps::exporting::sceneRecordFromJson(entry->second);
+  ASSERT_TRUE(record) << record.error() << "\n" << entry->second;
+  EXPECT_EQ(record->supersample, 2);
+  EXPECT_EQ(record->width, twice->width);
+  EXPECT_EQ(record->height, twice->height);
+
+  // Export again: a new counter name; the earlier files stay as they were.
+  const auto before = fs::last_write_time(doubled);
+  click(app, l.exportButtonX(), l.rowY(layout::kRowExport));
+  ASSERT_TRUE(waitForFile(dir_ / "export_0002.png")) << "the second 2x export took no new name";
+  EXPECT_EQ(fs::last_write_time(doubled), before) << "export_0001.png was replaced";
+  auto again = ps::io::loadImage(dir_ / "export.png");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->width, single->width) << "export.png was replaced";
+
+  // With UI: the window as it is, at its size.
+  ASSERT_TRUE(choose(app, l.slotX(1), l.rowY(layout::kRowSource))) << "\"With UI\" did not take the click";
+  click(app, l.exportButtonX(), l.rowY(layout::kRowExport));
+  ASSERT_TRUE(waitForFile(dir_ / "export_0003.png")) << "the With UI export wrote nothing";
+  auto window = ps::io::loadImage(dir_ / "export_0003.png");
+  ASSERT_TRUE(window) << window.error();
+  EXPECT_EQ(window->width, l.width);
+  EXPECT_EQ(window->height, l.height);
+}
+
+}  // namespace
