@@ -72,7 +72,7 @@ struct NormalMapOptions {
   int size = 512;
 };
 
-// `bench reload`: save-to-picture latency of live reload (app/commands/bench_reload.h).
+// `bench reload`: save-to-picture latency of live reload (app/bench/bench_reload.h).
 struct BenchReloadOptions {
   int saves = 100;            // per save style
   std::string json;           // also write the JSON here when not empty

@@ -242,7 +242,7 @@ TEST(CliRender, TooManyPositionalsIsAUsageError) {
 }
 
 TEST(CliRender, UnknownOptionIsAUsageError) {
-  expectUsageError(parse({"render", "--out", "o.png", "--fps", "30"}));
+  expectUsageError(parse({"render", "--out", "o.png", "--frame-rate", "30"}));
 }
 
 // ---- probe ----

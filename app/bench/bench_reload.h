@@ -22,10 +22,16 @@
 // split saves are reported, not fatal); 1 when no GL context can be made or a
 // style never reloaded at all; 2 when the shipped files are missing or the
 // temporary copy cannot be written.
+//
+// The images are decoded by loadImage, which the caller passes in, so this
+// layer links no image library: the program passes app/io's loader, and the
+// GPU benchmark binary (bench_main.cpp), which must travel to a machine
+// without OpenImageIO, passes plain generated textures.
 #include "cli/options.h"
+#include "live/scene_session.h"
 
-namespace ps::commands {
+namespace ps::bench {
 
-int runBenchReload(const cli::BenchReloadOptions& options);
+int runBenchReload(const cli::BenchReloadOptions& options, const live::ImageLoader& loadImage);
 
-}  // namespace ps::commands
+}  // namespace ps::bench

@@ -1,4 +1,4 @@
-#include "commands/bench_reload.h"
+#include "bench/bench_reload.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -27,8 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/exit_codes.h"
-#include "commands/scene_files.h"
-#include "io/image_io.h"
+#include "cli/data_paths.h"
 #include "live/atomic_write.h"
 #include "live/file_watcher.h"
 #include "live/live_reloader.h"
@@ -41,7 +40,11 @@
 #include "render/scene_renderer.h"
 #include "render/window_frame.h"
 
-namespace ps::commands {
+namespace ps::bench {
+
+using commands::kExitEnvironment;
+using commands::kExitInput;
+using commands::kExitOk;
 
 namespace {
 
@@ -399,11 +402,30 @@ std::string jsonPathProblem(const std::string& path, const std::string& text) {
   return {};
 }
 
+// The shipped scene's four files, found as the program finds them.
+Result<live::SceneFiles> shippedSceneFiles() {
+  const cli::SceneFiles names;
+  const auto dirs = cli::defaultDataDirs();
+  live::SceneFiles files;
+  std::string problems;
+  for (auto [name, out] : {std::pair{&names.vertex, &files.vertex}, std::pair{&names.fragment, &files.fragment},
+                           std::pair{&names.lightProbe, &files.lightProbe}, std::pair{&names.normalMap, &files.normalMap}}) {
+    auto found = cli::resolveDataPath(*name, dirs);
+    if (found) {
+      *out = *found;
+    } else {
+      problems += (problems.empty() ? "" : "\n") + found.error();
+    }
+  }
+  if (!problems.empty()) return fail(problems);
+  return files;
+}
+
 }  // namespace
 
-int runBenchReload(const cli::BenchReloadOptions& options) {
+int runBenchReload(const cli::BenchReloadOptions& options, const live::ImageLoader& loadImage) {
   const char* const me = "ProgrammableShading bench reload: ";
-  auto shipped = resolveSceneFiles(cli::SceneFiles{});
+  auto shipped = shippedSceneFiles();
   if (!shipped) {
     std::cerr << me << shipped.error() << "\n";
     return kExitInput;
@@ -435,7 +457,7 @@ int runBenchReload(const cli::BenchReloadOptions& options) {
     return kExitInput;
   }
 
-  auto scene = live::SceneSession::load({files, kPlaneQuads}, io::loadImage);
+  auto scene = live::SceneSession::load({files, kPlaneQuads}, loadImage);
   if (!scene) {
     std::cerr << me << scene.error() << "\n";
     return kExitInput;
@@ -585,4 +607,4 @@ int runBenchReload(const cli::BenchReloadOptions& options) {
   return kExitOk;
 }
 
-}  // namespace ps::commands
+}  // namespace ps::bench
