@@ -90,9 +90,32 @@ bool validName(std::string_view name) {
   return std::all_of(index.begin(), index.end() - 1, [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
 }
 
+// "line:column" of the byte the parser stopped at (nlohmann counts from 1).
+std::string parseErrorPosition(std::string_view text, std::size_t byte) {
+  const std::size_t stop = std::min<std::size_t>(byte > 0 ? byte - 1 : 0, text.size());
+  int line = 1;
+  std::size_t lineStart = 0;
+  for (std::size_t i = 0; i < stop; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(int(stop - lineStart) + 1);
+}
+
+// nlohmann's message without its "[json.exception.parse_error.101] parse
+// error at line 3, column 14: " preamble, which repeats the position.
+std::string parseErrorDetail(std::string detail) {
+  if (const auto p = detail.find("parse error"); p != std::string::npos) {
+    if (const auto colon = detail.find(": ", p); colon != std::string::npos) detail = detail.substr(colon + 2);
+  }
+  return detail;
+}
+
 }  // namespace
 
-Status savePreset(const std::filesystem::path& path, const UniformTable& table) {
+std::string presetJson(const UniformTable& table) {
   ordered_json out = ordered_json::object();
   for (const auto& e : table.entries()) {
     if (e.appFed || e.components == 0 || e.value.empty()) continue;
@@ -105,60 +128,54 @@ Status savePreset(const std::filesystem::path& path, const UniformTable& table) 
       out[e.name] = std::move(list);
     }
   }
-  return writeFileAtomically(path, out.dump(2) + "\n");
+  return out.dump(2);
 }
 
-PresetLoad loadPreset(const std::filesystem::path& path, UniformTable& table) {
+Status savePreset(const std::filesystem::path& path, const UniformTable& table) {
+  return writeFileAtomically(path, presetJson(table) + "\n");
+}
+
+PresetLoad applyPresetJson(std::string_view text, std::string_view where, UniformTable& table) {
   PresetLoad load;
-  const std::string where = path.string();
-  auto text = readTextFile(path);
-  if (!text) {
-    load.problems.push_back(text.error());
-    return load;
-  }
+  const std::string prefix(where);
   json j;
   try {
-    j = json::parse(*text);
+    j = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
-    // Line and column of the byte the parser stopped at.
-    const std::size_t stop = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text->size());
-    int line = 1;
-    std::size_t lineStart = 0;
-    for (std::size_t i = 0; i < stop; ++i) {
-      if ((*text)[i] == '\n') {
-        ++line;
-        lineStart = i + 1;
-      }
-    }
-    const int column = int(stop - lineStart) + 1;
-    std::string detail = e.what();
-    if (const auto p = detail.find("parse error"); p != std::string::npos) {
-      if (const auto colon = detail.find(": ", p); colon != std::string::npos) detail = detail.substr(colon + 2);
-    }
-    load.problems.push_back(where + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                            ": not valid JSON: " + detail);
+    load.problems.push_back(prefix + ":" + parseErrorPosition(text, e.byte) + ": not valid JSON: " +
+                            parseErrorDetail(e.what()));
     return load;
   }
   if (!j.is_object()) {
-    load.problems.push_back(where + ": a preset is a JSON object of uniform name -> value, but this file holds " +
+    load.problems.push_back(prefix + ": a preset is a JSON object of uniform name -> value, but this file holds " +
                             std::string(j.is_array() ? "an array" : std::string("a ") + j.type_name()));
     return load;
   }
   load.readable = true;
-  // ordered_json keeps the file's order, so problems are reported in it.
+  // ordered_json keeps the text's order, so problems are reported in it.
   for (const auto& [name, value] : j.items()) {
     auto numbers = numbersOf(name, value);
     if (!numbers) {
-      load.problems.push_back(where + ": " + numbers.error());
+      load.problems.push_back(prefix + ": " + numbers.error());
       continue;
     }
     if (auto status = table.set(name, *numbers); !status) {
-      load.problems.push_back(where + ": " + status.error());
+      load.problems.push_back(prefix + ": " + status.error());
       continue;
     }
     load.applied.push_back(name);
   }
   return load;
+}
+
+PresetLoad loadPreset(const std::filesystem::path& path, UniformTable& table) {
+  auto text = readTextFile(path);
+  if (!text) {
+    PresetLoad load;
+    load.problems.push_back(text.error());
+    return load;
+  }
+  return applyPresetJson(*text, path.string(), table);
 }
 
 std::filesystem::path presetPathFor(const std::filesystem::path& fragmentShader) {

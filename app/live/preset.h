@@ -21,8 +21,12 @@
 
 namespace ps::live {
 
-// Writes every value the user can set (not the app-fed ones), active or
-// not, in the table's order. Atomic: a temporary file in the same directory
+// Every value the user can set (not the app-fed ones), active or not, in the
+// table's order, as the JSON object text a preset file holds (without the
+// file's final newline). An image's scene record carries the same text.
+std::string presetJson(const UniformTable& table);
+
+// Writes presetJson(table) to the file. Atomic: a temporary file in the same directory
 // renamed over the old one, so a reader never sees half a preset.
 Status savePreset(const std::filesystem::path& path, const UniformTable& table);
 
@@ -39,9 +43,14 @@ struct PresetLoad {
   bool ok() const { return readable && problems.empty(); }
 };
 
-// Sets each value the file names through UniformTable::set; a name the
+// Sets each value the text names through UniformTable::set; a name the
 // shader lacks or a value of the wrong size is reported and skipped, and the
-// other values still apply. Uniforms the file does not name keep their values.
+// other values still apply. Uniforms the text does not name keep their
+// values. `where` (a path, "scene record in x.png") starts every message.
+PresetLoad applyPresetJson(std::string_view text, std::string_view where, UniformTable& table);
+
+// applyPresetJson on the file's text, with the path as `where`; an
+// unreadable file is one problem.
 PresetLoad loadPreset(const std::filesystem::path& path, UniformTable& table);
 
 // "<fragmentShader>.preset.json", in the shader's directory.

@@ -188,6 +188,60 @@ TEST_F(PresetTest, SaveIntoAMissingDirectoryFailsAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "no"));
 }
 
+TEST_F(PresetTest, PresetJsonIsWhatTheFileHolds) {
+  auto t = sampleTable();
+  ASSERT_TRUE(t.set("shininess", {12.5}));
+  ASSERT_TRUE(t.set("flag", {1}));
+  const std::string text = presetJson(t);
+  const auto path = dir_ / "p.json";
+  ASSERT_TRUE(savePreset(path, t));
+  EXPECT_EQ(read(path), text + "\n");
+  EXPECT_EQ(text.front(), '{');
+  EXPECT_NE(text.find("\"shininess\": 12.5"), std::string::npos) << text;
+  EXPECT_EQ(text.find("\"mvp\""), std::string::npos) << text;
+}
+
+TEST_F(PresetTest, PresetJsonFollowsTheValues) {
+  auto t = sampleTable();
+  const std::string before = presetJson(t);
+  ASSERT_TRUE(t.set("count", {41}));
+  const std::string after = presetJson(t);
+  EXPECT_NE(before, after);
+  EXPECT_NE(after.find("\"count\": 41"), std::string::npos) << after;
+}
+
+TEST_F(PresetTest, ApplyPresetJsonRoundTripsWithoutAFile) {
+  auto t = sampleTable();
+  ASSERT_TRUE(t.set("materialDiffuse", {0.1, 0.7, 0.3}));
+  ASSERT_TRUE(t.set("offsets", {5, 6, 7, 8}));
+  ASSERT_TRUE(t.set("big", {3000000000.0}));
+  auto fresh = sampleTable();
+  const auto load = applyPresetJson(presetJson(t), "scene record in a.png", fresh);
+  EXPECT_TRUE(load.ok()) << problems(load);
+  for (const auto& e : t.entries()) EXPECT_EQ(fresh.find(e.name)->value, e.value) << e.name;
+  EXPECT_EQ(fs::directory_iterator(dir_), fs::directory_iterator());  // nothing written
+}
+
+TEST_F(PresetTest, ApplyPresetJsonStartsMessagesWithWhere) {
+  auto t = sampleTable();
+  auto load = applyPresetJson("{\"shininess\": 3, \"nosuch\": 1}", "scene record in a.png", t);
+  EXPECT_TRUE(load.readable);
+  ASSERT_EQ(load.problems.size(), 1u) << problems(load);
+  EXPECT_EQ(load.problems[0].rfind("scene record in a.png: no uniform named 'nosuch'", 0), 0u) << load.problems[0];
+  EXPECT_EQ(load.applied, std::vector<std::string>{"shininess"});
+  EXPECT_EQ(t.find("shininess")->value, std::vector<double>{3});
+
+  load = applyPresetJson("{\n  \"a\": 1,\n  oops\n}", "here", t);
+  EXPECT_FALSE(load.readable);
+  ASSERT_EQ(load.problems.size(), 1u);
+  EXPECT_EQ(load.problems[0].rfind("here:3:3: not valid JSON: ", 0), 0u) << load.problems[0];
+
+  load = applyPresetJson("42", "there", t);
+  EXPECT_FALSE(load.readable);
+  ASSERT_EQ(load.problems.size(), 1u);
+  EXPECT_EQ(load.problems[0], "there: a preset is a JSON object of uniform name -> value, but this file holds a number");
+}
+
 TEST(PresetPath, NextToTheFragmentShader) {
   EXPECT_EQ(presetPathFor("phong.frag"), fs::path("phong.frag.preset.json"));
   EXPECT_EQ(presetPathFor("shaders/lightprobe.frag"), fs::path("shaders/lightprobe.frag.preset.json"));
