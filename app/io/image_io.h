@@ -19,6 +19,8 @@ namespace ps::io {
 // "cannot read <file>: <OpenImageIO's explanation>".
 Result<render::Image> loadImage(const std::filesystem::path& file);
 
+using Metadata = std::vector<std::pair<std::string, std::string>>;
+
 struct WriteOptions {
   // 0 = the format's default: 8 for png/jpg/tif/bmp/tga/..., half (16) for
   // exr, 32 for hdr. 8 and 16 mean integers for integer formats (png, tif);
@@ -27,16 +29,34 @@ struct WriteOptions {
   // formats get the nearest depth they have.
   int bitsPerChannel = 0;
   int jpegQuality = 95;  // 1..100
-  // Name/value text stored with the pixels: PNG text chunks, EXR and TIFF
-  // string attributes, JPEG comments where the format allows.
-  std::vector<std::pair<std::string, std::string>> metadata;
+  // Name/value text stored with the pixels; readImageMetadata returns the
+  // same names and values for png, exr, tif and jpg. What OpenImageIO 2.4
+  // keeps under the name given (found by writing each name alone and reading
+  // it back):
+  //   png  a text chunk each; exr  a string attribute each: for "Owner:name"
+  //        names whose owner is no format and no metadata block OpenImageIO
+  //        claims (oiio:, png:, exr:, openexr:, tiff:, jpeg:, Exif:, IPTC:,
+  //        XMP:, ...; exr drops "png:x", and "openexr:..." are settings),
+  //        and for ImageDescription, Software, Artist, Copyright, Make,
+  //        Model, Comment, DocumentName, HostComputer, Keywords.
+  //   tif  only its own tags: ImageDescription, Software, Artist, Copyright,
+  //        Make, Model, DocumentName, HostComputer; each at most 64 KiB.
+  //   jpg  Exif and comment fields: ImageDescription, Software, Artist,
+  //        Copyright, Make, Model; 60000 bytes in all (libjpeg cannot write
+  //        a marker over 64 KiB).
+  // Every other name (those a format drops, renames, as png does Title, or
+  // reads as a setting, as all do "compression") is packed with its value
+  // into ImageDescription, and readImageMetadata unpacks it. Other formats
+  // (bmp, tga, hdr, ...) get no metadata: they keep none or cut it short.
+  // Names must be non-empty and distinct, and no name or value may hold a
+  // NUL byte; a violation or a size limit fails the write.
+  // (= {} so that designated initialisers may leave it out under -Wextra.)
+  Metadata metadata = {};
   // False: fail with "... already exists" instead of replacing a file that
   // is there (the final rename refuses to replace, so no check-then-write
   // race); existsError() tells that failure from others.
   bool overwrite = true;
 };
-
-using Metadata = std::vector<std::pair<std::string, std::string>>;
 
 // Writes `image` in the format named by the file's extension. Integer outputs
 // clamp to [0,1] and round (v*max + 0.5). JPEG cannot hold alpha, so a 2- or
@@ -53,9 +73,11 @@ Status writeImage(const std::filesystem::path& file, const render::Image& image,
 // overwrite was false.
 bool existsError(const Status& status);
 
-// The string metadata of an image file, name -> value (what WriteOptions::
-// metadata wrote, and whatever else the file holds as text). Fails in words
-// when the file cannot be opened as an image.
+// The string metadata of an image file, name -> value: what WriteOptions::
+// metadata wrote (unpacked from ImageDescription where writeImage packed
+// it), and whatever else OpenImageIO reports as text (oiio:ColorSpace,
+// compression, a DateTime it added). Fails in words when the file cannot be
+// opened as an image.
 Result<std::map<std::string, std::string>> readImageMetadata(const std::filesystem::path& file);
 
 // True for formats that keep linear floats (.exr, .hdr), where a renderer

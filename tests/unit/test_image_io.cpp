@@ -1,18 +1,25 @@
 #include "io/image_io.h"
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
 #include <string>
 
 namespace {
 
 namespace fs = std::filesystem;
+using ps::io::existsError;
 using ps::io::loadImage;
+using ps::io::readImageMetadata;
 using ps::io::writeImage;
 using ps::io::WriteOptions;
 using ps::render::Image;
@@ -66,8 +73,34 @@ class ImageIo : public ::testing::Test {
     return int(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
   }
 
+  static std::string bytesOf(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream out;
+    out << in.rdbuf();
+    return out.str();
+  }
+
+  // Noise, which JPEG cannot compress away.
+  static Image noise(int w, int h, int channels) {
+    Image img(w, h, channels);
+    std::mt19937 random(1234);
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    for (float& v : img.pixels) v = uniform(random);
+    return img;
+  }
+
   fs::path dir_;
 };
+
+// A scene record as large as a big one gets: several kilobytes of JSON with
+// newlines, escaped quotes, backslashes and UTF-8 beyond Latin-1.
+std::string bigJson() {
+  std::string text = "{\n  \"program\": \"ProgrammableShading 0.1.0\",\n  \"files\": [\n";
+  for (int i = 0; i < 120; ++i)
+    text += "    {\"path\": \"/home/\u00e9l\u00e8ve/\\\"shaders\\\"/caf\xc3\xa9_\xe6\x97\xa5\xe6\x9c\xac_" +
+            std::to_string(i) + ".glsl\", \"note\": \"\xe2\x82\xac \xf0\x9f\x8e\xa8 tab\\there\"},\n";
+  return text + "    {}\n  ]\n}\n";
+}
 
 TEST_F(ImageIo, Png8BitRoundTrip) {
   const Image img = ramp(37, 23, 4);
@@ -231,6 +264,192 @@ TEST_F(ImageIo, FloatFormats) {
   EXPECT_TRUE(ps::io::isFloatFormat("B.HDR"));
   EXPECT_FALSE(ps::io::isFloatFormat("b.png"));
   EXPECT_FALSE(ps::io::isFloatFormat("exr"));
+}
+
+// What OpenImageIO says the file stores, so a writer that quietly fell back
+// to 8 bits would show.
+OIIO::TypeDesc storedType(const fs::path& file) {
+  auto in = OIIO::ImageInput::open(file.string());
+  if (!in) return OIIO::TypeDesc::UNKNOWN;
+  return in->spec().format;
+}
+
+TEST_F(ImageIo, EveryExportFormatKeepsSizeChannelsAndDepth) {
+  struct Case {
+    const char* name;
+    int bits;
+    int channels;
+    int channelsBack;
+    OIIO::TypeDesc stored;
+  };
+  const Case cases[] = {
+      {"p8.png", 8, 4, 4, OIIO::TypeDesc::UINT8},     {"p16.png", 16, 3, 3, OIIO::TypeDesc::UINT16},
+      {"j.jpg", 0, 4, 3, OIIO::TypeDesc::UINT8},      {"h.exr", 16, 4, 4, OIIO::TypeDesc::HALF},
+      {"f.exr", 32, 3, 3, OIIO::TypeDesc::FLOAT},     {"t8.tif", 8, 2, 2, OIIO::TypeDesc::UINT8},
+      {"t16.tif", 16, 4, 4, OIIO::TypeDesc::UINT16},  {"t32.tiff", 32, 1, 1, OIIO::TypeDesc::FLOAT},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Image got = roundTrip(c.name, ramp(29, 13, c.channels), {.bitsPerChannel = c.bits});
+    EXPECT_EQ(got.channels, c.channelsBack);
+    EXPECT_EQ(storedType(dir_ / c.name), c.stored);
+  }
+}
+
+TEST_F(ImageIo, SixteenBitPngHoldsWhatEightBitsCannot) {
+  Image img(1, 1, 1);
+  img.pixels = {1000.0f / 65535.0f};  // between two 8-bit steps
+  EXPECT_NEAR(roundTrip("16.png", img, {.bitsPerChannel = 16}).pixels[0], img.pixels[0], 0.25f / 65535.0f);
+  EXPECT_GT(std::abs(roundTrip("8.png", img).pixels[0] - img.pixels[0]), 1.0f / 65535.0f);
+}
+
+TEST_F(ImageIo, LowerJpegQualityGivesASmallerFile) {
+  const Image img = noise(96, 96, 3);
+  ASSERT_TRUE(writeImage(dir_ / "q95.jpg", img, {.jpegQuality = 95}).ok());
+  ASSERT_TRUE(writeImage(dir_ / "q20.jpg", img, {.jpegQuality = 20}).ok());
+  EXPECT_LT(fs::file_size(dir_ / "q20.jpg"), fs::file_size(dir_ / "q95.jpg"));
+  EXPECT_EQ(roundTrip("q20b.jpg", img, {.jpegQuality = 20}).channels, 3);
+}
+
+TEST_F(ImageIo, HalfExrRoundsAThirdAndFloatExrKeepsIt) {
+  Image img(1, 1, 1);
+  img.pixels = {1.0f / 3.0f};
+  const float half = roundTrip("h.exr", img, {.bitsPerChannel = 16}).pixels[0];
+  EXPECT_NE(half, img.pixels[0]);
+  EXPECT_NEAR(half, img.pixels[0], 1e-3f);
+  EXPECT_EQ(roundTrip("f.exr", img, {.bitsPerChannel = 32}).pixels[0], img.pixels[0]);
+}
+
+TEST_F(ImageIo, MetadataRoundTripsThroughPngExrAndTiff) {
+  const std::string scene = bigJson();
+  ASSERT_GT(scene.size(), 8000u);
+  const ps::io::Metadata metadata = {{"ProgrammableShading:scene", scene},
+                                     {"Software", "ProgrammableShading 0.1.0"},
+                                     {"Comment", "two\nlines"},
+                                     {"Title", "renamed by PNG"},          // PNG would read it back as DocumentName
+                                     {"png:note", "dropped by EXR"},       // EXR drops other formats' names
+                                     {"compression", "not a setting here"}};
+  for (const char* name : {"m.png", "m16.png", "m.exr", "m.tif"}) {
+    SCOPED_TRACE(name);
+    const fs::path file = dir_ / name;
+    const int bits = std::string(name) == "m16.png" ? 16 : 0;
+    ASSERT_TRUE(writeImage(file, ramp(8, 4, 3), {.bitsPerChannel = bits, .metadata = metadata}).ok());
+    auto read = readImageMetadata(file);
+    ASSERT_TRUE(read.ok()) << read.error();
+    for (const auto& [key, value] : metadata) {
+      const auto it = read->find(key);
+      ASSERT_NE(it, read->end()) << key;
+      EXPECT_EQ(it->second, value) << key;
+    }
+    EXPECT_EQ(read->count("ImageDescription"), 0u) << "the packing is not metadata of its own";
+    EXPECT_EQ(loadImage(file)->width, 8);
+  }
+}
+
+// Other tools see the record in PNG and EXR as what it is: a text chunk or
+// string attribute of its own name, not something packed.
+TEST_F(ImageIo, PngAndExrStoreOwnNamespacedNamesAsThemselves) {
+  const ps::io::Metadata metadata = {{"ProgrammableShading:scene", bigJson()}, {"Title", "packed"}};
+  for (const char* name : {"n.png", "n.exr"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(writeImage(dir_ / name, ramp(4, 4, 3), {.metadata = metadata}).ok());
+    auto in = OIIO::ImageInput::open((dir_ / name).string());
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().get_string_attribute("ProgrammableShading:scene"), metadata[0].second);
+    EXPECT_EQ(in->spec().get_string_attribute("ImageDescription").find(metadata[0].second), std::string::npos);
+  }
+}
+
+TEST_F(ImageIo, OwnImageDescriptionSurvivesThePacking) {
+  const ps::io::Metadata metadata = {{"ImageDescription", "my words"}, {"ProgrammableShading:scene", bigJson()}};
+  for (const char* name : {"d.tif", "d.png", "d.jpg"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(writeImage(dir_ / name, ramp(8, 4, 3), {.metadata = metadata}).ok());
+    auto read = readImageMetadata(dir_ / name);
+    ASSERT_TRUE(read.ok()) << read.error();
+    EXPECT_EQ((*read)["ImageDescription"], "my words");
+    EXPECT_EQ((*read)["ProgrammableShading:scene"], metadata[1].second);
+  }
+}
+
+TEST_F(ImageIo, JpegKeepsMetadataUpToItsLimit) {
+  const ps::io::Metadata small = {{"ProgrammableShading:scene", bigJson()}, {"Software", "PS"}};
+  ASSERT_TRUE(writeImage(dir_ / "s.jpg", ramp(8, 4, 3), {.metadata = small}).ok());
+  auto read = readImageMetadata(dir_ / "s.jpg");
+  ASSERT_TRUE(read.ok()) << read.error();
+  EXPECT_EQ((*read)["ProgrammableShading:scene"], small[0].second);
+  EXPECT_EQ((*read)["Software"], "PS");
+
+  const ps::io::Metadata huge = {{"ProgrammableShading:scene", std::string(70000, 'x')}};
+  const ps::Status s = writeImage(dir_ / "huge.jpg", ramp(8, 4, 3), {.metadata = huge});
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().find("a JPEG file holds at most"), std::string::npos) << s.error();
+  EXPECT_FALSE(fs::exists(dir_ / "huge.jpg"));
+}
+
+TEST_F(ImageIo, BadMetadataIsRefused) {
+  const ps::Status nul = writeImage(dir_ / "n.png", ramp(4, 4, 3), {.metadata = {{"a:b", std::string("x\0y", 3)}}});
+  ASSERT_FALSE(nul.ok());
+  EXPECT_NE(nul.error().find("NUL"), std::string::npos) << nul.error();
+  const ps::Status twice = writeImage(dir_ / "t.png", ramp(4, 4, 3), {.metadata = {{"a:b", "1"}, {"a:b", "2"}}});
+  ASSERT_FALSE(twice.ok());
+  EXPECT_NE(twice.error().find("twice"), std::string::npos) << twice.error();
+  EXPECT_EQ(filesInDir(), 0);
+}
+
+TEST_F(ImageIo, ReadMetadataOfAMissingOrBrokenFileFails) {
+  auto missing = readImageMetadata(dir_ / "none.png");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().find("none.png: no such file"), std::string::npos) << missing.error();
+  std::ofstream(dir_ / "bad.exr") << "not an image";
+  EXPECT_FALSE(readImageMetadata(dir_ / "bad.exr").ok());
+}
+
+TEST_F(ImageIo, NoOverwriteRefusesAnExistingFileAndLeavesItAlone) {
+  const fs::path file = dir_ / "taken.png";
+  ASSERT_TRUE(writeImage(file, ramp(8, 8, 3)).ok());
+  const std::string before = bytesOf(file);
+  const ps::Status s = writeImage(file, ramp(4, 2, 1), {.overwrite = false});
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error(), "cannot write " + file.string() + ": " + file.string() + " already exists");
+  EXPECT_TRUE(existsError(s));
+  EXPECT_EQ(bytesOf(file), before);
+  EXPECT_EQ(filesInDir(), 1) << "no temporary file left";
+
+  ASSERT_TRUE(writeImage(dir_ / "fresh.exr", ramp(4, 2, 1), {.overwrite = false}).ok());
+  EXPECT_EQ(loadImage(dir_ / "fresh.exr")->width, 4);
+}
+
+TEST_F(ImageIo, ExistsErrorIsOnlyForTakenNames) {
+  EXPECT_FALSE(existsError(ps::Status{}));
+  EXPECT_FALSE(existsError(writeImage(dir_ / "no" / "x.png", ramp(4, 4, 3), {.overwrite = false})));
+  EXPECT_FALSE(existsError(writeImage(dir_ / "x.notaformat", ramp(4, 4, 3), {.overwrite = false})));
+  EXPECT_FALSE(existsError(ps::fail("cannot write a.png: b.png already exists")));
+  EXPECT_TRUE(existsError(ps::fail("cannot write a: b.png: a: b.png already exists")));
+}
+
+TEST_F(ImageIo, ReadOnlyDirectoryGivesAClearMessageAndNoFile) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes through a read-only mode; the other unwritable tests still run";
+  const fs::path locked = dir_ / "locked";
+  fs::create_directory(locked);
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  const ps::Status s = writeImage(locked / "x.png", ramp(4, 4, 3));
+  fs::permissions(locked, fs::perms::owner_all);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().rfind("cannot write " + (locked / "x.png").string() + ": ", 0), 0u) << s.error();
+  EXPECT_TRUE(fs::is_empty(locked));
+}
+
+TEST_F(ImageIo, TargetUnderAFileOrAMissingDirectoryLeavesNoFile) {
+  std::ofstream(dir_ / "plain") << "a file, not a directory";
+  for (const fs::path& file : {dir_ / "plain" / "x.png", dir_ / "gone" / "x.exr"}) {
+    const ps::Status s = writeImage(file, ramp(4, 4, 3), {.overwrite = false});
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error().rfind("cannot write " + file.string() + ": ", 0), 0u) << s.error();
+    EXPECT_FALSE(existsError(s));
+  }
+  EXPECT_EQ(filesInDir(), 1);
+  EXPECT_EQ(bytesOf(dir_ / "plain"), "a file, not a directory");
 }
 
 }  // namespace
