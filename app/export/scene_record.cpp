@@ -1,0 +1,336 @@
+#include "export/scene_record.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "live/content_hash.h"
+#include "live/preset.h"
+
+namespace ps::exporting {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+namespace {
+
+constexpr int kFormat = 1;
+
+// The whole file, or nothing when it cannot be read.
+std::optional<std::string> readBytes(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return std::nullopt;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return std::move(bytes).str();
+}
+
+fs::path absoluteNormal(const fs::path& file) {
+  std::error_code ec;
+  fs::path out = fs::absolute(file, ec);
+  return (ec ? file : out).lexically_normal();
+}
+
+// The shortest decimal that reads back as the same float. It is checked
+// through double, the way the reader gets it (JSON numbers arrive as
+// doubles), so that a decimal close to a halfway point cannot round twice
+// to a neighbour. The double of that decimal is what JSON holds, and
+// nlohmann prints a double as its shortest round-trip text.
+double floatForJson(float f) {
+  if (!std::isfinite(f)) return double(f);  // written as null, refused on reading
+  char buffer[48];
+  for (int precision = 1; precision <= 9; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, double(f));
+    const double d = std::strtod(buffer, nullptr);
+    if (float(d) == f) return d;
+  }
+  return double(f);  // exact, so it always reads back
+}
+
+json vec3Json(const glm::vec3& v) {
+  return json::array({floatForJson(v.x), floatForJson(v.y), floatForJson(v.z)});
+}
+
+// The uniforms travel as a JSON object so the record reads as one text; a
+// text that is not an object (never what presetJson makes) stays a string.
+json uniformsJson(const std::string& text) {
+  if (text.empty()) return json::object();
+  json parsed = json::parse(text, nullptr, false);
+  if (parsed.is_object()) return parsed;
+  return text;
+}
+
+const char* meshName(live::MeshKind mesh) { return mesh == live::MeshKind::Teapot ? "teapot" : "plane"; }
+
+// Reads the fields of one JSON object; the first problem is kept, with the
+// field's full name ("camera.yaw"), and later reads do nothing.
+class Reader {
+ public:
+  Reader(const json& object, std::string prefix, std::string* problem)
+      : object_(object), prefix_(std::move(prefix)), problem_(problem) {}
+
+  const json* field(const char* name) {
+    if (!problem_->empty()) return nullptr;
+    const auto it = object_.find(name);
+    if (it == object_.end()) {
+      *problem_ = "the scene record has no '" + prefix_ + name + "' field";
+      return nullptr;
+    }
+    return &*it;
+  }
+  bool wrongType(const char* name, const json& value, const char* expected) {
+    *problem_ = "the scene record's '" + prefix_ + name + "' is " + article(value) + ", expected " + expected;
+    return false;
+  }
+
+  void read(const char* name, std::string& out) {
+    if (const json* v = field(name); v != nullptr) {
+      if (v->is_string()) out = v->get<std::string>();
+      else wrongType(name, *v, "a string");
+    }
+  }
+  void read(const char* name, float& out) {
+    if (const json* v = field(name); v != nullptr) {
+      if (v->is_number()) out = float(v->get<double>());
+      else wrongType(name, *v, "a number");
+    }
+  }
+  void read(const char* name, int& out) {
+    if (const json* v = field(name); v != nullptr) {
+      const bool fits = v->is_number_integer() && v->get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                        v->get<std::int64_t>() <= std::numeric_limits<int>::max();
+      if (fits) out = int(v->get<std::int64_t>());
+      else wrongType(name, *v, "a whole number");
+    }
+  }
+  void read(const char* name, bool& out) {
+    if (const json* v = field(name); v != nullptr) {
+      if (v->is_boolean()) out = v->get<bool>();
+      else wrongType(name, *v, "true or false");
+    }
+  }
+  void read(const char* name, glm::vec3& out) {
+    const json* v = field(name);
+    if (v == nullptr) return;
+    if (!v->is_array() || v->size() != 3 || !(*v)[0].is_number() || !(*v)[1].is_number() || !(*v)[2].is_number()) {
+      wrongType(name, *v, "an array of 3 numbers");
+      return;
+    }
+    out = {float((*v)[0].get<double>()), float((*v)[1].get<double>()), float((*v)[2].get<double>())};
+  }
+  // An object field, for a nested Reader; null after a problem.
+  const json* object(const char* name) {
+    const json* v = field(name);
+    if (v != nullptr && !v->is_object()) {
+      wrongType(name, *v, "an object");
+      return nullptr;
+    }
+    return v;
+  }
+
+  static std::string article(const json& value) {
+    if (value.is_number_integer()) return "a whole number";
+    if (value.is_number()) return "a number";
+    if (value.is_null()) return "null";
+    const std::string type = value.type_name();
+    return (type == "array" || type == "object" ? "an " : "a ") + type;
+  }
+
+ private:
+  const json& object_;
+  std::string prefix_;
+  std::string* problem_;
+};
+
+void readFiles(Reader& top, const json* files, std::vector<FileRecord>& out, std::string& problem) {
+  if (files == nullptr) return;
+  if (!files->is_array()) {
+    top.wrongType("files", *files, "an array");
+    return;
+  }
+  for (std::size_t i = 0; i < files->size() && problem.empty(); ++i) {
+    const json& entry = (*files)[i];
+    const std::string prefix = "files[" + std::to_string(i) + "]";
+    if (!entry.is_object()) {
+      problem = "the scene record's '" + prefix + "' is " + Reader::article(entry) + ", expected an object";
+      return;
+    }
+    Reader r(entry, prefix + ".", &problem);
+    FileRecord file;
+    r.read("role", file.role);
+    r.read("path", file.path);
+    r.read("hash", file.hash);
+    out.push_back(std::move(file));
+  }
+}
+
+void readCamera(const json* camera, SceneRecord& record, std::string& problem) {
+  if (camera == nullptr) return;
+  Reader r(*camera, "camera.", &problem);
+  r.read("target", record.camera.target);
+  r.read("distance", record.camera.distance);
+  r.read("yaw", record.camera.yaw);
+  r.read("pitch", record.camera.pitch);
+  r.read("fovY", record.fovY);
+  r.read("near", record.nearPlane);
+  r.read("far", record.farPlane);
+}
+
+void readUniforms(Reader& top, SceneRecord& record) {
+  const json* uniforms = top.field("uniforms");
+  if (uniforms == nullptr) return;
+  if (uniforms->is_object()) record.uniforms = uniforms->dump(2);
+  else if (uniforms->is_string()) record.uniforms = uniforms->get<std::string>();
+  else top.wrongType("uniforms", *uniforms, "an object");
+}
+
+void readMesh(Reader& top, SceneRecord& record, std::string& problem) {
+  std::string mesh;
+  top.read("mesh", mesh);
+  if (!problem.empty()) return;
+  if (mesh == "plane") record.mesh = live::MeshKind::Plane;
+  else if (mesh == "teapot") record.mesh = live::MeshKind::Teapot;
+  else problem = "the scene record's mesh '" + mesh + "' is not one this program draws (plane or teapot)";
+}
+
+// The format comes first: a newer record may lack fields this one needs,
+// and "made by a newer version" says more than "missing field".
+std::optional<std::string> formatProblem(const json& j) {
+  const auto it = j.find("format");
+  if (it == j.end()) return "the scene record has no 'format' field";
+  if (!it->is_number_integer()) return "the scene record's 'format' is " + Reader::article(*it) + ", expected a whole number";
+  const std::int64_t format = it->get<std::int64_t>();
+  if (format > kFormat)
+    return "the scene record was made by a newer ProgrammableShading (record format " + std::to_string(format) +
+           "); this program reads format " + std::to_string(kFormat);
+  if (format < 1) return "the scene record's format " + std::to_string(format) + " is not one this program knows";
+  return std::nullopt;
+}
+
+}  // namespace
+
+const FileRecord* SceneRecord::find(std::string_view role) const {
+  for (const FileRecord& file : files)
+    if (file.role == role) return &file;
+  return nullptr;
+}
+
+std::string hashText(std::string_view bytes) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(live::contentHash(bytes)));
+  return std::string("fnv1a64:") + hex;
+}
+
+FileRecord recordFile(std::string role, const fs::path& file) {
+  FileRecord out;
+  out.role = std::move(role);
+  const fs::path path = absoluteNormal(file);
+  out.path = path.string();
+  // The stored path, not the given one, so that changedSources reads the
+  // same file later.
+  if (auto bytes = readBytes(path)) out.hash = hashText(*bytes);
+  return out;
+}
+
+SceneRecord captureScene(const live::SceneSession& scene, std::string program) {
+  SceneRecord record;
+  record.program = std::move(program);
+  const fs::path vertex = absoluteNormal(scene.files().vertex);
+  const fs::path fragment = absoluteNormal(scene.files().fragment);
+  record.files.push_back(recordFile("vertex shader", vertex));
+  record.files.push_back(recordFile("fragment shader", fragment));
+  std::vector<fs::path> seen{vertex, fragment};
+  for (const fs::path& dependency : scene.shaders().dependencies()) {
+    const fs::path file = absoluteNormal(dependency);
+    if (std::find(seen.begin(), seen.end(), file) != seen.end()) continue;
+    seen.push_back(file);
+    record.files.push_back(recordFile("include", file));
+  }
+  const fs::path& probe = scene.texturePath(live::TextureSlot::LightProbe);
+  if (!probe.empty()) record.files.push_back(recordFile("light probe", probe));
+  const fs::path& normalMap = scene.texturePath(live::TextureSlot::NormalMap);
+  if (!normalMap.empty()) record.files.push_back(recordFile("normal map", normalMap));
+  record.uniforms = live::presetJson(scene.shaders().uniforms());
+  return record;
+}
+
+std::string toJson(const SceneRecord& record) {
+  json files = json::array();
+  for (const FileRecord& file : record.files)
+    files.push_back(json{{"role", file.role}, {"path", file.path}, {"hash", file.hash}});
+  json camera = {{"target", vec3Json(record.camera.target)},
+                 {"distance", floatForJson(record.camera.distance)},
+                 {"yaw", floatForJson(record.camera.yaw)},
+                 {"pitch", floatForJson(record.camera.pitch)},
+                 {"fovY", floatForJson(record.fovY)},
+                 {"near", floatForJson(record.nearPlane)},
+                 {"far", floatForJson(record.farPlane)}};
+  json out = {{"format", record.format},
+              {"program", record.program},
+              {"files", std::move(files)},
+              {"uniforms", uniformsJson(record.uniforms)},
+              {"camera", std::move(camera)},
+              {"mesh", meshName(record.mesh)},
+              {"planeQuads", record.planeQuads},
+              {"time", floatForJson(record.time)},
+              {"width", record.width},
+              {"height", record.height},
+              {"samples", record.samples},
+              {"supersample", record.supersample},
+              {"transparent", record.transparent}};
+  return out.dump(2);
+}
+
+Result<SceneRecord> sceneRecordFromJson(std::string_view text) {
+  const json j = json::parse(text.begin(), text.end(), nullptr, false);
+  if (j.is_discarded()) return fail("the scene record is not valid JSON");
+  if (!j.is_object()) return fail("the scene record is " + Reader::article(j) + ", not a JSON object");
+  if (auto problem = formatProblem(j)) return fail(*problem);
+
+  SceneRecord record;
+  std::string problem;
+  Reader top(j, "", &problem);
+  top.read("format", record.format);
+  top.read("program", record.program);
+  readFiles(top, top.field("files"), record.files, problem);
+  readUniforms(top, record);
+  readCamera(top.object("camera"), record, problem);
+  readMesh(top, record, problem);
+  top.read("planeQuads", record.planeQuads);
+  top.read("time", record.time);
+  top.read("width", record.width);
+  top.read("height", record.height);
+  top.read("samples", record.samples);
+  top.read("supersample", record.supersample);
+  top.read("transparent", record.transparent);
+  if (!problem.empty()) return fail(problem);
+  return record;
+}
+
+std::vector<std::string> changedSources(const SceneRecord& record) {
+  std::vector<std::string> out;
+  for (const FileRecord& file : record.files) {
+    const std::string what = file.role + " " + file.path;
+    std::error_code ec;
+    if (!fs::exists(file.path, ec)) {
+      out.push_back(what + " is missing");
+      continue;
+    }
+    const auto bytes = readBytes(file.path);
+    if (!bytes) out.push_back(what + " can no longer be read");
+    else if (hashText(*bytes) != file.hash) out.push_back(what + " has changed since the image was made");
+  }
+  return out;
+}
+
+}  // namespace ps::exporting

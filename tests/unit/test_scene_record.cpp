@@ -1,0 +1,248 @@
+// The scene record (export/scene_record.h): the JSON an exported image
+// carries so that `render --from-image` can make it again.
+#include "export/scene_record.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "live/content_hash.h"
+#include "render/camera.h"
+#include "temp_dir.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace ps::exporting;
+using json = nlohmann::ordered_json;
+
+std::uint32_t bits(float f) { return std::bit_cast<std::uint32_t>(f); }
+
+// A yaw as the viewer leaves it: many small drags, each wrapped.
+float yawAfterManyOrbits() {
+  ps::render::OrbitCamera camera;
+  for (int i = 0; i < 5000; ++i) camera.orbit(0.0137f + float(i % 7) * 1e-4f, 0.0f);
+  return camera.pose().yaw;
+}
+
+SceneRecord sampleRecord() {
+  SceneRecord r;
+  r.program = "ProgrammableShading 0.1.0";
+  r.files = {{"vertex shader", "/abs/shaders/phong.vert", "fnv1a64:0123456789abcdef"},
+             {"fragment shader", "/abs/shaders/phong.frag", "fnv1a64:fedcba9876543210"},
+             {"include", "/abs/shaders/lib/light \"quoted\" \xc3\xa9.glsl", ""},
+             {"light probe", "/abs/images/probe.exr", "fnv1a64:00000000000000ff"}};
+  r.uniforms = "{\n  \"shininess\": 32,\n  \"materialDiffuse\": [\n    0.1,\n    0.3,\n    0.8\n  ]\n}";
+  r.camera.target = {0.1f, -1e-7f, 3.4e38f};
+  r.camera.distance = 1.0f / 3.0f;
+  r.camera.yaw = yawAfterManyOrbits();
+  r.camera.pitch = -0.611f;
+  r.fovY = 0.9f;
+  r.nearPlane = 1e-7f;
+  r.farPlane = 3.4e38f;
+  r.mesh = ps::live::MeshKind::Teapot;
+  r.planeQuads = 17;
+  r.time = 12345.678f;
+  r.width = 1920;
+  r.height = 1080;
+  r.samples = 8;
+  r.supersample = 3;
+  r.transparent = true;
+  return r;
+}
+
+json sampleJson() { return json::parse(toJson(sampleRecord())); }
+
+std::string errorFor(const json& j) {
+  auto r = sceneRecordFromJson(j.dump());
+  return r.ok() ? std::string("(accepted)") : r.error();
+}
+
+TEST(SceneRecord, JsonRoundTripKeepsEveryField) {
+  const SceneRecord a = sampleRecord();
+  auto parsed = sceneRecordFromJson(toJson(a));
+  ASSERT_TRUE(parsed.ok()) << parsed.error();
+  const SceneRecord& b = *parsed;
+  EXPECT_EQ(b.format, a.format);
+  EXPECT_EQ(b.program, a.program);
+  ASSERT_EQ(b.files.size(), a.files.size());
+  for (std::size_t i = 0; i < a.files.size(); ++i) {
+    EXPECT_EQ(b.files[i].role, a.files[i].role) << i;
+    EXPECT_EQ(b.files[i].path, a.files[i].path) << i;
+    EXPECT_EQ(b.files[i].hash, a.files[i].hash) << i;
+  }
+  EXPECT_EQ(b.uniforms, a.uniforms);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(bits(b.camera.target[c]), bits(a.camera.target[c])) << c;
+  EXPECT_EQ(bits(b.camera.distance), bits(a.camera.distance));
+  EXPECT_EQ(bits(b.camera.yaw), bits(a.camera.yaw));
+  EXPECT_EQ(bits(b.camera.pitch), bits(a.camera.pitch));
+  EXPECT_EQ(bits(b.fovY), bits(a.fovY));
+  EXPECT_EQ(bits(b.nearPlane), bits(a.nearPlane));
+  EXPECT_EQ(bits(b.farPlane), bits(a.farPlane));
+  EXPECT_EQ(b.mesh, a.mesh);
+  EXPECT_EQ(b.planeQuads, a.planeQuads);
+  EXPECT_EQ(bits(b.time), bits(a.time));
+  EXPECT_EQ(b.width, a.width);
+  EXPECT_EQ(b.height, a.height);
+  EXPECT_EQ(b.samples, a.samples);
+  EXPECT_EQ(b.supersample, a.supersample);
+  EXPECT_EQ(b.transparent, a.transparent);
+}
+
+TEST(SceneRecord, AwkwardFloatsComeBackBitForBit) {
+  const float values[] = {0.1f,     1e-7f,   3.4e38f,  FLT_MAX,  FLT_MIN,  FLT_TRUE_MIN, -0.0f,
+                          1.0f / 3, 16777217.0f, std::nextafter(1.0f, 2.0f), 0.3f, yawAfterManyOrbits()};
+  for (float v : values) {
+    SceneRecord r;
+    r.time = v;
+    r.camera.yaw = -v;
+    auto back = sceneRecordFromJson(toJson(r));
+    ASSERT_TRUE(back.ok()) << back.error();
+    EXPECT_EQ(bits(back->time), bits(v)) << v;
+    EXPECT_EQ(bits(back->camera.yaw), bits(-v)) << v;
+  }
+}
+
+TEST(SceneRecord, FloatsAreWrittenShort) {
+  SceneRecord r;
+  r.time = 0.1f;
+  const json j = json::parse(toJson(r));
+  EXPECT_EQ(j["time"].dump(), "0.1");  // not 0.10000000149011612
+}
+
+TEST(SceneRecord, MeshIsWrittenByName) {
+  SceneRecord r;
+  r.mesh = ps::live::MeshKind::Plane;
+  EXPECT_EQ(json::parse(toJson(r))["mesh"], "plane");
+  r.mesh = ps::live::MeshKind::Teapot;
+  EXPECT_EQ(json::parse(toJson(r))["mesh"], "teapot");
+  json j = sampleJson();
+  j["mesh"] = "sphere";
+  EXPECT_NE(errorFor(j).find("mesh 'sphere'"), std::string::npos) << errorFor(j);
+}
+
+TEST(SceneRecord, MissingFieldsAreNamed) {
+  for (const char* field : {"program", "files", "uniforms", "camera", "mesh", "time", "width", "transparent"}) {
+    json j = sampleJson();
+    j.erase(field);
+    EXPECT_EQ(errorFor(j), std::string("the scene record has no '") + field + "' field");
+  }
+  json j = sampleJson();
+  j["camera"].erase("yaw");
+  EXPECT_EQ(errorFor(j), "the scene record has no 'camera.yaw' field");
+  j = sampleJson();
+  j["files"][1].erase("hash");
+  EXPECT_EQ(errorFor(j), "the scene record has no 'files[1].hash' field");
+  j = sampleJson();
+  j.erase("format");
+  EXPECT_EQ(errorFor(j), "the scene record has no 'format' field");
+}
+
+TEST(SceneRecord, WrongTypesAreRefusedInWords) {
+  json j = sampleJson();
+  j["width"] = "wide";
+  EXPECT_EQ(errorFor(j), "the scene record's 'width' is a string, expected a whole number");
+  j = sampleJson();
+  j["width"] = 1.5;
+  EXPECT_EQ(errorFor(j), "the scene record's 'width' is a number, expected a whole number");
+  j = sampleJson();
+  j["camera"]["target"] = json::array({1, 2});
+  EXPECT_EQ(errorFor(j), "the scene record's 'camera.target' is an array, expected an array of 3 numbers");
+  j = sampleJson();
+  j["transparent"] = 1;
+  EXPECT_EQ(errorFor(j), "the scene record's 'transparent' is a whole number, expected true or false");
+  j = sampleJson();
+  j["files"] = json::object();
+  EXPECT_EQ(errorFor(j), "the scene record's 'files' is an object, expected an array");
+  j = sampleJson();
+  j["time"] = nullptr;
+  EXPECT_EQ(errorFor(j), "the scene record's 'time' is null, expected a number");
+}
+
+TEST(SceneRecord, NotJsonOrNotAnObject) {
+  auto r = sceneRecordFromJson("{\"format\": 1,");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "the scene record is not valid JSON");
+  r = sceneRecordFromJson("[1, 2]");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "the scene record is an array, not a JSON object");
+  r = sceneRecordFromJson("");
+  ASSERT_FALSE(r.ok());
+}
+
+TEST(SceneRecord, NewerFormatIsRefusedBeforeItsFields) {
+  json j = sampleJson();
+  j["format"] = 2;
+  j.erase("camera");  // a newer record may be laid out differently
+  EXPECT_EQ(errorFor(j),
+            "the scene record was made by a newer ProgrammableShading (record format 2); this program reads format 1");
+  j["format"] = 0;
+  EXPECT_NE(errorFor(j).find("format 0"), std::string::npos) << errorFor(j);
+}
+
+TEST(SceneRecord, FindReturnsTheFirstFileWithTheRole) {
+  SceneRecord r;
+  r.files = {{"vertex shader", "/a.vert", ""}, {"include", "/x.glsl", ""}, {"include", "/y.glsl", ""}};
+  ASSERT_NE(r.find("include"), nullptr);
+  EXPECT_EQ(r.find("include"), &r.files[1]);
+  EXPECT_EQ(r.find("vertex shader")->path, "/a.vert");
+  EXPECT_EQ(r.find("normal map"), nullptr);
+}
+
+TEST(SceneRecordHash, MatchesPublishedFnv1aVectors) {
+  EXPECT_EQ(hashText(""), "fnv1a64:cbf29ce484222325");
+  EXPECT_EQ(hashText("a"), "fnv1a64:af63dc4c8601ec8c");
+  EXPECT_EQ(hashText("foobar"), "fnv1a64:85944171f73967e8");
+}
+
+TEST(SceneRecordHash, IsContentHashInLowercaseHex) {
+  const std::string text = "#version 330\nvoid main() {}\n";
+  char expected[17];
+  std::snprintf(expected, sizeof expected, "%016llx", static_cast<unsigned long long>(ps::live::contentHash(text)));
+  EXPECT_EQ(hashText(text), std::string("fnv1a64:") + expected);
+  EXPECT_EQ(hashText(text).size(), 8u + 16u);
+}
+
+TEST(SceneRecordFiles, RecordFileIsAbsoluteAndHashesTheBytes) {
+  ps::test::TempDir dir("ps_scene_record");
+  const fs::path file = dir.write("shaders", "phong.frag", "void main() {}\n");
+  const fs::path roundabout = dir.path() / "shaders" / "." / "sub" / ".." / "phong.frag";
+  const FileRecord r = recordFile("fragment shader", roundabout);
+  EXPECT_EQ(r.role, "fragment shader");
+  EXPECT_EQ(r.path, file.lexically_normal().string());
+  EXPECT_TRUE(fs::path(r.path).is_absolute());
+  EXPECT_EQ(r.hash, hashText("void main() {}\n"));
+  EXPECT_EQ(recordFile("include", dir / "none.glsl").hash, "");
+}
+
+TEST(SceneRecordFiles, ChangedSourcesNamesEditedAndMissingFilesOnly) {
+  ps::test::TempDir dir("ps_scene_record");
+  const fs::path vert = dir.write("s", "a.vert", "vertex\n");
+  const fs::path frag = dir.write("s", "a.frag", "fragment\n");
+  const fs::path inc = dir.write("s", "lib.glsl", "include\n");
+  SceneRecord r;
+  r.files = {recordFile("vertex shader", vert), recordFile("fragment shader", frag), recordFile("include", inc)};
+  EXPECT_TRUE(changedSources(r).empty());
+
+  std::ofstream(frag) << "fragment, edited\n";
+  fs::remove(inc);
+  const std::vector<std::string> expected = {
+      "fragment shader " + frag.string() + " has changed since the image was made",
+      "include " + inc.string() + " is missing"};
+  EXPECT_EQ(changedSources(r), expected);
+
+  std::ofstream(frag) << "fragment\n";  // the same bytes again: not a change
+  EXPECT_EQ(changedSources(r), std::vector<std::string>{expected[1]});
+}
+
+}  // namespace
