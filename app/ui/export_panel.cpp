@@ -183,12 +183,6 @@ void drawSourceRow(ExportSettings& s, ImageFormat format) {
   ImGui::EndDisabled();
 }
 
-void dimWrapped(const char* text) {
-  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("%s", text);
-  ImGui::PopStyleColor();
-}
-
 void outcomeLine(const ExportOutcome& outcome) {
   if (outcome.text.empty()) return;
   if (outcome.failed) ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
@@ -211,35 +205,39 @@ void drawNotes(const ExportPanelState& state, ImageFormat format, const ExportPa
     ImGui::TextWrapped("Only PNG and EXR keep a transparent background; this file will be opaque.");
 }
 
+// A progress bar with Cancel beside it, and the rate below; true on Cancel.
 bool drawSequenceProgress(const exporting::SequenceProgress& p) {
   const float fraction = p.total > 0 ? float(p.written) / float(p.total) : 0.0f;
   const std::string overlay = std::to_string(p.written) + "/" + std::to_string(p.total) + " frames";
-  ImGui::ProgressBar(fraction, ImVec2(-1.0f, 0.0f), overlay.c_str());
-  ImGui::AlignTextToFramePadding();
-  ImGui::Text("%.1f frames/s, about %.0f s left", p.framesPerSecond(), p.remaining().count());
+  ImGui::ProgressBar(fraction, ImVec2(-70.0f, 0.0f), overlay.c_str());
   ImGui::SameLine();
-  return ImGui::Button("Cancel");
+  const bool cancel = ImGui::Button("Cancel", ImVec2(-1.0f, 0.0f));
+  ImGui::Text("%.1f frames/s, about %.0f s left", p.framesPerSecond(), p.remaining().count());
+  return cancel;
+}
+
+// Start, duration and rate on one row, as "Start [0] s, for [2] s at [30] fps".
+void drawSequenceTimes(ExportSettings& s) {
+  auto number = [](const char* id, double& value, double lo, double hi, float width, const char* after) {
+    ImGui::SetNextItemWidth(width);
+    ImGui::InputDouble(id, &value, 0.0, 0.0, "%.3g");
+    if (!std::isfinite(value)) value = lo;
+    value = std::clamp(value, lo, hi);
+    ImGui::SameLine();
+    ImGui::TextUnformatted(after);
+  };
+  rowLabel("Start");
+  ImGui::SameLine(layout::kLabelColumn);
+  number("##start", s.startTime, -1.0e6, 1.0e6, 64.0f, "s, for");
+  ImGui::SameLine();
+  number("##duration", s.duration, 0.001, 3600.0, 64.0f, "s at");
+  ImGui::SameLine();
+  number("##fps", s.fps, 1.0, 240.0, 48.0f, "fps");
 }
 
 ExportAction drawSequence(ExportPanelState& state, const ExportPanelView& view) {
   ExportSettings& s = state.settings;
-  auto number = [](const char* label, const char* id, double& value, double lo, double hi, const char* unit) {
-    rowLabel(label);
-    ImGui::SameLine(layout::kLabelColumn);
-    ImGui::SetNextItemWidth(layout::kSlotWidth);
-    ImGui::InputDouble(id, &value, 0.0, 0.0, "%.3f");
-    if (!std::isfinite(value)) value = lo;
-    value = std::clamp(value, lo, hi);
-    ImGui::SameLine();
-    ImGui::TextUnformatted(unit);
-  };
-  number("Start", "##start", s.startTime, -1.0e6, 1.0e6, "s");
-  number("Duration", "##duration", s.duration, 0.001, 3600.0, "s");
-  number("FPS", "##fps", s.fps, 1.0, 240.0, "frames per second");
-  const int frames = sequenceFrames(s);
-  rowLabel("Frames");
-  ImGui::SameLine(layout::kLabelColumn);
-  ImGui::Text("%d, at %.3f s to %.3f s", frames, s.startTime, s.startTime + double(frames - 1) / s.fps);
+  drawSequenceTimes(s);
   rowLabel("Pattern");
   ImGui::SameLine(layout::kLabelColumn);
   ImGui::SetNextItemWidth(-1.0f);
@@ -247,21 +245,28 @@ ExportAction drawSequence(ExportPanelState& state, const ExportPanelView& view) 
 
   const auto pattern = exporting::FramePattern::parse(s.pattern);
   const ImageFormat format = formatOf(s.pattern);
-  if (!pattern) ImGui::TextColored(kErrorColour, "%s", pattern.error().c_str());
-  else if (format == ImageFormat::Unknown) ImGui::TextColored(kErrorColour, "%s", describeFormat(format, s.pattern).c_str());
-  else ImGui::TextDisabled("%s; first frame %s", describeFormat(format, s.pattern).c_str(),
-                           pattern->format(0).string().c_str());
-  dimWrapped("Frames use the size, supersampling, background and format options above (not With UI); "
-             "a missing folder is made.");
+  const int frames = sequenceFrames(s);
+  if (!pattern)
+    ImGui::TextColored(kErrorColour, "%s", pattern.error().c_str());
+  else if (format == ImageFormat::Unknown)
+    ImGui::TextColored(kErrorColour, "%s", describeFormat(format, s.pattern).c_str());
+  else
+    ImGui::TextDisabled("%d frames, %.3g s to %.3g s; %s", frames, s.startTime,
+                        s.startTime + double(frames - 1) / s.fps, describeFormat(format, s.pattern).c_str());
 
   ExportAction action = ExportAction::None;
   if (view.running) {
     if (drawSequenceProgress(*view.running)) action = ExportAction::CancelSequence;
-  } else {
-    ImGui::BeginDisabled(!pattern || format == ImageFormat::Unknown);
-    if (ImGui::Button("Export sequence")) action = ExportAction::StartSequence;
-    ImGui::EndDisabled();
+    return action;
   }
+  ImGui::BeginDisabled(!pattern || format == ImageFormat::Unknown);
+  if (ImGui::Button("Export sequence")) action = ExportAction::StartSequence;
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Each frame is the scene alone (With UI is for stills), at the size, supersampling,\n"
+                      "background and format options above. A missing folder is made.");
+  ImGui::SameLine();
+  ImGui::TextDisabled("scene only, options above");
   outcomeLine(state.sequence);
   return action;
 }

@@ -226,7 +226,7 @@ void IdeApp::drawPanels() {
   drawShadersPanel(ws_);
   // The Export tab has more rows than the Uniforms panel needs to start
   // with, so while it is open the editor below gives up some height.
-  const float uniformsH = (bodyH - shadersH) * (exportTabOpen_ ? 0.7f : 0.42f);
+  const float uniformsH = (bodyH - shadersH) * (exportTabOpen_ ? 0.75f : 0.42f);
   place(leftW, shadersH, display.x - leftW, uniformsH);
   drawRightColumnTabs();
   place(leftW, shadersH + uniformsH, display.x - leftW, bodyH - shadersH - uniformsH);

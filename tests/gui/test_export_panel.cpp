@@ -53,6 +53,19 @@ struct Layout {
   int exportTabX() const { return int(left + 8.0f + (8 * 7 + 8) + 4.0f + (6 * 7 + 8) / 2.0f); }
   int exportTabY() const { return int(top + kFrameH + 8.0f + kFrameH / 2); }
   int exportButtonX() const { return int(left + 8.0f + layout::kExportButtonWidth / 2); }
+  // Before any export has written its outcome line, the Sequence header
+  // follows row kRowOutcome after a separator (1 pixel and the spacing);
+  // opened, it shows the times row, the pattern row, a line of text, and
+  // then the Export sequence button, or the progress bar with Cancel at
+  // the right edge.
+  float sequenceHeaderTop() const { return contentTop() + float(layout::kRowOutcome) * kRowPitch + 5.0f; }
+  int sequenceHeaderY() const { return int(sequenceHeaderTop() + kFrameH / 2); }
+  int sequenceButtonY() const { return int(sequenceHeaderTop() + 3 * kRowPitch + 17.0f + kFrameH / 2); }
+  int sequenceButtonX() const { return int(left + 8.0f + 40.0f); }
+  int cancelButtonX() const { return width - 40; }
+  // The times row: "Start [ ] s, for [ ] s at [ ] fps", fields 64 pixels wide.
+  int durationFieldX() const { return int(left + layout::kLabelColumn + 64.0f + 8.0f + 6 * 7 + 8.0f + 32.0f); }
+  int timesRowY() const { return int(sequenceHeaderTop() + kRowPitch + kFrameH / 2); }
   // The viewport's picture: the left 58% under a title bar, 66% of the body.
   int viewportTop() const { return int(kFrameH); }
   int viewportWidth() const { return int(float(width) * 0.58f); }
@@ -60,6 +73,11 @@ struct Layout {
 };
 
 float luma(const float* p) { return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]; }
+
+// 0 outside the image (a capture that failed is empty).
+float lumaAt(const Image& image, int x, int y) {
+  return x >= 0 && y >= 0 && x < image.width && y < image.height ? luma(image.at(x, y)) : 0.0f;
+}
 
 bool near(const float* p, float r, float g, float b, float tolerance) {
   return std::abs(p[0] - r) < tolerance && std::abs(p[1] - g) < tolerance && std::abs(p[2] - b) < tolerance;
@@ -171,23 +189,32 @@ class ExportPanel : public ::testing::Test {
     return waitFor([&] { return fs::exists(file); }, std::chrono::seconds(90));
   }
 
+  // Waits for the scene to show, then clicks the Export tab open.
+  bool openExportTab(GuiSession& app, Layout& l) {
+    Image shot;
+    if (!waitFor([&] { return !(shot = capture(app)).empty() && litFraction(shot) > 0.05f; },
+                 std::chrono::seconds(60))) {
+      ADD_FAILURE() << "the window never showed the scene; program log:\n" << app.log();
+      return false;
+    }
+    l = Layout(shot.width, shot.height);
+    click(app, l.exportTabX(), l.exportTabY());
+    if (!waitFor([&] { return exportTabShown(capture(app), l); }, std::chrono::seconds(30))) {
+      ADD_FAILURE() << "the Export tab did not open after a click at (" << l.exportTabX() << ", " << l.exportTabY()
+                    << "); see " << dir_ / "window.png";
+      return false;
+    }
+    return true;
+  }
+
   fs::path dir_;
 };
 
 TEST_F(ExportPanel, ExportsTheSceneAtTwiceTheViewportWithoutOverwriting) {
   GuiSession app(dir_, {"shaders/default.vert", "shaders/phong.frag"});
   ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
-  app.moveMouse(60, 700);
-  Image shot;
-  ASSERT_TRUE(waitFor([&] { return !(shot = capture(app)).empty() && litFraction(shot) > 0.05f; },
-                      std::chrono::seconds(60)))
-      << "the window never showed the scene; program log:\n" << app.log();
-  const Layout l(shot.width, shot.height);
-
-  click(app, l.exportTabX(), l.exportTabY());
-  ASSERT_TRUE(waitFor([&] { return exportTabShown(capture(app), l); }, std::chrono::seconds(30)))
-      << "the Export tab did not open after a click at (" << l.exportTabX() << ", " << l.exportTabY() << "); see "
-      << dir_ / "window.png";
+  Layout l(0, 0);
+  ASSERT_TRUE(openExportTab(app, l));
 
   // The defaults: the viewport's size, 1x, scene only, no overwriting.
   click(app, l.exportButtonX(), l.rowY(layout::kRowExport));
@@ -197,7 +224,7 @@ TEST_F(ExportPanel, ExportsTheSceneAtTwiceTheViewportWithoutOverwriting) {
   EXPECT_NEAR(single->width, l.viewportWidth(), 2) << "not the viewport's width";
   EXPECT_NEAR(single->height, l.viewportHeight(), 2) << "not the viewport's height";
   // The same picture as the viewport shows (so the scene, not black and not the UI).
-  shot = capture(app);
+  const Image shot = capture(app);
   const int w = std::min(single->width, shot.width), h = std::min(single->height, shot.height - l.viewportTop());
   EXPECT_LT(meanDifference(*single, 0, 0, shot, 0, l.viewportTop(), w, h), 0.03f)
       << "export.png differs from the viewport in " << dir_ / "window.png";
@@ -243,6 +270,47 @@ TEST_F(ExportPanel, ExportsTheSceneAtTwiceTheViewportWithoutOverwriting) {
   ASSERT_TRUE(window) << window.error();
   EXPECT_EQ(window->width, l.width);
   EXPECT_EQ(window->height, l.height);
+}
+
+// A sequence runs with a progress bar while the window keeps drawing, and
+// Cancel stops it early with every frame on disk complete.
+TEST_F(ExportPanel, SequenceShowsProgressAndCancels) {
+  GuiSession app(dir_, {"shaders/displacement.vert", "shaders/phong.frag"});
+  ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
+  Layout l(0, 0);
+  ASSERT_TRUE(openExportTab(app, l));
+  click(app, l.sequenceButtonX(), l.sequenceHeaderY());
+  // The header opens onto the button; its place is dark before that.
+  ASSERT_TRUE(waitFor([&] { return lumaAt(capture(app), l.sequenceButtonX(), l.sequenceButtonY()) > 0.1f; },
+                      std::chrono::seconds(30)))
+      << "the Sequence section did not open; see " << dir_ / "window.png";
+  // 1000 s at 30 fps, so that no machine finishes before Cancel. A click
+  // into a number field selects its text, so typing replaces it.
+  click(app, l.durationFieldX(), l.timesRowY());
+  for (const char* digit : {"1", "0", "0", "0"}) app.key(digit);
+  click(app, l.sequenceButtonX(), l.sequenceButtonY());
+  const fs::path frames = dir_ / "frames";
+  ASSERT_TRUE(waitForFile(frames / "frame_0003.png")) << "no frames appeared; program log:\n" << app.log();
+  // While it runs, the progress bar takes the button's row and Cancel sits
+  // at its right end, where the row was empty before.
+  EXPECT_GT(lumaAt(capture(app), l.cancelButtonX(), l.sequenceButtonY()), 0.1f)
+      << "no Cancel button while the sequence runs; see " << dir_ / "window.png";
+
+  click(app, l.cancelButtonX(), l.sequenceButtonY());
+  ASSERT_TRUE(waitFor([&] { return app.log().find("sequence: cancelled") != std::string::npos; },
+                      std::chrono::seconds(60)))
+      << "Cancel did not stop the sequence; program log:\n" << app.log();
+  int written = 0;
+  for (const auto& entry : fs::directory_iterator(frames)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_NE(name.front(), '.') << "a temporary file was left behind: " << name;
+    auto frame = ps::io::loadImage(entry.path());
+    EXPECT_TRUE(frame) << name << ": " << frame.error();
+    ++written;
+  }
+  EXPECT_GE(written, 4);
+  EXPECT_NE(app.log().find(" of 30000 frames"), std::string::npos) << "the typed duration did not take:\n" << app.log();
+  EXPECT_LT(written, 30000);
 }
 
 }  // namespace
