@@ -3,6 +3,10 @@
 // format its file name asks for, and a frame sequence with its progress.
 // The panel only edits settings and says what the user asked for; IdeApp
 // runs the export (export_runner.h) on the render thread.
+//
+// A still's name or a sequence's pattern in a folder that does not exist
+// yet makes the folder rather than failing (a still's outcome line says
+// so); a folder that cannot be made is reported in words.
 #include <filesystem>
 #include <optional>
 #include <string>
