@@ -41,7 +41,6 @@ exporting::SceneRecord recordFor(const live::SceneSession& session, const Render
   record.nearPlane = job.camera.nearPlane;
   record.farPlane = job.camera.farPlane;
   record.mesh = job.mesh;
-  record.planeQuads = job.planeQuads;
   record.time = job.time;
   record.width = job.width;
   record.height = job.height;

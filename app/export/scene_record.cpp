@@ -257,9 +257,10 @@ SceneRecord captureScene(const live::SceneSession& scene, std::string program) {
     record.files.push_back(recordFile("include", file));
   }
   const fs::path& probe = scene.texturePath(live::TextureSlot::LightProbe);
-  if (!probe.empty()) record.files.push_back(recordFile("light probe", probe));
+  if (!probe.empty()) record.files.push_back(recordFile("light probe", absoluteNormal(probe)));
   const fs::path& normalMap = scene.texturePath(live::TextureSlot::NormalMap);
-  if (!normalMap.empty()) record.files.push_back(recordFile("normal map", normalMap));
+  if (!normalMap.empty()) record.files.push_back(recordFile("normal map", absoluteNormal(normalMap)));
+  record.planeQuads = scene.planeQuads();
   record.uniforms = live::presetJson(scene.shaders().uniforms());
   return record;
 }

@@ -52,8 +52,9 @@ std::string hashText(std::string_view bytes);
 // Reads and hashes one file; an unreadable file gets an empty hash.
 FileRecord recordFile(std::string role, const std::filesystem::path& file);
 
-// The record of what `scene` would draw now. The caller fills in the
-// camera, mesh, time and settings it uses (they live outside the session).
+// The record of what `scene` would draw now: its files, uniforms and plane
+// tessellation. The caller fills in the camera, mesh, time and settings it
+// uses (they live outside the session).
 SceneRecord captureScene(const live::SceneSession& scene, std::string program);
 
 std::string toJson(const SceneRecord& record);

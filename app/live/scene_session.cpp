@@ -29,6 +29,7 @@ Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader l
   auto teapot = render::makeTeapot();
   if (!teapot) return Error{teapot.error()};
   s.plane_ = render::GpuMesh::upload(render::makePlane(config.planeQuads));
+  s.planeQuads_ = config.planeQuads;
   s.teapot_ = render::GpuMesh::upload(*teapot);
   s.shaders_.reload("start");
   return s;

@@ -44,6 +44,8 @@ class SceneSession {
   ShaderSession& shaders() { return shaders_; }
   const ShaderSession& shaders() const { return shaders_; }
   const SceneFiles& files() const { return files_; }
+  // The plane's tessellation, quads per side, as loaded.
+  int planeQuads() const { return planeQuads_; }
 
   // Reads the image again; on failure the old texture stays and the message
   // says why.
@@ -60,6 +62,7 @@ class SceneSession {
   render::GpuMesh plane_;
   render::GpuMesh teapot_;
   render::SceneTextures textures_;
+  int planeQuads_ = 0;
 };
 
 }  // namespace ps::live

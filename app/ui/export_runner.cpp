@@ -1,6 +1,5 @@
 #include "ui/export_runner.h"
 
-#include <cmath>
 #include <string>
 #include <system_error>
 
@@ -68,10 +67,6 @@ exporting::SceneRecord recordScene(const ExportScene& scene) {
   record.nearPlane = scene.camera.nearPlane;
   record.farPlane = scene.camera.farPlane;
   record.mesh = scene.mesh;
-  // The session keeps no note of the subdivision it was made with, but the
-  // plane has (quads + 1)^2 vertices (render/plane.h).
-  const double side = std::sqrt(double(scene.session.mesh(live::MeshKind::Plane).vertexCount()));
-  record.planeQuads = std::max(1, int(std::lround(side)) - 1);
   record.time = scene.params.time;
   record.samples = scene.samples;
   return record;

@@ -30,7 +30,7 @@ struct ExportScene {
 };
 
 // captureScene's record plus what lives outside the session: the camera,
-// the mesh, the plane's subdivision, the time and the multisampling.
+// the mesh, the time and the multisampling.
 exporting::SceneRecord recordScene(const ExportScene& scene);
 
 // Renders the scene offscreen at the panel's size and writes it; what was
