@@ -315,6 +315,17 @@ Status moveIntoPlace(const fs::path& tmp, const fs::path& target, bool overwrite
   return fail(std::strerror(error));
 }
 
+// OpenImageIO reports a full disk as a failed write of pixel data, naming
+// the temporary file; say what the user can act on when space is the cause.
+// Uncompressed size is the most the file could need.
+std::string spaceHint(const fs::path& dir, const render::Image& image) {
+  std::error_code ec;
+  const fs::space_info space = fs::space(dir, ec);
+  const double needed = double(image.pixels.size()) * sizeof(float);
+  if (ec || double(space.available) >= needed) return {};
+  return " (the disk is full: " + std::to_string(space.available / 1024) + " KiB free in " + dir.string() + ")";
+}
+
 }  // namespace
 
 bool isFloatFormat(const fs::path& file) {
@@ -385,7 +396,7 @@ Status writeImage(const fs::path& file, const render::Image& image, const WriteO
   if (written.ok()) written = moveIntoPlace(tmp, file, options.overwrite);
   if (!written.ok()) {
     fs::remove(tmp, ec);
-    return fail("cannot write " + name + ": " + written.error());
+    return fail("cannot write " + name + ": " + written.error() + spaceHint(dir, image));
   }
   return {};
 }

@@ -5,9 +5,12 @@
 // whole file runs in seconds on llvmpipe.
 #include <gtest/gtest.h>
 
+#include <sys/mount.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -199,6 +202,25 @@ TEST_F(ExportCommandTest, AnUnwritableTargetGivesAClearErrorAndNoFile) {
   EXPECT_NE(run.output.find("not a directory"), std::string::npos) << run.output;
   for (const auto& entry : fs::directory_iterator(dir_))
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+// A full disk: a 64 KiB tmpfs cannot hold a 512x512 float EXR (4 MiB). Making
+// one needs the right to mount, which root has here and in CI; elsewhere the
+// test skips and says so.
+TEST_F(ExportCommandTest, AFullDiskGivesAClearErrorAndNoFile) {
+  PS_REQUIRE_GL_CONTEXT();
+  const fs::path small = dir_ / "small";
+  fs::create_directories(small);
+  if (::mount("tmpfs", small.c_str(), "tmpfs", 0, "size=64k") != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs to fill (" << std::strerror(errno) << "); needs root";
+  const RunResult run = render({"--size", "512x512", "--bits", "32", "--out", (small / "big.exr").string()});
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(small)) left.push_back(entry.path().filename().string());
+  ::umount(small.c_str());
+  EXPECT_EQ(run.exitCode, kExitInput) << run.output;
+  EXPECT_NE(run.output.find("cannot write " + (small / "big.exr").string()), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("the disk is full"), std::string::npos) << run.output;
+  EXPECT_TRUE(left.empty()) << "left behind: " << left.front();
 }
 
 TEST_F(ExportCommandTest, ASequenceIsNumberedSizedAndAnimated) {
