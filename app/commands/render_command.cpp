@@ -36,10 +36,7 @@ void applyUniforms(const RenderJob& job, live::ShaderSession& shaders) {
 
 exporting::SceneRecord recordFor(const live::SceneSession& session, const RenderJob& job) {
   exporting::SceneRecord record = exporting::captureScene(session, cli::versionString());
-  record.camera = job.camera.pose();
-  record.fovY = job.camera.fovY;
-  record.nearPlane = job.camera.nearPlane;
-  record.farPlane = job.camera.farPlane;
+  exporting::recordCamera(record, job.camera);
   record.mesh = job.mesh;
   record.time = job.time;
   record.width = job.width;

@@ -65,10 +65,7 @@ Result<RenderJob> jobFromImage(const std::string& image) {
   job.planeQuads = record->planeQuads;
   job.uniformsJson = record->uniforms;
   job.uniformsWhere = image + " (metadata)";
-  job.camera = render::OrbitCamera(record->camera);
-  job.camera.fovY = record->fovY;
-  job.camera.nearPlane = record->nearPlane;
-  job.camera.farPlane = record->farPlane;
+  job.camera = exporting::cameraOf(*record);
   job.mesh = record->mesh;
   job.time = record->time;
   job.width = record->width;

@@ -265,6 +265,21 @@ SceneRecord captureScene(const live::SceneSession& scene, std::string program) {
   return record;
 }
 
+void recordCamera(SceneRecord& record, const render::OrbitCamera& camera) {
+  record.camera = camera.pose();
+  record.fovY = camera.fovY;
+  record.nearPlane = camera.nearPlane;
+  record.farPlane = camera.farPlane;
+}
+
+render::OrbitCamera cameraOf(const SceneRecord& record) {
+  render::OrbitCamera camera(record.camera);
+  camera.fovY = record.fovY;
+  camera.nearPlane = record.nearPlane;
+  camera.farPlane = record.farPlane;
+  return camera;
+}
+
 std::string toJson(const SceneRecord& record) {
   json files = json::array();
   for (const FileRecord& file : record.files)

@@ -57,6 +57,10 @@ FileRecord recordFile(std::string role, const std::filesystem::path& file);
 // uses (they live outside the session).
 SceneRecord captureScene(const live::SceneSession& scene, std::string program);
 
+// The camera into a record and back: its pose and lens, all a render needs.
+void recordCamera(SceneRecord& record, const render::OrbitCamera& camera);
+render::OrbitCamera cameraOf(const SceneRecord& record);
+
 std::string toJson(const SceneRecord& record);
 // Fails in words on text that is not a record: bad JSON, a missing field,
 // a format newer than this program knows.

@@ -62,10 +62,7 @@ exporting::StillRequest requestFor(const ExportSettings& settings, ImageFormat f
 
 exporting::SceneRecord recordScene(const ExportScene& scene) {
   exporting::SceneRecord record = exporting::captureScene(scene.session, cli::versionString());
-  record.camera = scene.camera.pose();
-  record.fovY = scene.camera.fovY;
-  record.nearPlane = scene.camera.nearPlane;
-  record.farPlane = scene.camera.farPlane;
+  exporting::recordCamera(record, scene.camera);
   record.mesh = scene.mesh;
   record.time = scene.params.time;
   record.samples = scene.samples;
