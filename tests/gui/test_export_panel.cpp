@@ -4,6 +4,9 @@
 // in the scene record; pressing Export again takes a counter name instead
 // of replacing the file; With UI writes the whole window.
 //
+// With PS_SCREENSHOT_OUT set, it also takes the README's screenshot of the tab:
+//   PS_SCREENSHOT_OUT=images/ide_export.png xvfb-run -a build/tests/gui/gui_tests --gtest_filter='Export*Twice*'
+//
 // The widgets are found from the fixed layout (app/ui/ide_app.cpp,
 // drawPanels), the tab's grid (app/ui/export_layout.h) and ImGui's default
 // style, which the IDE does not change: 13-pixel font, frames 19 pixels
@@ -237,6 +240,11 @@ TEST_F(ExportPanel, ExportsTheSceneAtTwiceTheViewportWithoutOverwriting) {
   ASSERT_TRUE(waitForFile(doubled)) << "the 2x export wrote no export_0001.png; program log:\n" << app.log();
   auto twice = ps::io::loadImage(doubled);
   ASSERT_TRUE(twice) << twice.error();
+  // The README's picture of the Export tab, with the 2x export's result line.
+  if (const char* out = std::getenv("PS_SCREENSHOT_OUT"); out != nullptr && *out != '\0') {
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    EXPECT_TRUE(app.capture(out)) << "cannot write the screenshot to " << out;
+  }
   EXPECT_EQ(twice->width, 2 * single->width);
   EXPECT_EQ(twice->height, 2 * single->height);
   if (twice->width == 2 * single->width && twice->height == 2 * single->height) {
