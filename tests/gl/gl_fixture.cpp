@@ -188,4 +188,32 @@ glm::dvec4 pixel(const render::Image& image, int x, int y) {
   return {p[0], p[1], p[2], image.channels > 3 ? p[3] : 1.0};
 }
 
+OffPlaneCounts samplePlane(const render::Image& image, const render::OrbitCamera& camera, int step, double margin,
+                           const std::function<void(const PlanePixel&)>& visit) {
+  OffPlaneCounts counts;
+  const ProjectedQuad outline(camera, image.width, image.height);
+  if (image.empty() || !outline.valid()) return counts;
+  for (int y = step / 2; y < image.height; y += step) {
+    for (int x = step / 2; x < image.width; x += step) {
+      const glm::dvec2 centre(x + 0.5, y + 0.5);
+      const double inside = outline.insideDistance(centre);
+      const glm::dvec4 got = pixel(image, x, y);
+      if (inside < -margin) {
+        ++counts.offPlane;
+        if (got.r != 0.0 || got.g != 0.0 || got.b != 0.0) ++counts.offPlaneLit;
+        continue;
+      }
+      if (inside <= margin) continue;
+      const auto hit = hitGround(rayThroughImagePoint(camera, image.width, image.height, centre.x, centre.y));
+      if (!hit || std::abs(hit->x) > render::kPlaneHalfSize || std::abs(hit->z) > render::kPlaneHalfSize) {
+        ADD_FAILURE() << "test geometry: pixel (" << x << ", " << y << ") is inside the projected outline but its ray "
+                      << "misses the plane";
+        continue;
+      }
+      visit({x, y, *hit, got});
+    }
+  }
+  return counts;
+}
+
 }  // namespace ps::test

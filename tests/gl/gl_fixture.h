@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -112,5 +113,27 @@ class ProjectedQuad {
 
 // Pixel (i, j) of an RGBA image, as doubles.
 glm::dvec4 pixel(const render::Image& image, int x, int y);
+
+// What sampling the plane's picture found off the plane: pixels that must
+// be the clear colour, and how many of them were not black.
+struct OffPlaneCounts {
+  int offPlane = 0;
+  int offPlaneLit = 0;
+};
+
+struct PlanePixel {
+  int x, y;            // the pixel
+  glm::dvec3 hit;      // where its centre's ray meets the plane
+  glm::dvec4 rendered;
+};
+
+// Samples an image of the plane seen by `camera` on a grid (every `step`
+// pixels, starting at step / 2): pixels more than `margin` pixels outside the
+// plane's outline are counted in the result, pixels more than `margin`
+// inside are handed to `visit` with their ground point, and the ones near
+// the edge, which antialiasing blends, are skipped. An inside pixel whose
+// ray misses the plane is a test failure (the test's geometry is wrong).
+OffPlaneCounts samplePlane(const render::Image& image, const render::OrbitCamera& camera, int step, double margin,
+                           const std::function<void(const PlanePixel&)>& visit);
 
 }  // namespace ps::test

@@ -103,48 +103,31 @@ class LightProbeTest : public GlTest {
     const render::Image image = test::renderFrame(*program_, *plane_, camera, render::defaultSceneParams(), textures_,
                                                   kWidth, kHeight);
     if (image.empty()) return t;
-    const test::ProjectedQuad outline(camera, kWidth, kHeight);
-    if (!outline.valid()) return t;
-    for (int y = kGridStep / 2; y < kHeight; y += kGridStep) {
-      for (int x = kGridStep / 2; x < kWidth; x += kGridStep) {
-        const glm::dvec2 centre(x + 0.5, y + 0.5);
-        const double inside = outline.insideDistance(centre);
-        const glm::dvec4 got = test::pixel(image, x, y);
-        if (inside < -kEdgeMargin) {
-          ++t.offPlane;
-          if (got.r != 0.0 || got.g != 0.0 || got.b != 0.0) ++t.offPlaneLit;
-          continue;
-        }
-        if (inside <= kEdgeMargin) continue;
-        const auto hit = test::hitGround(test::rayThroughImagePoint(camera, kWidth, kHeight, centre.x, centre.y));
-        if (!hit || std::abs(hit->x) > render::kPlaneHalfSize || std::abs(hit->z) > render::kPlaneHalfSize) {
-          ADD_FAILURE() << "test geometry: pixel (" << x << ", " << y << ") is inside the projected outline but its ray "
-                        << "misses the plane";
-          continue;
-        }
-        glm::dvec3 R;
-        const glm::dvec2 uv = mirrorProbeUv(camera, *hit, {0.0, 1.0, 0.0}, &R);
-        // The probe converter's mapping (render/probe_mapping) must agree,
-        // or a converted probe would show the wrong part of the scene.
-        const glm::dvec2 library(render::directionToProbeUv(glm::vec3(R)));
-        t.maxMappingDisagreement = std::max(t.maxMappingDisagreement, glm::length(library - uv));
-        if (std::min({uv.x, uv.y, 1.0 - uv.x, 1.0 - uv.y}) < kBorderMargin) continue;
-        t.uvMin = glm::min(t.uvMin, uv);
-        t.uvMax = glm::max(t.uvMax, uv);
-        const glm::dvec3 expected = pattern(uv);
-        ++t.compared;
-        for (int c = 0; c < 3; ++c) {
-          const double error = std::abs(got[c] - expected[c]);
-          if (error > t.maxError) {
-            t.maxError = error;
-            std::ostringstream s;
-            s << "pixel (" << x << ", " << y << ") world (" << hit->x << ", " << hit->z << ") probe uv (" << uv.x
-              << ", " << uv.y << ") channel " << c << ": rendered " << got[c] << ", expected " << expected[c];
-            t.worst = s.str();
-          }
+    const test::OffPlaneCounts off = test::samplePlane(image, camera, kGridStep, kEdgeMargin, [&](const test::PlanePixel& p) {
+      glm::dvec3 R;
+      const glm::dvec2 uv = mirrorProbeUv(camera, p.hit, {0.0, 1.0, 0.0}, &R);
+      // The probe converter's mapping (render/probe_mapping) must agree,
+      // or a converted probe would show the wrong part of the scene.
+      const glm::dvec2 library(render::directionToProbeUv(glm::vec3(R)));
+      t.maxMappingDisagreement = std::max(t.maxMappingDisagreement, glm::length(library - uv));
+      if (std::min({uv.x, uv.y, 1.0 - uv.x, 1.0 - uv.y}) < kBorderMargin) return;
+      t.uvMin = glm::min(t.uvMin, uv);
+      t.uvMax = glm::max(t.uvMax, uv);
+      const glm::dvec3 expected = pattern(uv);
+      ++t.compared;
+      for (int c = 0; c < 3; ++c) {
+        const double error = std::abs(p.rendered[c] - expected[c]);
+        if (error > t.maxError) {
+          t.maxError = error;
+          std::ostringstream s;
+          s << "pixel (" << p.x << ", " << p.y << ") world (" << p.hit.x << ", " << p.hit.z << ") probe uv (" << uv.x
+            << ", " << uv.y << ") channel " << c << ": rendered " << p.rendered[c] << ", expected " << expected[c];
+          t.worst = s.str();
         }
       }
-    }
+    });
+    t.offPlane = off.offPlane;
+    t.offPlaneLit = off.offPlaneLit;
     return t;
   }
 

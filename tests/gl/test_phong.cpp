@@ -59,42 +59,25 @@ class PhongTest : public GlTest {
     Tally t;
     const render::Image image = test::renderFrame(*program_, *plane_, camera, params, textures_, kWidth, kHeight);
     if (image.empty()) return t;
-    const test::ProjectedQuad outline(camera, kWidth, kHeight);
-    if (!outline.valid()) return t;
     const glm::dvec3 eye(camera.position());
     const glm::dvec3 N(0.0, 1.0, 0.0);
-    for (int y = kGridStep / 2; y < kHeight; y += kGridStep) {
-      for (int x = kGridStep / 2; x < kWidth; x += kGridStep) {
-        const glm::dvec2 centre(x + 0.5, y + 0.5);
-        const double inside = outline.insideDistance(centre);
-        const glm::dvec4 got = test::pixel(image, x, y);
-        if (inside < -kEdgeMargin) {
-          ++t.offPlane;
-          if (got.r != 0.0 || got.g != 0.0 || got.b != 0.0) ++t.offPlaneLit;
-          continue;
-        }
-        if (inside <= kEdgeMargin) continue;
-        const auto hit = test::hitGround(test::rayThroughImagePoint(camera, kWidth, kHeight, centre.x, centre.y));
-        if (!hit || std::abs(hit->x) > render::kPlaneHalfSize || std::abs(hit->z) > render::kPlaneHalfSize) {
-          ADD_FAILURE() << "test geometry: pixel (" << x << ", " << y << ") is inside the projected outline but its ray "
-                        << "misses the plane";
-          continue;
-        }
-        const PhongTerms expected = phongReference(*hit, N, eye, params);
-        ++t.compared;
-        if (std::max({expected.specular.r, expected.specular.g, expected.specular.b}) >= 0.1) ++t.withSpecular;
-        for (int c = 0; c < 3; ++c) {
-          const double error = std::abs(got[c] - expected.total[c]);
-          if (error > t.maxError) {
-            t.maxError = error;
-            std::ostringstream s;
-            s << "pixel (" << x << ", " << y << ") world (" << hit->x << ", " << hit->z << ") channel " << c
-              << ": rendered " << got[c] << ", equation (1) gives " << expected.total[c];
-            t.worst = s.str();
-          }
+    const test::OffPlaneCounts off = test::samplePlane(image, camera, kGridStep, kEdgeMargin, [&](const test::PlanePixel& p) {
+      const PhongTerms expected = phongReference(p.hit, N, eye, params);
+      ++t.compared;
+      if (std::max({expected.specular.r, expected.specular.g, expected.specular.b}) >= 0.1) ++t.withSpecular;
+      for (int c = 0; c < 3; ++c) {
+        const double error = std::abs(p.rendered[c] - expected.total[c]);
+        if (error > t.maxError) {
+          t.maxError = error;
+          std::ostringstream s;
+          s << "pixel (" << p.x << ", " << p.y << ") world (" << p.hit.x << ", " << p.hit.z << ") channel " << c
+            << ": rendered " << p.rendered[c] << ", equation (1) gives " << expected.total[c];
+          t.worst = s.str();
         }
       }
-    }
+    });
+    t.offPlane = off.offPlane;
+    t.offPlaneLit = off.offPlaneLit;
     return t;
   }
 

@@ -167,31 +167,23 @@ class UniformOverrideTest : public GlTest {
   Tally compareWithEquationOne(const render::Image& image, const render::SceneParams& expected,
                                const render::SceneParams& other) {
     Tally t;
-    const test::ProjectedQuad outline(camera_, kWidth, kHeight);
-    if (image.empty() || !outline.valid()) return t;
     const glm::dvec3 eye(camera_.position());
     const glm::dvec3 N(0.0, 1.0, 0.0);
-    for (int y = kGridStep / 2; y < kHeight; y += kGridStep) {
-      for (int x = kGridStep / 2; x < kWidth; x += kGridStep) {
-        const glm::dvec2 centre(x + 0.5, y + 0.5);
-        if (outline.insideDistance(centre) <= kEdgeMargin) continue;
-        const auto hit = test::hitGround(test::rayThroughImagePoint(camera_, kWidth, kHeight, centre.x, centre.y));
-        if (!hit) continue;
-        const glm::dvec4 got = test::pixel(image, x, y);
-        const glm::dvec3 want = test::phongReference(*hit, N, eye, expected).total;
-        const glm::dvec3 otherWant = test::phongReference(*hit, N, eye, other).total;
-        ++t.compared;
-        const double error = maxChannelDifference(got, glm::dvec4(want, 1.0));
-        if (error > t.maxError) {
-          t.maxError = error;
-          std::ostringstream s;
-          s << "pixel (" << x << ", " << y << "): rendered (" << got.r << ", " << got.g << ", " << got.b
-            << "), equation (1) gives (" << want.r << ", " << want.g << ", " << want.b << ")";
-          t.worst = s.str();
-        }
-        t.differFromOther += maxChannelDifference(got, glm::dvec4(otherWant, 1.0)) > kDiffers;
+    test::samplePlane(image, camera_, kGridStep, kEdgeMargin, [&](const test::PlanePixel& p) {
+      const glm::dvec4& got = p.rendered;
+      const glm::dvec3 want = test::phongReference(p.hit, N, eye, expected).total;
+      const glm::dvec3 otherWant = test::phongReference(p.hit, N, eye, other).total;
+      ++t.compared;
+      const double error = maxChannelDifference(got, glm::dvec4(want, 1.0));
+      if (error > t.maxError) {
+        t.maxError = error;
+        std::ostringstream s;
+        s << "pixel (" << p.x << ", " << p.y << "): rendered (" << got.r << ", " << got.g << ", " << got.b
+          << "), equation (1) gives (" << want.r << ", " << want.g << ", " << want.b << ")";
+        t.worst = s.str();
       }
-    }
+      t.differFromOther += maxChannelDifference(got, glm::dvec4(otherWant, 1.0)) > kDiffers;
+    });
     return t;
   }
 
