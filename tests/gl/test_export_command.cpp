@@ -146,7 +146,7 @@ TEST_F(ExportCommandTest, FromImageRendersTheSameImagePixelForPixel) {
   const fs::path plainDefault = dir_ / "default.png";
   ASSERT_EQ(render({"--size", "80x60", "--out", plainDefault.string()}).exitCode, 0);
 
-  // From another directory, so relative paths would not do.
+  // Nothing but the image: every setting comes from its record.
   const fs::path again = dir_ / "again.png";
   const RunResult second = runProgram({"render", "--from-image", shot.string(), "--out", again.string()});
   ASSERT_EQ(second.exitCode, 0) << second.output;
