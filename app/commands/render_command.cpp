@@ -27,23 +27,22 @@ void say(const std::string& message) {
 // Problems are reported and the other values still apply.
 void applyUniforms(const RenderJob& job, live::ShaderSession& shaders) {
   if (!job.uniformsWhere.empty()) {
-    for (const auto& problem : live::applyPresetJson(job.uniformsJson, job.uniformsWhere, shaders.uniforms()).problems)
+    for (const auto& problem : live::applyPresetJson(job.scene.uniforms, job.uniformsWhere, shaders.uniforms()).problems)
       say(problem);
     return;
   }
   for (const auto& problem : applyUniformOverrides(job.overrides, shaders)) say(problem);
 }
 
+// The job's settings with what the loaded session says about its sources:
+// the files as they are now (hashes), the uniform values as applied.
 exporting::SceneRecord recordFor(const live::SceneSession& session, const RenderJob& job) {
-  exporting::SceneRecord record = exporting::captureScene(session, cli::versionString());
-  exporting::recordCamera(record, job.camera);
-  record.mesh = job.mesh;
-  record.time = job.time;
-  record.width = job.width;
-  record.height = job.height;
-  record.samples = job.samples;
-  record.supersample = job.supersample;
-  record.transparent = job.transparent;
+  exporting::SceneRecord captured = exporting::captureScene(session, cli::versionString());
+  exporting::SceneRecord record = job.scene;
+  record.program = std::move(captured.program);
+  record.files = std::move(captured.files);
+  record.uniforms = std::move(captured.uniforms);
+  record.planeQuads = captured.planeQuads;
   return record;
 }
 
@@ -51,7 +50,8 @@ int renderStill(const cli::RenderOptions& options, const RenderJob& job, const r
                 const render::UniformHook& hook, exporting::SceneRecord record) {
   exporting::StillRequest request;
   request.out = options.out;
-  request.settings = {job.width, job.height, job.supersample, job.samples, job.transparent};
+  const exporting::SceneRecord& s = job.scene;
+  request.settings = {s.width, s.height, s.supersample, s.samples, s.transparent};
   request.write.bitsPerChannel = options.bits;
   request.write.jpegQuality = options.quality;
   // Written through a temporary file and a rename: a failure leaves no
@@ -78,7 +78,7 @@ int runRender(const cli::RenderOptions& options) {
     say(context.error());
     return kExitEnvironment;
   }
-  auto session = live::SceneSession::load({job->files, job->planeQuads}, io::loadImage);
+  auto session = live::SceneSession::load({job->files, job->scene.planeQuads}, io::loadImage);
   if (!session) {
     say(session.error());
     return kExitInput;
@@ -92,12 +92,13 @@ int runRender(const cli::RenderOptions& options) {
   applyUniforms(*job, shaders);
 
   render::SceneParams params = render::defaultSceneParams();
-  params.time = job->time;
-  const render::FrameInputs in{shaders.program(), session->mesh(job->mesh), job->camera, params, session->textures()};
+  params.time = job->scene.time;
+  const render::OrbitCamera camera = exporting::cameraOf(job->scene);
+  const render::FrameInputs in{shaders.program(), session->mesh(job->scene.mesh), camera, params, session->textures()};
   const render::UniformHook hook = [&](const gl::Program& program) { shaders.uniforms().apply(program); };
   exporting::SceneRecord record = recordFor(*session, *job);
   if (options.frames || options.out == "-")
-    return runSequence(options, in, hook, std::move(record), job->transparent, job->supersample);
+    return runSequence(options, in, hook, std::move(record));
   return renderStill(options, *job, in, hook, std::move(record));
 }
 

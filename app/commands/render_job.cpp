@@ -11,15 +11,17 @@ Result<RenderJob> jobFromOptions(const cli::RenderOptions& options) {
   if (!files) return fail(files.error());
   RenderJob job;
   job.files = *files;
-  job.planeQuads = options.planeQuads;
   job.overrides = options.uniforms;
-  job.mesh = meshKind(options.mesh);
-  job.time = options.time;
-  job.width = options.size.width;
-  job.height = options.size.height;
-  job.samples = options.samples;
-  job.supersample = options.supersample;
-  job.transparent = options.transparent;
+  exporting::SceneRecord& s = job.scene;
+  exporting::recordCamera(s, render::OrbitCamera());
+  s.planeQuads = options.planeQuads;
+  s.mesh = meshKind(options.mesh);
+  s.time = options.time;
+  s.width = options.size.width;
+  s.height = options.size.height;
+  s.samples = options.samples;
+  s.supersample = options.supersample;
+  s.transparent = options.transparent;
   return job;
 }
 
@@ -62,17 +64,8 @@ Result<RenderJob> jobFromImage(const std::string& image) {
   if (!missing.empty()) return fail(missing);
   for (const auto& changed : exporting::changedSources(*record)) job.warnings.push_back(changed);
 
-  job.planeQuads = record->planeQuads;
-  job.uniformsJson = record->uniforms;
+  job.scene = std::move(*record);
   job.uniformsWhere = image + " (metadata)";
-  job.camera = exporting::cameraOf(*record);
-  job.mesh = record->mesh;
-  job.time = record->time;
-  job.width = record->width;
-  job.height = record->height;
-  job.samples = record->samples;
-  job.supersample = record->supersample;
-  job.transparent = record->transparent;
   return job;
 }
 

@@ -7,27 +7,20 @@
 
 #include "base/result.h"
 #include "cli/options.h"
+#include "export/scene_record.h"
 #include "live/scene_session.h"
-#include "render/camera.h"
 
 namespace ps::commands {
 
 struct RenderJob {
   live::SceneFiles files;
-  int planeQuads = 256;
-  // The uniform values: a preset's JSON text from metadata (with where it
-  // came from, for messages), or the command line's --preset and --set.
-  std::string uniformsJson;
+  // The camera, mesh, tessellation, time, size and settings, in the form
+  // the image's metadata keeps them. From an image, its uniforms too.
+  exporting::SceneRecord scene;
+  // Where record.uniforms came from, for messages; empty when the values
+  // are the command line's --preset and --set instead.
   std::string uniformsWhere;
   cli::UniformOverrides overrides;
-  render::OrbitCamera camera;
-  live::MeshKind mesh = live::MeshKind::Plane;
-  float time = 0.0f;
-  int width = 0;
-  int height = 0;
-  int samples = 4;
-  int supersample = 1;
-  bool transparent = false;
   // Sources that differ from what the image was made from: said, not fatal.
   std::vector<std::string> warnings;
 };

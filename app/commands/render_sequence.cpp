@@ -11,8 +11,8 @@
 namespace ps::commands {
 
 int runSequence(const cli::RenderOptions& options, const render::FrameInputs& in,
-                const render::UniformHook& userUniforms, exporting::SceneRecord record, bool transparent,
-                int supersample) {
+                const render::UniformHook& userUniforms, exporting::SceneRecord record) {
+  const bool transparent = record.transparent;
   exporting::SequenceSettings settings;
   settings.out = options.out;
   settings.frames = options.frames.value_or(1);
@@ -21,7 +21,7 @@ int runSequence(const cli::RenderOptions& options, const render::FrameInputs& in
   settings.width = record.width;
   settings.height = record.height;
   settings.samples = record.samples;
-  settings.supersample = supersample;
+  settings.supersample = record.supersample;
   settings.transparent = transparent;
   settings.readback =
       options.readback == cli::ReadbackChoice::Sync ? exporting::Readback::Sync : exporting::Readback::Async;

@@ -7,10 +7,9 @@
 
 namespace ps::commands {
 
-// `in` is the first frame's scene; each frame gets its own time. Returns an
-// exit status.
+// `in` is the first frame's scene; each frame gets its own time. The
+// record gives the size and settings. Returns an exit status.
 int runSequence(const cli::RenderOptions& options, const render::FrameInputs& in,
-                const render::UniformHook& userUniforms, exporting::SceneRecord record, bool transparent,
-                int supersample);
+                const render::UniformHook& userUniforms, exporting::SceneRecord record);
 
 }  // namespace ps::commands
