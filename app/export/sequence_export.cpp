@@ -104,6 +104,8 @@ Result<std::unique_ptr<SequenceExport>> SequenceExport::start(const SequenceSett
 }
 
 Status SequenceExport::encode(std::int64_t index, const render::Image& drawn) {
+  // AsyncReadback hands back an empty image when the driver would not map its buffer.
+  if (drawn.empty()) return fail("frame " + std::to_string(index) + " could not be read back from the GPU");
   render::Image image = render::downsample(drawn, settings_.supersample);
   if (!pattern_) {
     unpremultiply(image);

@@ -90,12 +90,7 @@ std::optional<ReadbackFrame> AsyncReadback::collect(bool wait) {
       static_cast<const float*>(glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(bytes()), GL_MAP_READ_BIT));
   if (bottomUp) {
     frame.image = Image(width_, height_, 4);
-    // GL's rows start at the bottom; images start at the top.
-    const std::size_t row = std::size_t(width_) * 4;
-    for (int y = 0; y < height_; ++y) {
-      std::copy_n(bottomUp + std::size_t(height_ - 1 - y) * row, row,
-                  frame.image.pixels.begin() + std::ptrdiff_t(std::size_t(y) * row));
-    }
+    copyRowsFlipped(bottomUp, frame.image.pixels.data(), width_, height_, 4);
     glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
   }
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);

@@ -3,6 +3,7 @@
 // interleaved, values as stored (no colour-space conversion), 8-bit files
 // scaled to [0,1]. The core never decodes files itself; app/io does that, so
 // the core links no image library.
+#include <algorithm>
 #include <cassert>
 #include <cstddef>
 #include <vector>
@@ -24,5 +25,13 @@ struct Image {
   float* at(int x, int y) { return &pixels[(std::size_t(y) * width + x) * channels]; }
   const float* at(int x, int y) const { return &pixels[(std::size_t(y) * width + x) * channels]; }
 };
+
+// GL keeps rows bottom first and an Image top first; the same swap goes
+// either way. Copies `height` rows of `width * channels` floats from src to
+// dst in reverse row order (src and dst must not overlap).
+inline void copyRowsFlipped(const float* src, float* dst, int width, int height, int channels) {
+  const std::size_t row = std::size_t(width) * std::size_t(channels);
+  for (int y = 0; y < height; ++y) std::copy_n(src + std::size_t(height - 1 - y) * row, row, dst + std::size_t(y) * row);
+}
 
 }  // namespace ps::render

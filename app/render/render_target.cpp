@@ -67,11 +67,7 @@ Image RenderTarget::readPixels() const {
   std::vector<float> bottomUp(image.pixels.size());
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, bottomUp.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  const std::size_t row = std::size_t(width_) * 4;
-  for (int y = 0; y < height_; ++y) {
-    std::copy_n(bottomUp.begin() + std::ptrdiff_t(std::size_t(height_ - 1 - y) * row), row,
-                image.pixels.begin() + std::ptrdiff_t(std::size_t(y) * row));
-  }
+  copyRowsFlipped(bottomUp.data(), image.pixels.data(), width_, height_, 4);
   return image;
 }
 

@@ -7,11 +7,7 @@ namespace ps::render {
 
 gl::Texture2D uploadTexture(const Image& image, GLenum wrap) {
   std::vector<float> bottomUp(image.pixels.size());
-  const std::size_t row = std::size_t(image.width) * image.channels;
-  for (int y = 0; y < image.height; ++y) {
-    std::copy_n(image.pixels.begin() + std::ptrdiff_t(std::size_t(image.height - 1 - y) * row), row,
-                bottomUp.begin() + std::ptrdiff_t(std::size_t(y) * row));
-  }
+  copyRowsFlipped(image.pixels.data(), bottomUp.data(), image.width, image.height, image.channels);
   return gl::Texture2D::create({image.width, image.height, GL_RGBA16F, true, wrap}, image.channels, bottomUp.data());
 }
 

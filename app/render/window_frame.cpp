@@ -33,11 +33,7 @@ Result<Image> readWindowPixels(int width, int height) {
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     return fail("cannot read the window back: GL error " + std::to_string(error));
   Image image(width, height, 4);
-  const std::size_t row = std::size_t(width) * 4;
-  for (int y = 0; y < height; ++y) {
-    std::copy_n(bottomUp.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row), row,
-                image.pixels.begin() + std::ptrdiff_t(std::size_t(y) * row));
-  }
+  copyRowsFlipped(bottomUp.data(), image.pixels.data(), width, height, 4);
   for (std::size_t p = 3; p < image.pixels.size(); p += 4) image.pixels[p] = 1.0f;
   return image;
 }
