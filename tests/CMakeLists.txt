@@ -1,10 +1,10 @@
 include(GoogleTest)
 
-# Tests find the repository's files (shaders, teapot data) and ../shared/data
-# through these two paths; nothing is copied into the build tree.
+# Tests find the repository's files (shaders, images, assets, teapot data)
+# through this path and read nothing outside the repository: a user's clone
+# stands alone.
 set(PS_TEST_DEFINITIONS
-  PS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  PS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  PS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(unit)
 add_subdirectory(gl)

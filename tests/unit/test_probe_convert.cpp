@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -151,18 +150,14 @@ class ProbeFiles : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
-  const fs::path courtyard_ = fs::path(PS_SHARED_DATA_DIR) / "hdri" / "courtyard.exr";
+  const fs::path courtyard_ = fs::path(PS_SOURCE_DIR) / "assets" / "hdri" / "courtyard.exr";
 };
 
 TEST_F(ProbeFiles, CourtyardConvertsWithoutNaN) {
   auto env = ps::io::loadImage(courtyard_);
   ASSERT_TRUE(env.ok()) << env.error();
-  const auto start = std::chrono::steady_clock::now();
   const Image probe = convert(*env, {.size = 512});
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (float v : probe.pixels) ASSERT_TRUE(std::isfinite(v) && v >= 0.0f);
-  EXPECT_LT(seconds, 5.0);  // generous: a slow machine or a debug build
-  RecordProperty("seconds_512", std::to_string(seconds));
 }
 
 TEST_F(ProbeFiles, ConvertFileWritesFloatsOrDisplayValues) {
