@@ -40,6 +40,28 @@ function(ps_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
 endfunction()
 
+# Each app/ folder is one target, and a target sees only the headers of the
+# targets it links. There is no include root for all of app/: each folder is
+# exposed through a root of its own (build/layers/<target>/<folder> links to
+# app/<folder>), so #include "gl/program.h" compiles only in a target that
+# links ps_gl, and a layer that reaches up or sideways fails to build instead
+# of quietly coupling the two. tests/layers checks the rules a compiler cannot
+# (no GLFW, ImGui or OpenImageIO in the core; no gl* calls in ui).
+function(ps_layer target folder)
+  set(root "${PROJECT_BINARY_DIR}/layers/${target}")
+  if(NOT EXISTS "${root}/${folder}")
+    file(MAKE_DIRECTORY "${root}")
+    file(CREATE_LINK "${PROJECT_SOURCE_DIR}/app/${folder}" "${root}/${folder}" SYMBOLIC)
+  endif()
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${target} INTERFACE "${root}")
+  else()
+    target_include_directories(${target} PUBLIC "${root}")
+    ps_target_warnings(${target})
+  endif()
+endfunction()
+
 # Where the program looks for shaders/ and images/ when a relative path is not
 # found in the current directory: the source tree (for a build) and the
 # install prefix (for an installed copy).

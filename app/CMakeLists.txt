@@ -1,11 +1,17 @@
-# One folder, one layer. Dependencies point one way:
-#   gl <- render <- live <- export <- commands <- ui <- main;  io and platform
-#   sit beside them (export writes through io).
-# gl, render and live must not see GLFW, ImGui or OpenImageIO, so that a binary
-# built from them alone can travel to a machine without those libraries.
+# One folder, one target, one layer. Dependencies point one way:
+#   base <- gl <- render <- shader <- uniforms <- live <- export <- commands <- ui <- main
+#   base <- watch <- shader;  base <- io <- export;  gl <- platform;  base <- cli
+# The core (gl, render, and the live layer: watch, shader, uniforms, live)
+# must not see GLFW, ImGui or OpenImageIO, so that a binary built from it
+# alone travels to a machine without those libraries; io sees no GL, so the
+# image tools need no context. ps_layer (top-level CMakeLists.txt) makes a
+# wrong #include fail to compile, and tests/layers checks the rest.
 add_subdirectory(base)
 add_subdirectory(gl)
 add_subdirectory(render)
+add_subdirectory(watch)
+add_subdirectory(shader)
+add_subdirectory(uniforms)
 add_subdirectory(live)
 add_subdirectory(io)
 add_subdirectory(export)

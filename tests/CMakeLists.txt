@@ -9,3 +9,4 @@ set(PS_TEST_DEFINITIONS
 add_subdirectory(unit)
 add_subdirectory(gl)
 add_subdirectory(gui)
+add_subdirectory(layers)

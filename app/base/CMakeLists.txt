@@ -1,3 +1,5 @@
-# Header-only vocabulary shared by every layer (Result, Error).
-add_library(ps_base INTERFACE)
-target_include_directories(ps_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# Vocabulary and maths shared by every layer, with no GL, window or image
+# library: Result and Error, the decoded Image, the probe mappings.
+add_library(ps_base STATIC probe_mapping.cpp)
+ps_layer(ps_base base)
+target_link_libraries(ps_base PUBLIC glm::glm)

@@ -2,8 +2,7 @@
 # layer links the core (gl, render, live), the EGL glue and the option
 # parser, and no image library, window system or ImGui.
 add_library(ps_bench STATIC bench_reload.cpp)
-ps_target_warnings(ps_bench)
-target_include_directories(ps_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+ps_layer(ps_bench bench)
 target_link_libraries(ps_bench PUBLIC ps_cli ps_live ps_platform_egl PRIVATE nlohmann_json::nlohmann_json)
 
 # The travelling binary: GL, EGL, GLEW and the C++ runtime only (README,

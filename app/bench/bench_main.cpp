@@ -17,8 +17,8 @@
 
 namespace {
 
-ps::Result<ps::render::Image> plainTexture(const std::filesystem::path&) {
-  ps::render::Image image(4, 4, 4);
+ps::Result<ps::Image> plainTexture(const std::filesystem::path&) {
+  ps::Image image(4, 4, 4);
   for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
     image.pixels[i] = 0.5f;  // a flat tangent-space normal, (0, 0, 1)
     image.pixels[i + 1] = 0.5f;

@@ -26,13 +26,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "cli/data_paths.h"
-#include "live/atomic_write.h"
-#include "live/file_watcher.h"
+#include "watch/atomic_write.h"
+#include "watch/file_watcher.h"
 #include "live/live_reloader.h"
 #include "live/scene_session.h"
-#include "live/text_file.h"
+#include "watch/text_file.h"
 #include "platform/egl_context.h"
 #include "render/camera.h"
 #include "render/render_target.h"
@@ -41,10 +41,6 @@
 #include "render/window_frame.h"
 
 namespace ps::bench {
-
-using commands::kExitEnvironment;
-using commands::kExitInput;
-using commands::kExitOk;
 
 namespace {
 
@@ -428,17 +424,17 @@ int runBenchReload(const cli::BenchReloadOptions& options, const live::ImageLoad
   auto shipped = shippedSceneFiles();
   if (!shipped) {
     std::cerr << me << shipped.error() << "\n";
-    return kExitInput;
+    return cli::kExitInput;
   }
   auto context = platform::EglContext::create();
   if (!context) {
     std::cerr << me << context.error() << "\n";
-    return kExitEnvironment;
+    return cli::kExitEnvironment;
   }
   auto dir = TempDir::create();
   if (!dir) {
     std::cerr << me << dir.error() << "\n";
-    return kExitInput;
+    return cli::kExitInput;
   }
   live::SceneFiles files = *shipped;
   files.vertex = dir->path() / shipped->vertex.filename();
@@ -448,28 +444,28 @@ int runBenchReload(const cli::BenchReloadOptions& options, const live::ImageLoad
     fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
     if (ec) {
       std::cerr << me << "cannot copy " << from.string() << " to " << to.string() << ": " << ec.message() << "\n";
-      return kExitInput;
+      return cli::kExitInput;
     }
   }
   auto baseText = live::readTextFile(files.fragment);
   if (!baseText) {
     std::cerr << me << baseText.error() << "\n";
-    return kExitInput;
+    return cli::kExitInput;
   }
 
   auto scene = live::SceneSession::load({files, kPlaneQuads}, loadImage);
   if (!scene) {
     std::cerr << me << scene.error() << "\n";
-    return kExitInput;
+    return cli::kExitInput;
   }
   if (!scene->shaders().history().back().ok) {
     std::cerr << me << "the shipped shaders do not build:\n" << scene->shaders().lastOutcome().report();
-    return kExitInput;
+    return cli::kExitInput;
   }
   auto target = render::RenderTarget::create(options.size.width, options.size.height, kSamples);
   if (!target) {
     std::cerr << me << target.error() << "\n";
-    return kExitInput;
+    return cli::kExitInput;
   }
 
   // The signal outlives the watcher, whose thread calls it.
@@ -498,7 +494,7 @@ int runBenchReload(const cli::BenchReloadOptions& options, const live::ImageLoad
       const auto saveStart = Clock::now();
       if (auto saved = save(style, files.fragment, text); !saved) {
         std::cerr << me << saved.error() << "\n";
-        return kExitInput;
+        return cli::kExitInput;
       }
       auto sample = bench.awaitRebuild(saveStart + saveTimeout, saveStart);
       if (!sample) {
@@ -593,18 +589,18 @@ int runBenchReload(const cli::BenchReloadOptions& options, const live::ImageLoad
   if (!options.json.empty()) {
     if (auto problem = jsonPathProblem(options.json, json); !problem.empty()) {
       std::cerr << me << problem << "\n";
-      return kExitInput;
+      return cli::kExitInput;
     }
   }
   for (const auto& r : results) {
     if (r.samples.empty()) {
       std::cerr << me << "the " << styleLabel(r.style) << " saves never reloaded: " << r.firstFailure << "\n";
-      return kExitEnvironment;
+      return cli::kExitEnvironment;
     }
   }
   if (timeouts + failed + extra > 0)
     std::cerr << me << timeouts << " timeouts, " << failed << " failed builds, " << extra << " extra rebuilds\n";
-  return kExitOk;
+  return cli::kExitOk;
 }
 
 }  // namespace ps::bench

@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "commands/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "io/normal_map_gen.h"
 #include "io/probe_convert.h"
 
@@ -14,9 +14,9 @@ int runProbe(const cli::ProbeOptions& options) {
   settings.exposure = options.exposure;
   if (auto done = io::convertProbeFile(options.in, options.out, settings); !done) {
     std::cerr << "ProgrammableShading probe: " << done.error() << "\n";
-    return kExitInput;
+    return cli::kExitInput;
   }
-  return kExitOk;
+  return cli::kExitOk;
 }
 
 int runNormalMap(const cli::NormalMapOptions& options) {
@@ -24,9 +24,9 @@ int runNormalMap(const cli::NormalMapOptions& options) {
   settings.size = options.size;
   if (auto done = io::writeNormalMapFile(options.out, settings); !done) {
     std::cerr << "ProgrammableShading normalmap: " << done.error() << "\n";
-    return kExitInput;
+    return cli::kExitInput;
   }
-  return kExitOk;
+  return cli::kExitOk;
 }
 
 }  // namespace ps::commands

@@ -2,13 +2,13 @@
 
 #include <iostream>
 
-#include "commands/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "commands/render_job.h"
 #include "commands/render_sequence.h"
 #include "commands/uniform_overrides.h"
 #include "export/still_export.h"
 #include "io/image_io.h"
-#include "live/preset.h"
+#include "uniforms/preset.h"
 #include "platform/egl_context.h"
 #include "render/scene_renderer.h"
 
@@ -59,9 +59,9 @@ int renderStill(const cli::RenderOptions& options, const RenderJob& job, const r
   auto written = exporting::exportStill(in, hook, request, std::move(record));
   if (!written) {
     say(written.error());
-    return kExitInput;
+    return cli::kExitInput;
   }
-  return kExitOk;
+  return cli::kExitOk;
 }
 
 }  // namespace
@@ -70,24 +70,24 @@ int runRender(const cli::RenderOptions& options) {
   auto job = options.fromImage.empty() ? jobFromOptions(options) : jobFromImage(options.fromImage);
   if (!job) {
     say(job.error());
-    return kExitInput;
+    return cli::kExitInput;
   }
   for (const auto& warning : job->warnings) say("warning: " + warning);
   auto context = platform::EglContext::create();
   if (!context) {
     say(context.error());
-    return kExitEnvironment;
+    return cli::kExitEnvironment;
   }
   auto session = live::SceneSession::load({job->files, job->scene.planeQuads}, io::loadImage);
   if (!session) {
     say(session.error());
-    return kExitInput;
+    return cli::kExitInput;
   }
   auto& shaders = session->shaders();
   std::cerr << shaders.lastOutcome().report();
   if (!shaders.history().back().ok) {
     say("the shaders do not build; no image written");
-    return kExitInput;
+    return cli::kExitInput;
   }
   applyUniforms(*job, shaders);
 

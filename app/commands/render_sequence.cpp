@@ -4,7 +4,7 @@
 #include <iostream>
 #include <unistd.h>
 
-#include "commands/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "commands/progress_line.h"
 #include "export/sequence_export.h"
 
@@ -35,7 +35,7 @@ int runSequence(const cli::RenderOptions& options, const render::FrameInputs& in
   auto sequence = exporting::SequenceExport::start(settings, std::move(record), toStdout ? &std::cout : nullptr);
   if (!sequence) {
     std::cerr << "ProgrammableShading render: " << sequence.error() << "\n";
-    return kExitInput;
+    return cli::kExitInput;
   }
   auto draw = [&](float time, const render::RenderTarget& target) {
     render::SceneParams params = in.params;
@@ -50,9 +50,9 @@ int runSequence(const cli::RenderOptions& options, const render::FrameInputs& in
   progress.finish((*sequence)->progress(), finished ? "done" : "failed");
   if (!finished) {
     std::cerr << "ProgrammableShading render: " << finished.error() << "\n";
-    return kExitInput;
+    return cli::kExitInput;
   }
-  return kExitOk;
+  return cli::kExitOk;
 }
 
 }  // namespace ps::commands

@@ -1,6 +1,6 @@
 #include "commands/uniform_overrides.h"
 
-#include "live/preset.h"
+#include "uniforms/preset.h"
 
 namespace ps::commands {
 

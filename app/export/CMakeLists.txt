@@ -4,7 +4,6 @@
 # and the command line both export through here.
 file(GLOB PS_EXPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(ps_export STATIC ${PS_EXPORT_SOURCES})
-ps_target_warnings(ps_export)
-target_include_directories(ps_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+ps_layer(ps_export export)
 find_package(Threads REQUIRED)
 target_link_libraries(ps_export PUBLIC ps_live ps_io Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

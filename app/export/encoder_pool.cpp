@@ -19,7 +19,7 @@ EncoderPool::~EncoderPool() {
   static_cast<void>(finish());
 }
 
-void EncoderPool::submit(std::int64_t index, render::Image image) {
+void EncoderPool::submit(std::int64_t index, ps::Image image) {
   std::unique_lock lock(mutex_);
   auto dropping = [this] { return stopping_ || cancelled_ || !error_.empty(); };
   space_.wait(lock, [&] { return dropping() || queue_.size() < std::size_t(maxQueued_); });

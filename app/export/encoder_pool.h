@@ -16,13 +16,13 @@
 #include <vector>
 
 #include "base/result.h"
-#include "render/image.h"
+#include "base/image.h"
 
 namespace ps::exporting {
 
 class EncoderPool {
  public:
-  using Encode = std::function<Status(std::int64_t index, const render::Image& image)>;
+  using Encode = std::function<Status(std::int64_t index, const ps::Image& image)>;
 
   // threads >= 1, maxQueued >= 1.
   EncoderPool(int threads, int maxQueued, Encode encode);
@@ -32,7 +32,7 @@ class EncoderPool {
 
   // Queues a frame; blocks while maxQueued frames wait. Does nothing after
   // cancel() or after an encode failed.
-  void submit(std::int64_t index, render::Image image);
+  void submit(std::int64_t index, ps::Image image);
   // Drops the frames not yet started; the ones being encoded finish.
   void cancel();
   // Waits until every queued frame is done (or dropped) and joins the
@@ -49,7 +49,7 @@ class EncoderPool {
   mutable std::mutex mutex_;
   std::condition_variable ready_;   // a frame queued, or stop
   std::condition_variable space_;   // room in the queue, or stop
-  std::deque<std::pair<std::int64_t, render::Image>> queue_;
+  std::deque<std::pair<std::int64_t, ps::Image>> queue_;
   bool stopping_ = false;
   bool cancelled_ = false;
   std::string error_;

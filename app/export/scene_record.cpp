@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "live/content_hash.h"
-#include "live/preset.h"
+#include "watch/content_hash.h"
+#include "uniforms/preset.h"
 
 namespace ps::exporting {
 

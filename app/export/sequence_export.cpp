@@ -35,7 +35,7 @@ Status checkSettings(const SequenceSettings& s, const std::ostream* stream) {
 }
 
 // 8-bit RGBA with straight alpha, what ffmpeg's rgba pixel format means.
-std::vector<std::uint8_t> rgba8(const render::Image& image) {
+std::vector<std::uint8_t> rgba8(const ps::Image& image) {
   std::vector<std::uint8_t> bytes(image.pixels.size());
   for (std::size_t i = 0; i < bytes.size(); ++i) {
     const float v = image.pixels[i];
@@ -92,7 +92,7 @@ Result<std::unique_ptr<SequenceExport>> SequenceExport::start(const SequenceSett
     const int threads = settings.out == "-" ? 1 : (settings.encoderThreads > 0 ? settings.encoderThreads : cores);
     SequenceExport* raw = self.get();
     self->pool_ = std::make_unique<EncoderPool>(
-        threads, threads * 2, [raw](std::int64_t index, const render::Image& image) { return raw->encode(index, image); });
+        threads, threads * 2, [raw](std::int64_t index, const ps::Image& image) { return raw->encode(index, image); });
   }
   self->record_.width = settings.width;
   self->record_.height = settings.height;
@@ -103,10 +103,10 @@ Result<std::unique_ptr<SequenceExport>> SequenceExport::start(const SequenceSett
   return self;
 }
 
-Status SequenceExport::encode(std::int64_t index, const render::Image& drawn) {
+Status SequenceExport::encode(std::int64_t index, const ps::Image& drawn) {
   // AsyncReadback hands back an empty image when the driver would not map its buffer.
   if (drawn.empty()) return fail("frame " + std::to_string(index) + " could not be read back from the GPU");
-  render::Image image = render::downsample(drawn, settings_.supersample);
+  ps::Image image = render::downsample(drawn, settings_.supersample);
   if (!pattern_) {
     unpremultiply(image);
     const auto bytes = rgba8(image);

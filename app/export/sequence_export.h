@@ -80,7 +80,7 @@ class SequenceExport {
 
  private:
   SequenceExport(SequenceSettings settings, SceneRecord record, std::ostream* stream);
-  Status encode(std::int64_t index, const render::Image& drawn);
+  Status encode(std::int64_t index, const ps::Image& drawn);
   void collect(bool wait);
 
   SequenceSettings settings_;

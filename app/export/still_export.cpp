@@ -20,7 +20,7 @@ bool isExr(const fs::path& file) {
 // Writes under the wanted name, or with overwrite off under the next free
 // counter name; a name taken between the check and the rename is retried
 // with the next one, so two exports at once both land.
-Result<fs::path> writeNamed(const render::Image& image, const StillRequest& request, io::WriteOptions write) {
+Result<fs::path> writeNamed(const ps::Image& image, const StillRequest& request, io::WriteOptions write) {
   write.overwrite = request.overwrite;
   for (int attempt = 0; attempt < 100; ++attempt) {
     const fs::path name = request.overwrite ? request.out : nextFreeName(request.out);
@@ -33,7 +33,7 @@ Result<fs::path> writeNamed(const render::Image& image, const StillRequest& requ
 
 }  // namespace
 
-void unpremultiply(render::Image& image) {
+void unpremultiply(ps::Image& image) {
   if (image.channels != 4) return;
   for (std::size_t p = 0; p < image.pixels.size(); p += 4) {
     const float a = image.pixels[p + 3];
@@ -43,7 +43,7 @@ void unpremultiply(render::Image& image) {
   }
 }
 
-void prepareAlpha(render::Image& image, const fs::path& file) {
+void prepareAlpha(ps::Image& image, const fs::path& file) {
   if (!isExr(file)) unpremultiply(image);
 }
 
@@ -51,7 +51,7 @@ io::Metadata metadataFor(const SceneRecord& record) {
   return {{kSceneRecordKey, toJson(record)}, {"Software", record.program}};
 }
 
-Result<fs::path> writeExport(render::Image image, const StillRequest& request, const SceneRecord& record) {
+Result<fs::path> writeExport(ps::Image image, const StillRequest& request, const SceneRecord& record) {
   prepareAlpha(image, request.out);
   io::WriteOptions write = request.write;
   for (auto& entry : metadataFor(record)) write.metadata.push_back(std::move(entry));

@@ -23,12 +23,12 @@ struct StillRequest {
 
 // Divides colour by alpha where 0 < alpha < 1: straight alpha, what PNG,
 // TIFF and raw RGBA streams mean by RGBA.
-void unpremultiply(render::Image& image);
+void unpremultiply(ps::Image& image);
 
 // Turns premultiplied colour into what the file format expects: straight
 // alpha for PNG, TIFF and the rest, premultiplied for EXR (its convention).
 // Opaque images are left alone.
-void prepareAlpha(render::Image& image, const std::filesystem::path& file);
+void prepareAlpha(ps::Image& image, const std::filesystem::path& file);
 
 // The metadata entries for a record: kSceneRecordKey with its JSON, and
 // "Software" with the program's version.
@@ -42,7 +42,7 @@ Result<std::filesystem::path> exportStill(const render::FrameInputs& in, const r
 
 // Writes an image that was already rendered (the window with its UI): the
 // same naming, alpha and atomic write as exportStill.
-Result<std::filesystem::path> writeExport(render::Image image, const StillRequest& request,
+Result<std::filesystem::path> writeExport(ps::Image image, const StillRequest& request,
                                           const SceneRecord& record);
 
 }  // namespace ps::exporting

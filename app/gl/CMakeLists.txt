@@ -1,5 +1,4 @@
 file(GLOB PS_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(ps_gl STATIC ${PS_GL_SOURCES})
-ps_target_warnings(ps_gl)
-target_include_directories(ps_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+ps_layer(ps_gl gl)
 target_link_libraries(ps_gl PUBLIC ps_base GLEW::GLEW OpenGL::OpenGL)

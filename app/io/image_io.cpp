@@ -96,7 +96,7 @@ std::vector<int> channelsFor(const std::string& ext, int channels) {
 // The selected channels in the storage type T; integers are clamped and
 // rounded here so the rule does not depend on OpenImageIO.
 template <class T>
-std::vector<T> pack(const render::Image& image, const std::vector<int>& map) {
+std::vector<T> pack(const ps::Image& image, const std::vector<int>& map) {
   std::vector<T> out(std::size_t(image.width) * image.height * map.size());
   std::size_t o = 0;
   for (std::size_t p = 0; p < std::size_t(image.width) * image.height; ++p)
@@ -113,7 +113,7 @@ std::vector<T> pack(const render::Image& image, const std::vector<int>& map) {
 }
 
 // Writes the whole file at `tmp`; returns OpenImageIO's complaint on failure.
-Status writeFile(OIIO::ImageOutput& out, const fs::path& tmp, const render::Image& image,
+Status writeFile(OIIO::ImageOutput& out, const fs::path& tmp, const ps::Image& image,
                  const std::vector<int>& map, const OIIO::ImageSpec& spec) {
   if (!out.open(tmp.string(), spec)) return fail(tidy(out.geterror()));
   bool written = false;
@@ -158,7 +158,7 @@ Status moveIntoPlace(const fs::path& tmp, const fs::path& target, bool overwrite
 // OpenImageIO reports a full disk as a failed write of pixel data, naming
 // the temporary file; say what the user can act on when space is the cause.
 // Uncompressed size is the most the file could need.
-std::string spaceHint(const fs::path& dir, const render::Image& image) {
+std::string spaceHint(const fs::path& dir, const ps::Image& image) {
   std::error_code ec;
   const fs::space_info space = fs::space(dir, ec);
   const double needed = double(image.pixels.size()) * sizeof(float);
@@ -173,7 +173,7 @@ bool isFloatFormat(const fs::path& file) {
   return ext == ".exr" || ext == ".hdr";
 }
 
-Result<render::Image> loadImage(const fs::path& file) {
+Result<ps::Image> loadImage(const fs::path& file) {
   const std::string name = file.string();
   // Keep straight (unassociated) alpha as stored; by default OpenImageIO
   // would premultiply PNG and TIFF colours by it.
@@ -192,14 +192,14 @@ Result<render::Image> loadImage(const fs::path& file) {
   if (double(spec.width) * spec.height * channels > double(std::size_t(1) << 30))
     return fail("cannot read " + name + ": " + std::to_string(spec.width) + "x" +
                 std::to_string(spec.height) + " is too large");
-  render::Image image(spec.width, spec.height, channels);
+  ps::Image image(spec.width, spec.height, channels);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
     return fail("cannot read " + name + ": " + tidy(in->geterror()));
   in->close();
   return image;
 }
 
-Status writeImage(const fs::path& file, const render::Image& image, const WriteOptions& options) {
+Status writeImage(const fs::path& file, const ps::Image& image, const WriteOptions& options) {
   assert(image.pixels.size() == std::size_t(image.width) * image.height * image.channels);
   const std::string name = file.string();
   const std::string ext = lowerExtension(file);

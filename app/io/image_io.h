@@ -3,7 +3,7 @@
 // stored: no colour-space conversion either way (an sRGB PNG reads as its
 // encoded values; a linear EXR as linear floats).
 #include "base/result.h"
-#include "render/image.h"
+#include "base/image.h"
 
 #include <filesystem>
 #include <map>
@@ -17,7 +17,7 @@ namespace ps::io {
 // becomes v/255, 16-bit v/65535); float formats keep their values. Images with
 // more than four channels keep the first four. Errors read
 // "cannot read <file>: <OpenImageIO's explanation>".
-Result<render::Image> loadImage(const std::filesystem::path& file);
+Result<ps::Image> loadImage(const std::filesystem::path& file);
 
 using Metadata = std::vector<std::pair<std::string, std::string>>;
 
@@ -66,7 +66,7 @@ struct WriteOptions {
 // in the same directory (".<name>.tmp-<pid>-<n><ext>") that is then renamed
 // over the target; on failure the temporary file is removed and an existing
 // target is left untouched.
-Status writeImage(const std::filesystem::path& file, const render::Image& image,
+Status writeImage(const std::filesystem::path& file, const ps::Image& image,
                   const WriteOptions& options = {});
 
 // True when a writeImage failure was only that the file exists and

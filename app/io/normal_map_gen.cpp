@@ -86,10 +86,10 @@ glm::vec2 rippleGradient(const NormalMapSettings& s, glm::vec2 uv) {
   return g;
 }
 
-render::Image makeRippleNormalMap(const NormalMapSettings& settings) {
+ps::Image makeRippleNormalMap(const NormalMapSettings& settings) {
   assert(checkSettings(settings).empty());
   const int size = settings.size;
-  render::Image image(size, size, 3);
+  ps::Image image(size, size, 3);
   for (int row = 0; row < size; ++row)
     for (int col = 0; col < size; ++col) {
       const glm::vec2 uv((float(col) + 0.5f) / float(size), 1.0f - (float(row) + 0.5f) / float(size));

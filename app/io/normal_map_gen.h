@@ -6,7 +6,7 @@
 // (col, row) samples u = (col+0.5)/size, v = 1 - (row+0.5)/size. The height
 // field is periodic with period 1 in u and v, so the map tiles seamlessly.
 #include "base/result.h"
-#include "render/image.h"
+#include "base/image.h"
 
 #include <glm/vec2.hpp>
 
@@ -29,7 +29,7 @@ glm::vec2 rippleGradient(const NormalMapSettings& settings, glm::vec2 uv);
 // A size x size RGB tangent-space normal map, RGB = n*0.5 + 0.5 with
 // n = normalize(-dH/du, -dH/dv, 1): blue is up, and green is +v, i.e. up the
 // image (the OpenGL convention). Settings out of range are asserted.
-render::Image makeRippleNormalMap(const NormalMapSettings& settings);
+ps::Image makeRippleNormalMap(const NormalMapSettings& settings);
 
 // Writes the map in the format of `out`'s extension (8-bit for png), after
 // checking the settings; errors name the file.

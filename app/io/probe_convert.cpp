@@ -1,7 +1,7 @@
 #include "io/probe_convert.h"
 
 #include "io/image_io.h"
-#include "render/probe_mapping.h"
+#include "base/probe_mapping.h"
 
 #include <glm/common.hpp>
 #include <glm/exponential.hpp>
@@ -109,7 +109,7 @@ class RipMap {
   std::vector<Level> levels_;  // index kv * countU_ + ku
 };
 
-Level rgbLevel(const render::Image& image) {
+Level rgbLevel(const ps::Image& image) {
   Level l{image.width, image.height, std::vector<glm::vec3>(std::size_t(image.width) * image.height)};
   for (std::size_t p = 0; p < l.texels.size(); ++p) {
     const float* px = &image.pixels[p * image.channels];
@@ -126,15 +126,15 @@ struct Mapped {
 // Points outside the disc stand in for the rim (direction -c), so that
 // differences towards them measure a rim sub-pixel's reach.
 Mapped mapSubPixel(glm::vec2 probeUv) {
-  const auto d = render::probeUvToDirection(probeUv);
-  return {render::directionToEquirectUv(d ? *d : glm::vec3(0.0f, 0.0f, -1.0f)), d.has_value()};
+  const auto d = ps::probeUvToDirection(probeUv);
+  return {ps::directionToEquirectUv(d ? *d : glm::vec3(0.0f, 0.0f, -1.0f)), d.has_value()};
 }
 
 float wrapped(float du) { return du - std::round(du); }
 
 // Fills output row y: maps the row's sub-pixel grid plus a one-sub-pixel
 // border (for the differences), then filters each sub-pixel by its footprint.
-void convertRow(const RipMap& map, int y, int size, int n, float gain, render::Image& out) {
+void convertRow(const RipMap& map, int y, int size, int n, float gain, ps::Image& out) {
   const int fine = size * n, cols = fine + 2;
   std::vector<Mapped> grid(std::size_t(n + 2) * cols);
   for (int j = 0; j < n + 2; ++j)
@@ -174,7 +174,7 @@ float srgbEncode(float linear) {
 
 }  // namespace
 
-Result<render::Image> equirectToProbe(const render::Image& equirect, const ProbeSettings& settings) {
+Result<ps::Image> equirectToProbe(const ps::Image& equirect, const ProbeSettings& settings) {
   if (equirect.empty()) return fail("the environment image is empty");
   if (settings.size < 1 || settings.size > 16384)
     return fail("probe size " + std::to_string(settings.size) + " is outside 1..16384");
@@ -185,7 +185,7 @@ Result<render::Image> equirectToProbe(const render::Image& equirect, const Probe
 
   const RipMap map(rgbLevel(equirect));
   const float gain = std::exp2(settings.exposure);
-  render::Image out(settings.size, settings.size, 3);
+  ps::Image out(settings.size, settings.size, 3);
   // Rows are independent; interleave them so that the cheap rows outside
   // the disc are shared out evenly. This thread takes stripe 0, and any
   // stripe whose thread cannot be started.
@@ -209,8 +209,8 @@ Result<render::Image> equirectToProbe(const render::Image& equirect, const Probe
   return out;
 }
 
-render::Image toneMapToDisplay(const render::Image& linear) {
-  render::Image out = linear;
+ps::Image toneMapToDisplay(const ps::Image& linear) {
+  ps::Image out = linear;
   const bool hasAlpha = linear.channels == 2 || linear.channels == 4;
   for (std::size_t p = 0; p < out.pixels.size(); p += out.channels)
     for (int c = 0; c < out.channels; ++c) {

@@ -3,7 +3,7 @@
 // the environment-map shader reads (see render/probe_mapping.h for both
 // mappings), and tone-mapping it for 8-bit files.
 #include "base/result.h"
-#include "render/image.h"
+#include "base/image.h"
 
 #include <filesystem>
 
@@ -30,7 +30,7 @@ struct ProbeSettings {
 // the short way round) and selects a rip-map level per axis, interpolated
 // between levels and bilinearly within them. Averaging the sub-pixels
 // box-filters the pixel and antialiases the disc's edge.
-Result<render::Image> equirectToProbe(const render::Image& equirect, const ProbeSettings& settings);
+Result<ps::Image> equirectToProbe(const ps::Image& equirect, const ProbeSettings& settings);
 
 // For 8-bit display files: the ACES filmic curve fitted by Narkowicz (2015),
 // f(x) = x(2.51x + 0.03) / (x(2.43x + 0.59) + 0.14), per colour channel on
@@ -38,7 +38,7 @@ Result<render::Image> equirectToProbe(const render::Image& equirect, const Probe
 // keeps mid-tones near linear and rolls bright sky off to white rather than
 // clipping. The grey channel of a 1- or 2-channel image is treated like a
 // colour; alpha (the 2nd of two or 4th of four channels) is only clamped.
-render::Image toneMapToDisplay(const render::Image& linear);
+ps::Image toneMapToDisplay(const ps::Image& linear);
 
 // Loads `in`, converts it, and writes `out`: linear floats for float formats
 // (.exr, .hdr), otherwise tone-mapped sRGB at the format's default depth.

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "live/file_watcher.h"
+#include "watch/file_watcher.h"
 #include "live/scene_session.h"
 
 namespace ps::live {

@@ -9,7 +9,7 @@
 #include "base/result.h"
 #include "live/shader_session.h"
 #include "render/gpu_mesh.h"
-#include "render/image.h"
+#include "base/image.h"
 #include "render/scene_textures.h"
 
 namespace ps::live {
@@ -19,7 +19,7 @@ enum class TextureSlot { NormalMap, LightProbe };
 
 // Decoding image files needs an image library, which this layer must not
 // link; the caller passes one in (app/io's loadImage).
-using ImageLoader = std::function<Result<render::Image>(const std::filesystem::path&)>;
+using ImageLoader = std::function<Result<ps::Image>(const std::filesystem::path&)>;
 
 struct SceneFiles {
   std::filesystem::path vertex;

@@ -2,10 +2,10 @@
 
 #include <cassert>
 
-#include "live/fallback_shaders.h"
-#include "live/text_file.h"
-#include "live/uniform_annotations.h"
-#include "live/uniform_reflection.h"
+#include "shader/fallback_shaders.h"
+#include "watch/text_file.h"
+#include "uniforms/uniform_annotations.h"
+#include "uniforms/uniform_reflection.h"
 
 namespace ps::live {
 

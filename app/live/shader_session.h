@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "gl/program.h"
-#include "live/program_builder.h"
-#include "live/uniform_table.h"
+#include "shader/program_builder.h"
+#include "uniforms/uniform_table.h"
 
 namespace ps::live {
 

@@ -9,6 +9,5 @@ configure_file(teapot_bpt_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/teapot_bpt_tex
 
 file(GLOB PS_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(ps_render STATIC ${PS_RENDER_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/teapot_bpt_text.cpp)
-ps_target_warnings(ps_render)
-target_include_directories(ps_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+ps_layer(ps_render render)
 target_link_libraries(ps_render PUBLIC ps_gl glm::glm)

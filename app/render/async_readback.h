@@ -17,7 +17,7 @@
 #include "gl/buffer.h"
 #include "gl/fence.h"
 #include "gl/framebuffer.h"
-#include "render/image.h"
+#include "base/image.h"
 #include "render/render_target.h"
 
 namespace ps::render {

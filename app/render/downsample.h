@@ -5,7 +5,7 @@
 // so nothing aliases back in from the drawn resolution). Colours are
 // expected premultiplied by alpha, as the GPU leaves them, so transparent
 // edges average correctly.
-#include "render/image.h"
+#include "base/image.h"
 
 namespace ps::render {
 

@@ -7,7 +7,7 @@
 
 #include "base/result.h"
 #include "gl/framebuffer.h"
-#include "render/image.h"
+#include "base/image.h"
 
 namespace ps::render {
 

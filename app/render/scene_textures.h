@@ -2,7 +2,7 @@
 // The two images the shaders sample: the tangent-space normal map (unit 0) and
 // the mirror-ball light probe (unit 1).
 #include "gl/texture.h"
-#include "render/image.h"
+#include "base/image.h"
 
 namespace ps::render {
 

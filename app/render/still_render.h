@@ -6,7 +6,7 @@
 // tile, and the tiles are put together. What a tile cannot reproduce is a
 // shader that reads gl_FragCoord as if it were the whole image.
 #include "base/result.h"
-#include "render/image.h"
+#include "base/image.h"
 #include "render/scene_renderer.h"
 
 namespace ps::render {

@@ -2,7 +2,7 @@
 // The few things a window's frame needs from GL besides the scene: the UI
 // layer calls no gl* itself, so it asks for these here.
 #include "base/result.h"
-#include "render/image.h"
+#include "base/image.h"
 
 namespace ps::render {
 

@@ -2,6 +2,5 @@
 # UI code calls no gl* function; it asks the render layer to draw.
 file(GLOB PS_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(ps_ui STATIC ${PS_UI_SOURCES})
-ps_target_warnings(ps_ui)
-target_include_directories(ps_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+ps_layer(ps_ui ui)
 target_link_libraries(ps_ui PUBLIC ps_commands ps_platform_glfw PkgConfig::IMGUI)

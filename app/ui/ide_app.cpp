@@ -4,7 +4,7 @@
 
 #include <iostream>
 
-#include "live/text_file.h"
+#include "watch/text_file.h"
 #include "render/scene_renderer.h"
 #include "render/window_frame.h"
 #include "ui/editor_panel.h"

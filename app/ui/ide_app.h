@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cli/options.h"
-#include "live/file_watcher.h"
+#include "watch/file_watcher.h"
 #include "live/live_reloader.h"
 #include "live/scene_session.h"
 #include "live/time_control.h"

@@ -2,7 +2,7 @@
 // One ImGui widget for one uniform element, chosen by the table's widget kind.
 #include <vector>
 
-#include "live/uniform_table.h"
+#include "uniforms/uniform_table.h"
 
 namespace ps::ui {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "live/preset.h"
+#include "uniforms/preset.h"
 #include "ui/time_panel.h"
 #include "ui/uniform_widgets.h"
 

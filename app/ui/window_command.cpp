@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "commands/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "commands/scene_files.h"
 #include "commands/uniform_overrides.h"
 #include "io/image_io.h"
@@ -14,12 +14,12 @@ int runWindow(const cli::WindowOptions& options) {
   auto files = commands::resolveSceneFiles(options.files);
   if (!files) {
     std::cerr << "ProgrammableShading: " << files.error() << "\n";
-    return commands::kExitInput;
+    return cli::kExitInput;
   }
   auto window = platform::GlfwWindow::create({"ProgrammableShading", options.windowSize.width, options.windowSize.height});
   if (!window) {
     std::cerr << "ProgrammableShading: " << window.error() << "\n";
-    return commands::kExitEnvironment;
+    return cli::kExitEnvironment;
   }
   live::WatcherOptions watcherOptions;
   // Every millisecond of debounce is reload latency; 2 ms still gives one
@@ -35,7 +35,7 @@ int runWindow(const cli::WindowOptions& options) {
   auto session = live::SceneSession::load({*files, options.planeQuads}, io::loadImage);
   if (!session) {
     std::cerr << "ProgrammableShading: " << session.error() << "\n";
-    return commands::kExitInput;
+    return cli::kExitInput;
   }
   std::cerr << session->shaders().lastOutcome().report();
   for (const auto& problem : commands::applyUniformOverrides(options.uniforms, session->shaders())) {

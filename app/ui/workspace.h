@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "live/editor_buffer.h"
+#include "watch/editor_buffer.h"
 #include "live/live_reloader.h"
 #include "live/scene_session.h"
 

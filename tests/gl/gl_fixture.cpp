@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "live/program_builder.h"
+#include "shader/program_builder.h"
 #include "platform/egl_context.h"
 #include "render/mesh_data.h"
 #include "render/render_target.h"
@@ -77,8 +77,8 @@ std::optional<gl::Program> buildShippedProgram(const std::string& vertex, const 
   return std::move(built.program);
 }
 
-render::Image solidImage(int width, int height, glm::vec3 rgb) {
-  render::Image image(width, height, 4);
+ps::Image solidImage(int width, int height, glm::vec3 rgb) {
+  ps::Image image(width, height, 4);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       float* p = image.at(x, y);
@@ -95,7 +95,7 @@ gl::Texture2D flatNormalMap() {
   return render::uploadTexture(solidImage(4, 4, {0.5f, 0.5f, 1.0f}), GL_REPEAT);
 }
 
-render::Image renderFrame(const gl::Program& program, const render::GpuMesh& mesh, const render::OrbitCamera& camera,
+ps::Image renderFrame(const gl::Program& program, const render::GpuMesh& mesh, const render::OrbitCamera& camera,
                           const render::SceneParams& params, const render::SceneTextures& textures, int width,
                           int height) {
   auto target = render::RenderTarget::create(width, height, 0);
@@ -104,7 +104,7 @@ render::Image renderFrame(const gl::Program& program, const render::GpuMesh& mes
     return {};
   }
   render::drawFrame({program, mesh, camera, params, textures}, *target);
-  render::Image image = target->readPixels();
+  ps::Image image = target->readPixels();
   if (GLenum e = glGetError(); e != GL_NO_ERROR) {
     ADD_FAILURE() << "GL error 0x" << std::hex << e << " while rendering";
     return {};
@@ -183,12 +183,12 @@ double ProjectedQuad::insideDistance(glm::dvec2 p) const {
   return inside;
 }
 
-glm::dvec4 pixel(const render::Image& image, int x, int y) {
+glm::dvec4 pixel(const ps::Image& image, int x, int y) {
   const float* p = image.at(x, y);
   return {p[0], p[1], p[2], image.channels > 3 ? p[3] : 1.0};
 }
 
-OffPlaneCounts samplePlane(const render::Image& image, const render::OrbitCamera& camera, int step, double margin,
+OffPlaneCounts samplePlane(const ps::Image& image, const render::OrbitCamera& camera, int step, double margin,
                            const std::function<void(const PlanePixel&)>& visit) {
   OffPlaneCounts counts;
   const ProjectedQuad outline(camera, image.width, image.height);

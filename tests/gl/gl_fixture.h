@@ -23,7 +23,7 @@
 #include "gl/texture.h"
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
-#include "render/image.h"
+#include "base/image.h"
 #include "render/scene_params.h"
 #include "render/scene_textures.h"
 
@@ -64,7 +64,7 @@ std::string readFileText(const std::filesystem::path& path);
 std::optional<gl::Program> buildShippedProgram(const std::string& vertex, const std::string& fragment);
 
 // A w x h image of one colour (alpha 1).
-render::Image solidImage(int width, int height, glm::vec3 rgb);
+ps::Image solidImage(int width, int height, glm::vec3 rgb);
 // A normal map whose every texel is (0.5, 0.5, 1.0): the mapped normal is the
 // surface normal exactly (0.5 and 1.0 are exact in half floats).
 gl::Texture2D flatNormalMap();
@@ -72,7 +72,7 @@ gl::Texture2D flatNormalMap();
 // Draws through render::drawFrame into a width x height target without
 // multisampling, so each pixel is one sample at its centre, and reads it back
 // (top row first). Records a failure and returns an empty image on error.
-render::Image renderFrame(const gl::Program& program, const render::GpuMesh& mesh, const render::OrbitCamera& camera,
+ps::Image renderFrame(const gl::Program& program, const render::GpuMesh& mesh, const render::OrbitCamera& camera,
                           const render::SceneParams& params, const render::SceneTextures& textures, int width,
                           int height);
 
@@ -112,7 +112,7 @@ class ProjectedQuad {
 };
 
 // Pixel (i, j) of an RGBA image, as doubles.
-glm::dvec4 pixel(const render::Image& image, int x, int y);
+glm::dvec4 pixel(const ps::Image& image, int x, int y);
 
 // What sampling the plane's picture found off the plane: pixels that must
 // be the clear colour, and how many of them were not black.
@@ -133,7 +133,7 @@ struct PlanePixel {
 // inside are handed to `visit` with their ground point, and the ones near
 // the edge, which antialiasing blends, are skipped. An inside pixel whose
 // ray misses the plane is a test failure (the test's geometry is wrong).
-OffPlaneCounts samplePlane(const render::Image& image, const render::OrbitCamera& camera, int step, double margin,
+OffPlaneCounts samplePlane(const ps::Image& image, const render::OrbitCamera& camera, int step, double margin,
                            const std::function<void(const PlanePixel&)>& visit);
 
 }  // namespace ps::test

@@ -49,7 +49,7 @@ void drawFrame(const render::RenderTarget& target, int f) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void expectSameImage(const render::Image& got, const render::Image& want, std::int64_t tag) {
+void expectSameImage(const ps::Image& got, const ps::Image& want, std::int64_t tag) {
   ASSERT_EQ(got.width, want.width) << "frame " << tag;
   ASSERT_EQ(got.height, want.height) << "frame " << tag;
   ASSERT_EQ(got.channels, want.channels) << "frame " << tag;
@@ -82,7 +82,7 @@ TEST_P(AsyncReadbackTest, FramesMatchTheSynchronousReadInOrder) {
   ASSERT_TRUE(ring) << ring.error();
   EXPECT_EQ(ring->depth(), kDepth);
 
-  std::vector<render::Image> expected;
+  std::vector<ps::Image> expected;
   std::vector<std::int64_t> collected;
   auto check = [&](const render::ReadbackFrame& frame) {
     ASSERT_GE(frame.tag, 0);

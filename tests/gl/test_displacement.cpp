@@ -18,7 +18,7 @@
 
 #include "gl/buffer.h"
 #include "gl_fixture.h"
-#include "live/program_builder.h"
+#include "shader/program_builder.h"
 #include "render/plane.h"
 #include "render/render_target.h"
 #include "render/scene_renderer.h"

@@ -14,8 +14,8 @@
 
 #include "gl/shader.h"
 #include "gl_fixture.h"
-#include "live/diagnostics.h"
-#include "live/shader_source.h"
+#include "shader/diagnostics.h"
+#include "shader/shader_source.h"
 
 namespace {
 

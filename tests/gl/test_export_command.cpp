@@ -29,7 +29,7 @@ using namespace ps;
 using test::RunResult;
 using test::runProgram;
 
-constexpr int kExitInput = 2;  // app/commands/exit_codes.h
+constexpr int kExitInput = 2;  // app/cli/exit_codes.h
 
 class ExportCommandTest : public ::testing::Test {
  protected:
@@ -59,16 +59,16 @@ class ExportCommandTest : public ::testing::Test {
     return runProgram(args);
   }
 
-  render::Image load(const fs::path& file) {
+  ps::Image load(const fs::path& file) {
     auto image = io::loadImage(file);
     EXPECT_TRUE(image) << image.error();
-    return image ? std::move(*image) : render::Image();
+    return image ? std::move(*image) : ps::Image();
   }
 
   fs::path dir_;
 };
 
-double maxDifference(const render::Image& a, const render::Image& b) {
+double maxDifference(const ps::Image& a, const ps::Image& b) {
   if (a.width != b.width || a.height != b.height || a.channels != b.channels) return 1e9;
   double worst = 0.0;
   for (std::size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, double(std::abs(a.pixels[i] - b.pixels[i])));
@@ -76,8 +76,8 @@ double maxDifference(const render::Image& a, const render::Image& b) {
 }
 
 // The test's own box filter: the mean of each factor x factor block.
-render::Image boxDown(const render::Image& in, int factor) {
-  render::Image out(in.width / factor, in.height / factor, in.channels);
+ps::Image boxDown(const ps::Image& in, int factor) {
+  ps::Image out(in.width / factor, in.height / factor, in.channels);
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x)
       for (int c = 0; c < in.channels; ++c) {
@@ -109,7 +109,7 @@ TEST_F(ExportCommandTest, EveryFormatWritesWithTheRightSizeAndChannels) {
     args.insert(args.end(), c.options.begin(), c.options.end());
     const RunResult run = render(args);
     ASSERT_EQ(run.exitCode, 0) << c.file << "\n" << run.output;
-    const render::Image image = load(dir_ / c.file);
+    const ps::Image image = load(dir_ / c.file);
     EXPECT_EQ(image.width, 64) << c.file;
     EXPECT_EQ(image.height, 48) << c.file;
     EXPECT_EQ(image.channels, c.channels) << c.file;
@@ -129,8 +129,8 @@ TEST_F(ExportCommandTest, SupersampledExportMatchesAPlainRenderFilteredDown) {
     const RunResult run =
         render({"--size", "64x48", "--supersample", std::to_string(factor), "--bits", "32", "--out", super.string()});
     ASSERT_EQ(run.exitCode, 0) << run.output;
-    const render::Image expected = boxDown(load(plain), factor);
-    const render::Image got = load(super);
+    const ps::Image expected = boxDown(load(plain), factor);
+    const ps::Image got = load(super);
     ASSERT_EQ(got.width, 64);
     // Float EXR on both sides: the only difference is summation order.
     EXPECT_LT(maxDifference(expected, got), 1e-5) << "factor " << factor;
@@ -151,7 +151,7 @@ TEST_F(ExportCommandTest, FromImageRendersTheSameImagePixelForPixel) {
   const RunResult second = runProgram({"render", "--from-image", shot.string(), "--out", again.string()});
   ASSERT_EQ(second.exitCode, 0) << second.output;
   EXPECT_EQ(second.output.find("has changed"), std::string::npos) << second.output;
-  const render::Image a = load(shot), b = load(again);
+  const ps::Image a = load(shot), b = load(again);
   EXPECT_EQ(maxDifference(a, b), 0.0);
   EXPECT_GT(maxDifference(a, load(plainDefault)), 0.1) << "the settings did not reach the first render";
 
@@ -229,11 +229,11 @@ TEST_F(ExportCommandTest, ASequenceIsNumberedSizedAndAnimated) {
                                 "--out", (dir_ / "seq" / "frame_%04d.png").string()});
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_NE(run.output.find("10/10 frames"), std::string::npos) << run.output;
-  render::Image previous;
+  ps::Image previous;
   for (int i = 0; i < 10; ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04d.png", i);
-    const render::Image frame = load(dir_ / "seq" / name);
+    const ps::Image frame = load(dir_ / "seq" / name);
     ASSERT_EQ(frame.width, 64) << name;
     ASSERT_EQ(frame.height, 48) << name;
     // displacement.vert moves with time: each frame differs from the last.
@@ -275,7 +275,7 @@ TEST_F(ExportCommandTest, TheStdoutStreamHasTheExactByteCountAndTheFramesPixels)
   ASSERT_EQ(fs::file_size(raw), 3u * 32u * 24u * 4u);
   // The second frame's bytes are the 8-bit PNG of the same frame.
   ASSERT_EQ(render({"--size", "32x24", "--frames", "3", "--out", (dir_ / "p_%d.png").string()}).exitCode, 0);
-  const render::Image png = load(dir_ / "p_1.png");
+  const ps::Image png = load(dir_ / "p_1.png");
   std::ifstream in(raw, std::ios::binary);
   std::vector<unsigned char> bytes(std::size_t(fs::file_size(raw)));
   in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));

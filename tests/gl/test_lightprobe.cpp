@@ -23,7 +23,7 @@
 #include "gl_fixture.h"
 #include "render/plane.h"
 #include "render/teapot.h"
-#include "render/probe_mapping.h"
+#include "base/probe_mapping.h"
 
 namespace {
 
@@ -47,8 +47,8 @@ constexpr double kTolerance = 3e-3;
 glm::dvec3 pattern(glm::dvec2 uv) { return {uv.x, uv.y, uv.x * uv.y}; }
 
 // The probe image in the Image convention: row 0 is the top, v = 1.
-render::Image patternProbe() {
-  render::Image image(kProbeSize, kProbeSize, 4);
+ps::Image patternProbe() {
+  ps::Image image(kProbeSize, kProbeSize, 4);
   for (int y = 0; y < kProbeSize; ++y) {
     for (int x = 0; x < kProbeSize; ++x) {
       const glm::dvec2 uv((x + 0.5) / kProbeSize, 1.0 - (y + 0.5) / kProbeSize);
@@ -100,7 +100,7 @@ class LightProbeTest : public GlTest {
 
   Tally renderAndCompare(const render::OrbitCamera& camera) {
     Tally t;
-    const render::Image image = test::renderFrame(*program_, *plane_, camera, render::defaultSceneParams(), textures_,
+    const ps::Image image = test::renderFrame(*program_, *plane_, camera, render::defaultSceneParams(), textures_,
                                                   kWidth, kHeight);
     if (image.empty()) return t;
     const test::OffPlaneCounts off = test::samplePlane(image, camera, kGridStep, kEdgeMargin, [&](const test::PlanePixel& p) {
@@ -108,7 +108,7 @@ class LightProbeTest : public GlTest {
       const glm::dvec2 uv = mirrorProbeUv(camera, p.hit, {0.0, 1.0, 0.0}, &R);
       // The probe converter's mapping (render/probe_mapping) must agree,
       // or a converted probe would show the wrong part of the scene.
-      const glm::dvec2 library(render::directionToProbeUv(glm::vec3(R)));
+      const glm::dvec2 library(ps::directionToProbeUv(glm::vec3(R)));
       t.maxMappingDisagreement = std::max(t.maxMappingDisagreement, glm::length(library - uv));
       if (std::min({uv.x, uv.y, 1.0 - uv.x, 1.0 - uv.y}) < kBorderMargin) return;
       t.uvMin = glm::min(t.uvMin, uv);
@@ -139,7 +139,7 @@ class LightProbeTest : public GlTest {
     // ignored position would pass.
     EXPECT_GE(t.uvMax.x - t.uvMin.x, 0.05) << "probe u hardly varies over the plane";
     EXPECT_GE(t.uvMax.y - t.uvMin.y, 0.05) << "probe v hardly varies over the plane";
-    EXPECT_LE(t.maxMappingDisagreement, 1e-5) << "render::directionToProbeUv disagrees with the mirror-ball formula";
+    EXPECT_LE(t.maxMappingDisagreement, 1e-5) << "ps::directionToProbeUv disagrees with the mirror-ball formula";
     EXPECT_LE(t.maxError, kTolerance) << "worst: " << t.worst;
     RecordProperty("compared", t.compared);
     RecordProperty("maxError", std::to_string(t.maxError));
@@ -189,7 +189,7 @@ TEST_F(LightProbeTest, TeapotPixelsAreProbeLookups) {
   ASSERT_TRUE(teapot) << teapot.error();
   const auto mesh = render::GpuMesh::upload(*teapot);
   const render::OrbitCamera camera;
-  const render::Image image =
+  const ps::Image image =
       test::renderFrame(*program_, mesh, camera, render::defaultSceneParams(), textures_, kWidth, kHeight);
   ASSERT_FALSE(image.empty());
   auto isLit = [](glm::dvec4 c) { return c.r != 0.0 || c.g != 0.0 || c.b != 0.0; };

@@ -28,8 +28,8 @@
 
 #include "gl_fixture.h"
 #include "io/image_io.h"
-#include "live/atomic_write.h"
-#include "live/file_watcher.h"
+#include "watch/atomic_write.h"
+#include "watch/file_watcher.h"
 #include "live/live_reloader.h"
 #include "live/scene_session.h"
 #include "render/camera.h"
@@ -167,15 +167,15 @@ class LiveReload : public test::GlTest {
     return pumpUntil([](const ReloadStep& s) { return s.shadersRebuilt; }, "shader rebuild");
   }
 
-  render::Image render() {
-    render::Image image = test::renderFrame(shaders().program(), session_->mesh(live::MeshKind::Plane), camera_,
+  ps::Image render() {
+    ps::Image image = test::renderFrame(shaders().program(), session_->mesh(live::MeshKind::Plane), camera_,
                                             params_, session_->textures(), kWidth, kHeight);
     shaders().markPresented();
     return image;
   }
 
   // A pixel well inside the plane (the image centre, checked to be inside).
-  glm::dvec4 planePixel(const render::Image& image) {
+  glm::dvec4 planePixel(const ps::Image& image) {
     const test::ProjectedQuad quad(camera_, kWidth, kHeight);
     const int x = kWidth / 2, y = kHeight / 2;
     EXPECT_GT(quad.insideDistance({x + 0.5, y + 0.5}), 3.0) << "the image centre is not on the plane";
@@ -257,7 +257,7 @@ TEST_F(LiveReload, NeverCompiledShaderDrawsTheFallbackStripesUntilFixed) {
 
   // app/live/fallback_shaders.cpp: screen-space diagonal bands 16 px wide,
   // black and magenta, over the mesh; the background is cleared to black.
-  const render::Image image = render();
+  const ps::Image image = render();
   ASSERT_EQ(image.width, kWidth);
   const test::ProjectedQuad quad(camera_, kWidth, kHeight);
   int magenta = 0, checked = 0;

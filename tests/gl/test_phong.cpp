@@ -57,7 +57,7 @@ class PhongTest : public GlTest {
 
   Tally renderAndCompare(const render::OrbitCamera& camera, const render::SceneParams& params) {
     Tally t;
-    const render::Image image = test::renderFrame(*program_, *plane_, camera, params, textures_, kWidth, kHeight);
+    const ps::Image image = test::renderFrame(*program_, *plane_, camera, params, textures_, kWidth, kHeight);
     if (image.empty()) return t;
     const glm::dvec3 eye(camera.position());
     const glm::dvec3 N(0.0, 1.0, 0.0);

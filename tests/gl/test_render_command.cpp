@@ -30,7 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace ps;
 
-constexpr int kExitInput = 2;  // app/commands/exit_codes.h: a failure the user can fix
+constexpr int kExitInput = 2;  // app/cli/exit_codes.h: a failure the user can fix
 const char* const kSize = "96x72";
 
 using test::RunResult;
@@ -55,7 +55,7 @@ class RenderCommandTest : public ::testing::Test {
     // Small images of the program's own kinds (8-bit PNG, as shipped): a flat
     // normal map and a probe with a colour gradient.
     ASSERT_TRUE(io::writeImage(normalMap(), test::solidImage(8, 8, {0.5f, 0.5f, 1.0f})));
-    render::Image probe(32, 32, 4);
+    ps::Image probe(32, 32, 4);
     for (int y = 0; y < 32; ++y) {
       for (int x = 0; x < 32; ++x) {
         float* p = probe.at(x, y);
@@ -85,7 +85,7 @@ class RenderCommandTest : public ::testing::Test {
 
   // Checks a rendered file: the asked-for size, a lit object on a black
   // background, and shading that varies. Returns the image.
-  render::Image expectRendered(const fs::path& out) {
+  ps::Image expectRendered(const fs::path& out) {
     EXPECT_TRUE(fs::exists(out)) << out << " was not written";
     if (!fs::exists(out)) return {};
     EXPECT_GT(fs::file_size(out), 200u) << out << " is suspiciously small";
@@ -122,7 +122,7 @@ constexpr ShaderPair kShippedPairs[] = {{"default.vert", "phong.frag"},
                                         {"default.vert", "lightprobe.frag"},
                                         {"displacement.vert", "lightprobe.frag"}};
 
-double fractionDiffering(const render::Image& a, const render::Image& b) {
+double fractionDiffering(const ps::Image& a, const ps::Image& b) {
   if (a.empty() || a.width != b.width || a.height != b.height) return 0.0;
   int differing = 0;
   for (int y = 0; y < a.height; ++y) {
@@ -139,7 +139,7 @@ class RenderEveryPair : public RenderCommandTest, public ::testing::WithParamInt
 TEST_P(RenderEveryPair, WritesAShadedImage) {
   PS_REQUIRE_GL_CONTEXT();
   const std::string mesh = GetParam();
-  std::vector<render::Image> images;
+  std::vector<ps::Image> images;
   for (const ShaderPair& pair : kShippedPairs) {
     SCOPED_TRACE(std::string(pair.vertex) + " + " + pair.fragment + " on the " + mesh);
     const fs::path out = dir_ / (mesh + "_" + pair.vertex + "_" + pair.fragment + ".png");

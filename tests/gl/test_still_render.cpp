@@ -39,7 +39,7 @@ class StillRenderTest : public test::GlTest {
     if (!dir_.empty()) fs::remove_all(dir_, ec);
   }
 
-  Result<render::Image> still(render::StillSettings settings, live::MeshKind mesh = live::MeshKind::Teapot) {
+  Result<ps::Image> still(render::StillSettings settings, live::MeshKind mesh = live::MeshKind::Teapot) {
     const render::FrameInputs in{session_->shaders().program(), session_->mesh(mesh), camera_, params_,
                                  session_->textures()};
     return render::renderStill(in, settings);

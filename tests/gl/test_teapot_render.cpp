@@ -39,7 +39,7 @@ class TeapotRenderTest : public GlTest {
     textures_.lightProbe = render::solidTexture(1.0f, 0.0f, 1.0f, 1.0f);
   }
 
-  render::Image render(const render::GpuMesh& mesh) {
+  ps::Image render(const render::GpuMesh& mesh) {
     return test::renderFrame(*program_, mesh, camera_, render::defaultSceneParams(), textures_, kWidth, kHeight);
   }
 
@@ -52,8 +52,8 @@ class TeapotRenderTest : public GlTest {
 };
 
 TEST_F(TeapotRenderTest, DiffersFromThePlane) {
-  const render::Image teapot = render(*teapot_);
-  const render::Image plane = render(*plane_);
+  const ps::Image teapot = render(*teapot_);
+  const ps::Image plane = render(*plane_);
   ASSERT_FALSE(teapot.empty());
   ASSERT_FALSE(plane.empty());
   int differing = 0, teapotLit = 0, planeLit = 0;
@@ -91,7 +91,7 @@ TEST_F(TeapotRenderTest, LitPixelsLieInsideTheProjectedTeapot) {
   ASSERT_LE(hi.x, double(kWidth));
   ASSERT_LE(hi.y, double(kHeight));
 
-  const render::Image image = render(*teapot_);
+  const ps::Image image = render(*teapot_);
   ASSERT_FALSE(image.empty());
   int lit = 0, outside = 0;
   glm::dvec2 litLo(1e300), litHi(-1e300);

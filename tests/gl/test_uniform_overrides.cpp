@@ -34,7 +34,7 @@
 #include "phong_reference.h"
 #include "run_program.h"
 #include "io/image_io.h"
-#include "live/preset.h"
+#include "uniforms/preset.h"
 #include "live/shader_session.h"
 #include "render/plane.h"
 #include "render/render_target.h"
@@ -72,7 +72,7 @@ struct ImageComparison {
   std::string worst;
 };
 
-ImageComparison compareImages(const render::Image& a, const render::Image& b) {
+ImageComparison compareImages(const ps::Image& a, const ps::Image& b) {
   ImageComparison c;
   if (a.empty() || a.width != b.width || a.height != b.height) {
     ADD_FAILURE() << "images of different sizes";
@@ -138,7 +138,7 @@ class UniformOverrideTest : public GlTest {
 
   // Draws with the app's default SceneParams and then the table's values,
   // as the window and the render command do.
-  render::Image render(const live::ShaderSession& s) {
+  ps::Image render(const live::ShaderSession& s) {
     auto target = render::RenderTarget::create(kWidth, kHeight, 0);
     if (!target) {
       ADD_FAILURE() << target.error();
@@ -147,7 +147,7 @@ class UniformOverrideTest : public GlTest {
     const render::SceneParams params = render::defaultSceneParams();
     render::drawFrame({s.program(), *plane_, camera_, params, textures_}, *target,
                       [&](const gl::Program& program) { s.uniforms().apply(program); });
-    render::Image image = target->readPixels();
+    ps::Image image = target->readPixels();
     if (GLenum e = glGetError(); e != GL_NO_ERROR) {
       ADD_FAILURE() << "GL error 0x" << std::hex << e << " while rendering";
       return {};
@@ -164,7 +164,7 @@ class UniformOverrideTest : public GlTest {
 
   // The plane's pixels (away from its outline) against equation (1) with
   // `expected`, and how many of them are far from equation (1) with `other`.
-  Tally compareWithEquationOne(const render::Image& image, const render::SceneParams& expected,
+  Tally compareWithEquationOne(const ps::Image& image, const render::SceneParams& expected,
                                const render::SceneParams& other) {
     Tally t;
     const glm::dvec3 eye(camera_.position());
@@ -224,11 +224,11 @@ TEST_F(UniformOverrideTest, SetHeightAmplitudeZeroFlattensTheDisplacedPlane) {
   auto displaced = session("displacement.vert", "phong.frag");
   ASSERT_TRUE(flat && displaced);
   ASSERT_NE(displaced->uniforms().find("heightAmplitude"), nullptr);
-  const render::Image reference = render(*flat);
-  const render::Image waves = render(*displaced);
+  const ps::Image reference = render(*flat);
+  const ps::Image waves = render(*displaced);
 
   set(*displaced, "heightAmplitude=0");
-  const render::Image flattened = render(*displaced);
+  const ps::Image flattened = render(*displaced);
 
   const ImageComparison same = compareImages(flattened, reference);
   EXPECT_LE(same.maxError, kFlatTolerance) << "worst: " << same.worst;
@@ -254,7 +254,7 @@ TEST_F(UniformOverrideTest, PresetRoundTripThroughTheFileGivesTheSamePixels) {
 
   auto fresh = session("displacement.vert", "phong.frag");
   ASSERT_TRUE(fresh);
-  const render::Image before = render(*fresh);
+  const ps::Image before = render(*fresh);
   const live::PresetLoad loaded = live::loadPreset(file, fresh->uniforms());
   ASSERT_TRUE(loaded.ok()) << (loaded.problems.empty() ? std::string("unreadable") : loaded.problems.front());
   for (const char* name : {"materialDiffuse", "shininess", "heightAmplitude", "lightPosition", "lightSpecular"}) {
@@ -262,8 +262,8 @@ TEST_F(UniformOverrideTest, PresetRoundTripThroughTheFileGivesTheSamePixels) {
     EXPECT_EQ(fresh->uniforms().find(name)->value, edited->uniforms().find(name)->value) << name;
   }
 
-  const render::Image expected = render(*edited);
-  const render::Image got = render(*fresh);
+  const ps::Image expected = render(*edited);
+  const ps::Image got = render(*fresh);
   const ImageComparison c = compareImages(got, expected);
   // The same program and the same numbers (JSON keeps a double exactly).
   EXPECT_EQ(c.maxError, 0.0) << "worst: " << c.worst;
@@ -302,7 +302,7 @@ class UniformOverrideCommand : public UniformOverrideTest {
     int count = 0;
     int total = 0;
   };
-  static Lit litPixels(const render::Image& image) {
+  static Lit litPixels(const ps::Image& image) {
     Lit lit;
     for (int y = 0; y < image.height; ++y) {
       for (int x = 0; x < image.width; ++x) {

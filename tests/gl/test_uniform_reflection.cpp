@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "gl_fixture.h"
-#include "live/program_builder.h"
-#include "live/uniform_annotations.h"
-#include "live/uniform_reflection.h"
-#include "live/uniform_table.h"
+#include "shader/program_builder.h"
+#include "uniforms/uniform_annotations.h"
+#include "uniforms/uniform_reflection.h"
+#include "uniforms/uniform_table.h"
 
 namespace {
 

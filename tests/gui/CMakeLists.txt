@@ -6,7 +6,9 @@ ps_target_warnings(gui_tests)
 target_compile_definitions(gui_tests PRIVATE ${PS_TEST_DEFINITIONS}
   PS_BINARY="$<TARGET_FILE:ProgrammableShading>")
 # ps_export for the scene record the Export tab's files carry.
-target_link_libraries(gui_tests PRIVATE ps_io ps_export GTest::gtest_main)
+# ps_ui for export_layout.h, where the Export tab's rows are, so a click lands
+# on the control the panel draws there.
+target_link_libraries(gui_tests PRIVATE ps_io ps_export ps_ui GTest::gtest_main)
 add_dependencies(gui_tests ProgrammableShading)
 
 # The tests get their own X server from xvfb-run, so they never touch a real

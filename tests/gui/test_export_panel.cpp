@@ -29,7 +29,7 @@
 
 namespace fs = std::filesystem;
 namespace layout = ps::ui::export_layout;
-using ps::render::Image;
+using ps::Image;
 using ps::test::GuiSession;
 
 namespace {

@@ -36,7 +36,7 @@ struct Rgb {
 // The average colour of a small square at the centre of the viewport, which
 // the IDE lays out over the left 58% and top 66% of the window; the plane
 // covers that point in the default view.
-Rgb viewportCentre(const ps::render::Image& shot) {
+Rgb viewportCentre(const ps::Image& shot) {
   const int cx = int(shot.width * 0.29f), cy = int(shot.height * 0.36f);
   Rgb sum{0, 0, 0};
   int n = 0;
@@ -51,7 +51,7 @@ Rgb viewportCentre(const ps::render::Image& shot) {
 }
 
 // Pixels of the banner's red (200, 40, 40) along the top of the viewport.
-int bannerPixels(const ps::render::Image& shot) {
+int bannerPixels(const ps::Image& shot) {
   int count = 0;
   for (int y = 0; y < shot.height / 8; ++y) {
     for (int x = 0; x < int(shot.width * 0.58f); ++x) {
@@ -80,11 +80,11 @@ class IdeReload : public ::testing::Test {
     if (!HasFailure()) fs::remove_all(dir_, ec);
   }
 
-  ps::render::Image grab(GuiSession& app, const std::string& name) {
+  ps::Image grab(GuiSession& app, const std::string& name) {
     const auto png = dir_ / name;
     EXPECT_TRUE(app.capture(png)) << "import could not capture the window";
     auto image = ps::io::loadImage(png);
-    return image ? std::move(*image) : ps::render::Image{};
+    return image ? std::move(*image) : ps::Image{};
   }
 
   fs::path dir_;
@@ -97,7 +97,7 @@ TEST_F(IdeReload, OutsideEditShowsWithinOneSecondAndBrokenEditShowsBanner) {
   ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
 
   // The first frames need the shaders compiled; wait for the starting colour.
-  ps::render::Image first;
+  ps::Image first;
   Rgb red{0, 0, 0};
   for (int attempt = 0; attempt < 50 && red.r < 0.9f; ++attempt) {
     first = grab(app, "red.png");
@@ -128,7 +128,7 @@ TEST_F(IdeReload, OutsideEditShowsWithinOneSecondAndBrokenEditShowsBanner) {
   // A broken save: the last good (green) picture stays, under the banner.
   writeFile(dir_ / "solid.frag", solidShader("0.0, 0.0, 1.0") + "this is not GLSL\n");
   int banner = 0;
-  ps::render::Image broken;
+  ps::Image broken;
   for (int attempt = 0; attempt < 30 && banner == 0; ++attempt) {
     broken = grab(app, "broken.png");
     banner = bannerPixels(broken);

@@ -31,7 +31,7 @@ struct Region {
   int x0, y0, x1, y1;
 };
 
-Region uniformsBody(const ps::render::Image& shot) {
+Region uniformsBody(const ps::Image& shot) {
   const float bodyH = float(shot.height) - 35.0f;
   const float shadersH = std::min(190.0f, bodyH * 0.4f);
   const float uniformsH = (bodyH - shadersH) * 0.42f;
@@ -46,7 +46,7 @@ struct RegionStats {
   float minLuma = 1.0f, maxLuma = 0.0f;
 };
 
-RegionStats stats(const ps::render::Image& shot, Region r) {
+RegionStats stats(const ps::Image& shot, Region r) {
   RegionStats s;
   for (int y = std::max(r.y0, 0); y < std::min(r.y1, shot.height); ++y) {
     for (int x = std::max(r.x0, 0); x < std::min(r.x1, shot.width); ++x) {
@@ -92,7 +92,7 @@ TEST(UniformsPanel, ShowsInTheIdeWithDisplacementAndPhong) {
     // Start-up compiles the shaders and lays out the panels; look until the
     // panel shows (the first frames may still be empty).
     const fs::path png = dir / "ide.png";
-    ps::render::Image shot;
+    ps::Image shot;
     RegionStats s;
     for (int attempt = 0; attempt < 40; ++attempt) {
       ASSERT_TRUE(app.capture(png)) << "import could not capture the window";

@@ -22,7 +22,7 @@ struct Difference {
   double fractionOff = 1.0;  // pixels where some channel differs by > 0.1
 };
 
-Difference compare(const ps::render::Image& a, const ps::render::Image& b) {
+Difference compare(const ps::Image& a, const ps::Image& b) {
   Difference d;
   if (a.width != b.width || a.height != b.height) return d;
   double sum = 0.0;
@@ -44,10 +44,10 @@ Difference compare(const ps::render::Image& a, const ps::render::Image& b) {
   return d;
 }
 
-ps::render::Image load(const fs::path& p) {
+ps::Image load(const fs::path& p) {
   auto image = ps::io::loadImage(p);
   EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error());
-  return image.ok() ? std::move(*image) : ps::render::Image{};
+  return image.ok() ? std::move(*image) : ps::Image{};
 }
 
 // JPEG at the program's quality and llvmpipe's GLX and EGL paths leave small

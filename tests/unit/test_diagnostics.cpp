@@ -1,4 +1,4 @@
-#include "live/diagnostics.h"
+#include "shader/diagnostics.h"
 
 #include <gtest/gtest.h>
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "live/diagnostics.h"
-#include "live/shader_source.h"
+#include "shader/diagnostics.h"
+#include "shader/shader_source.h"
 
 namespace {
 

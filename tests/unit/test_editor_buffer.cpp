@@ -20,8 +20,8 @@
 #include <thread>
 #include <vector>
 
-#include "live/atomic_write.h"
-#include "live/editor_buffer.h"
+#include "watch/atomic_write.h"
+#include "watch/editor_buffer.h"
 
 namespace {
 

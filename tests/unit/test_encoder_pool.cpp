@@ -21,8 +21,8 @@ using namespace ps;
 using exporting::EncoderPool;
 using namespace std::chrono_literals;
 
-render::Image tinyImage(std::int64_t index) {
-  render::Image image(1, 1, 4);
+ps::Image tinyImage(std::int64_t index) {
+  ps::Image image(1, 1, 4);
   image.pixels[0] = float(index);
   return image;
 }
@@ -57,7 +57,7 @@ class Gate {
 
 TEST(EncoderPool, OneThreadEncodesInSubmissionOrder) {
   std::vector<std::int64_t> seen;  // one worker: only it touches this
-  EncoderPool pool(1, 3, [&](std::int64_t index, const render::Image& image) -> Status {
+  EncoderPool pool(1, 3, [&](std::int64_t index, const ps::Image& image) -> Status {
     if (image.pixels[0] != float(index)) return fail("frame " + std::to_string(index) + " got another's image");
     seen.push_back(index);
     // Uneven work, so that a pool that let frames overtake would show it.
@@ -76,7 +76,7 @@ TEST(EncoderPool, OneThreadEncodesInSubmissionOrder) {
 TEST(EncoderPool, ManyThreadsEncodeEveryFrameOnce) {
   std::mutex mutex;
   std::vector<std::int64_t> seen;
-  EncoderPool pool(4, 2, [&](std::int64_t index, const render::Image&) -> Status {
+  EncoderPool pool(4, 2, [&](std::int64_t index, const ps::Image&) -> Status {
     std::lock_guard lock(mutex);
     seen.push_back(index);
     return {};
@@ -99,7 +99,7 @@ TEST(EncoderPool, QueueNeverExceedsTheBound) {
   std::atomic<int> accepted{0};
   std::atomic<int> started{0};
   std::atomic<int> deepest{0};
-  EncoderPool pool(1, kMaxQueued, [&](std::int64_t, const render::Image&) -> Status {
+  EncoderPool pool(1, kMaxQueued, [&](std::int64_t, const ps::Image&) -> Status {
     const int queued = accepted.load() - (started.fetch_add(1) + 1);
     int d = deepest.load();
     while (queued > d && !deepest.compare_exchange_weak(d, queued)) {
@@ -121,7 +121,7 @@ TEST(EncoderPool, QueueNeverExceedsTheBound) {
 TEST(EncoderPool, SubmitBlocksWhileTheQueueIsFull) {
   constexpr int kMaxQueued = 3;
   Gate gate;
-  EncoderPool pool(1, kMaxQueued, [&](std::int64_t, const render::Image&) -> Status {
+  EncoderPool pool(1, kMaxQueued, [&](std::int64_t, const ps::Image&) -> Status {
     gate.wait();
     return {};
   });
@@ -149,7 +149,7 @@ TEST(EncoderPool, SubmitBlocksWhileTheQueueIsFull) {
 TEST(EncoderPool, CancelDropsQueuedFrames) {
   constexpr int kMaxQueued = 4;
   Gate gate;
-  EncoderPool pool(1, kMaxQueued, [&](std::int64_t, const render::Image&) -> Status {
+  EncoderPool pool(1, kMaxQueued, [&](std::int64_t, const ps::Image&) -> Status {
     gate.wait();
     return {};
   });
@@ -170,7 +170,7 @@ TEST(EncoderPool, CancelDropsQueuedFrames) {
 
 TEST(EncoderPool, FirstErrorIsReturnedAndLaterFramesDropped) {
   std::vector<std::int64_t> seen;
-  EncoderPool pool(1, 2, [&](std::int64_t index, const render::Image&) -> Status {
+  EncoderPool pool(1, 2, [&](std::int64_t index, const ps::Image&) -> Status {
     seen.push_back(index);
     if (index == 3) return fail("disk full writing frame 3");
     if (index == 4) return fail("a later failure that must not win");
@@ -190,7 +190,7 @@ TEST(EncoderPool, FirstErrorIsReturnedAndLaterFramesDropped) {
 }
 
 TEST(EncoderPool, ThrowingEncoderFailsTheExport) {
-  EncoderPool pool(2, 2, [](std::int64_t, const render::Image&) -> Status { throw std::runtime_error("boom"); });
+  EncoderPool pool(2, 2, [](std::int64_t, const ps::Image&) -> Status { throw std::runtime_error("boom"); });
   pool.submit(0, tinyImage(0));
   Status s = pool.finish();
   ASSERT_FALSE(s.ok());
@@ -200,7 +200,7 @@ TEST(EncoderPool, ThrowingEncoderFailsTheExport) {
 
 TEST(EncoderPool, FinishWithNothingSubmittedIsOk) {
   std::atomic<int> calls{0};
-  EncoderPool pool(3, 1, [&](std::int64_t, const render::Image&) -> Status {
+  EncoderPool pool(3, 1, [&](std::int64_t, const ps::Image&) -> Status {
     ++calls;
     return {};
   });
@@ -214,7 +214,7 @@ TEST(EncoderPool, FinishWithNothingSubmittedIsOk) {
 TEST(EncoderPool, DestructorCancelsAndJoins) {
   std::atomic<int> calls{0};
   {
-    EncoderPool pool(1, 8, [&](std::int64_t, const render::Image&) -> Status {
+    EncoderPool pool(1, 8, [&](std::int64_t, const ps::Image&) -> Status {
       ++calls;
       std::this_thread::sleep_for(20ms);
       return {};

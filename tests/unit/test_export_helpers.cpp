@@ -11,13 +11,13 @@ namespace {
 using namespace ps;
 
 TEST(Downsample, EachPixelIsTheMeanOfItsBlock) {
-  render::Image in(4, 2, 2);
+  ps::Image in(4, 2, 2);
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 4; ++x) {
       in.at(x, y)[0] = float(x + 4 * y);  // 0..7
       in.at(x, y)[1] = x < 2 ? 1.0f : 0.0f;
     }
-  const render::Image out = render::downsample(in, 2);
+  const ps::Image out = render::downsample(in, 2);
   ASSERT_EQ(out.width, 2);
   ASSERT_EQ(out.height, 1);
   EXPECT_FLOAT_EQ(out.at(0, 0)[0], (0 + 1 + 4 + 5) / 4.0f);
@@ -27,21 +27,21 @@ TEST(Downsample, EachPixelIsTheMeanOfItsBlock) {
 }
 
 TEST(Downsample, FactorOneIsTheSameImageAndFourAveragesSixteen) {
-  render::Image in(4, 4, 1);
+  ps::Image in(4, 4, 1);
   for (int i = 0; i < 16; ++i) in.pixels[std::size_t(i)] = float(i);
   EXPECT_EQ(render::downsample(in, 1).pixels, in.pixels);
-  const render::Image out = render::downsample(in, 4);
+  const ps::Image out = render::downsample(in, 4);
   ASSERT_EQ(out.pixels.size(), 1u);
   EXPECT_FLOAT_EQ(out.pixels[0], 7.5f);
 }
 
 TEST(ExportAlpha, PngGetsStraightAlphaAndExrKeepsPremultiplied) {
-  render::Image image(2, 1, 4);
+  ps::Image image(2, 1, 4);
   float* edge = image.at(0, 0);
   edge[0] = 0.25f, edge[1] = 0.1f, edge[2] = 0.0f, edge[3] = 0.5f;  // half-covered, premultiplied
   float* empty = image.at(1, 0);
   empty[3] = 0.0f;
-  render::Image png = image, exr = image;
+  ps::Image png = image, exr = image;
   exporting::prepareAlpha(png, "a.png");
   exporting::prepareAlpha(exr, "a.EXR");
   EXPECT_FLOAT_EQ(png.at(0, 0)[0], 0.5f);

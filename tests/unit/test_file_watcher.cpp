@@ -2,7 +2,7 @@
 // test: every way editors save, bursts, deletion, symlinks, polling and the
 // fallback to polling. Waits have deadlines (3 s for an event that must come,
 // 300 ms for "no event"), so a broken watcher fails instead of hanging.
-#include "live/file_watcher.h"
+#include "watch/file_watcher.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -28,9 +28,9 @@
 #include <thread>
 #include <vector>
 
-#include "live/content_hash.h"
-#include "live/file_snapshot.h"
-#include "live/watched_file.h"
+#include "watch/content_hash.h"
+#include "watch/file_snapshot.h"
+#include "watch/watched_file.h"
 
 namespace {
 

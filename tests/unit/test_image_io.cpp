@@ -22,7 +22,7 @@ using ps::io::loadImage;
 using ps::io::readImageMetadata;
 using ps::io::writeImage;
 using ps::io::WriteOptions;
-using ps::render::Image;
+using ps::Image;
 
 // A fresh directory per test, removed afterwards.
 class ImageIo : public ::testing::Test {

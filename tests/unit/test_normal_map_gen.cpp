@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ps::io::NormalMapSettings;
-using ps::render::Image;
+using ps::Image;
 
 glm::vec3 decode(const Image& img, int x, int y) {
   const float* p = img.at(x, y);

@@ -10,7 +10,7 @@
 
 #include <unistd.h>
 
-#include "live/preset.h"
+#include "uniforms/preset.h"
 
 namespace {
 

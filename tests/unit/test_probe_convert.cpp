@@ -1,6 +1,6 @@
 #include "io/image_io.h"
 #include "io/probe_convert.h"
-#include "render/probe_mapping.h"
+#include "base/probe_mapping.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using ps::io::equirectToProbe;
 using ps::io::ProbeSettings;
-using ps::render::Image;
+using ps::Image;
 
 // An equirect whose texel colours are f(direction of the texel centre).
 Image environment(int w, int h, const std::function<glm::vec3(glm::vec3)>& f) {
@@ -24,7 +24,7 @@ Image environment(int w, int h, const std::function<glm::vec3(glm::vec3)>& f) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const glm::vec2 uv((float(x) + 0.5f) / float(w), 1.0f - (float(y) + 0.5f) / float(h));
-      const glm::vec3 c = f(ps::render::equirectUvToDirection(uv));
+      const glm::vec3 c = f(ps::equirectUvToDirection(uv));
       float* p = img.at(x, y);
       p[0] = c.r, p[1] = c.g, p[2] = c.b;
     }
@@ -54,7 +54,7 @@ TEST(ProbeConvert, ProbeShowsTheEnvironmentInTheRightDirection) {
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       if (discRadius(x, y, size) > 0.9f) continue;  // the rim is blurred by design
-      const glm::vec3 want = smoothPattern(*ps::render::probeUvToDirection(pixelUv(x, y, size)));
+      const glm::vec3 want = smoothPattern(*ps::probeUvToDirection(pixelUv(x, y, size)));
       const float* got = probe.at(x, y);
       for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(got[c] - want[c]));
     }
@@ -68,7 +68,7 @@ TEST(ProbeConvert, ZenithIsNotSmearedAcrossThePole) {
   const Image probe =
       convert(environment(1024, 512, [](glm::vec3 d) { return glm::vec3(d.y > 0.95f ? 1.0f : 0.0f); }),
               {.size = size});
-  const glm::vec2 uv = ps::render::directionToProbeUv({0, 1, 0});
+  const glm::vec2 uv = ps::directionToProbeUv({0, 1, 0});
   EXPECT_GT(probe.at(int(uv.x * size), int((1.0f - uv.y) * size))[0], 0.95f);
 }
 

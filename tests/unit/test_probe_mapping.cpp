@@ -1,4 +1,4 @@
-#include "render/probe_mapping.h"
+#include "base/probe_mapping.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -8,10 +8,10 @@
 
 namespace {
 
-using ps::render::directionToEquirectUv;
-using ps::render::directionToProbeUv;
-using ps::render::equirectUvToDirection;
-using ps::render::probeUvToDirection;
+using ps::directionToEquirectUv;
+using ps::directionToProbeUv;
+using ps::equirectUvToDirection;
+using ps::probeUvToDirection;
 
 // A deterministic spread of unit directions over the whole sphere (a
 // Fibonacci lattice), plus the axes, which are the easiest to get wrong.

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "live/content_hash.h"
+#include "watch/content_hash.h"
 #include "render/camera.h"
 #include "temp_dir.h"
 

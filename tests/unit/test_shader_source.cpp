@@ -1,5 +1,5 @@
 // live::expandIncludes: `#include "file"` for shaders, with in-memory files.
-#include "live/shader_source.h"
+#include "shader/shader_source.h"
 
 #include <gtest/gtest.h>
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "live/shader_source.h"
-#include "live/text_file.h"
-#include "live/uniform_annotations.h"
+#include "shader/shader_source.h"
+#include "watch/text_file.h"
+#include "uniforms/uniform_annotations.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "live/uniform_table.h"
+#include "uniforms/uniform_table.h"
 
 namespace {
 

@@ -18,9 +18,9 @@
 
 #include "gl/gl.h"
 #include "live/time_control.h"
-#include "live/uniform_annotations.h"
-#include "live/uniform_reflection.h"
-#include "live/uniform_table.h"
+#include "uniforms/uniform_annotations.h"
+#include "uniforms/uniform_reflection.h"
+#include "uniforms/uniform_table.h"
 #include "ui/uniforms_panel.h"
 
 namespace {

@@ -1,0 +1,137 @@
+#include "shader/program_builder.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+
+#include "shader/shader_source.h"
+#include "watch/text_file.h"
+#include "render/gpu_mesh.h"
+
+namespace ps::live {
+
+namespace {
+
+gl::LinkOptions withContractAttributes(gl::LinkOptions options) {
+  options.attributeLocations = {{"position", render::kAttribPosition},
+                                {"normal", render::kAttribNormal},
+                                {"uv", render::kAttribUv},
+                                {"tangent", render::kAttribTangent}};
+  return options;
+}
+
+// expandIncludes says "file:line: what"; split that so the log can point at
+// the line. A message without a location is kept whole.
+Diagnostic includeError(const std::string& message, const std::string& fallbackFile) {
+  Diagnostic d{Severity::Error, fallbackFile, 0, 0, message};
+  for (std::size_t colon = message.find(':'); colon != std::string::npos; colon = message.find(':', colon + 1)) {
+    int line = 0;
+    const char* begin = message.data() + colon + 1;
+    const char* end = message.data() + message.size();
+    auto [next, ec] = std::from_chars(begin, end, line);
+    if (ec == std::errc() && next != begin && next < end && *next == ':' && line > 0) {
+      d.file = message.substr(0, colon);
+      d.line = line;
+      d.message = message.substr(std::size_t(next - message.data()) + 1);
+      if (!d.message.empty() && d.message.front() == ' ') d.message.erase(0, 1);
+      break;
+    }
+  }
+  return d;
+}
+
+void addDependencies(std::vector<std::filesystem::path>& into, const std::vector<std::filesystem::path>& more) {
+  for (const auto& p : more) {
+    if (std::find(into.begin(), into.end(), p) == into.end()) into.push_back(p);
+  }
+}
+
+// Compiles one expanded stage, adding its diagnostics; a failed compile with
+// a log the parser could not place still yields one error naming the file.
+std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& source, const std::string& name,
+                                       BuildOutcome& out) {
+  auto compiled = gl::Shader::compile(stage, source.strings);
+  if (!compiled.log.empty()) {
+    out.rawLog += std::string(gl::stageName(stage)) + " shader " + name + ":\n" + compiled.log + "\n";
+  }
+  bool located = false;
+  for (auto& d : parseExpandedLog(compiled.log, source)) {
+    located = located || (d.severity == Severity::Error && d.line > 0);
+    out.diagnostics.push_back(std::move(d));
+  }
+  if (compiled.ok()) return std::move(compiled.shader);
+  if (!located) {
+    out.diagnostics.push_back({Severity::Error, name, 0, 0,
+                               std::string(gl::stageName(stage)) + " shader failed to compile" +
+                                   (compiled.log.empty() ? " (the driver gave no log)" : "")});
+  }
+  return std::nullopt;
+}
+
+void link(const gl::Shader& vertex, const gl::Shader& fragment, const std::string& pairName,
+          const gl::LinkOptions& extra, BuildOutcome& out) {
+  auto linked = gl::Program::link({&vertex, &fragment}, withContractAttributes(extra));
+  if (!linked.log.empty()) out.rawLog += "link " + pairName + ":\n" + linked.log + "\n";
+  for (auto& d : parseDriverLog(linked.log, {})) {
+    // Link messages belong to the pair, not to one file.
+    if (d.file.empty()) d.file = pairName;
+    out.diagnostics.push_back(std::move(d));
+  }
+  if (linked.ok()) {
+    out.program = std::move(linked.program);
+  } else if (linked.log.empty()) {
+    out.diagnostics.push_back({Severity::Error, pairName, 0, 0, "link failed (no log)"});
+  }
+}
+
+using Expanded = Result<ExpandedSource>;
+
+BuildOutcome build(const Expanded& vertex, const std::string& vertexName, const Expanded& fragment,
+                   const std::string& fragmentName, const gl::LinkOptions& extra) {
+  BuildOutcome out;
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<gl::Shader> vs, fs;
+  if (vertex) {
+    addDependencies(out.dependencies, vertex->dependencies);
+    vs = compileStage(GL_VERTEX_SHADER, *vertex, vertexName, out);
+  } else {
+    out.diagnostics.push_back(includeError(vertex.error(), vertexName));
+  }
+  if (fragment) {
+    addDependencies(out.dependencies, fragment->dependencies);
+    fs = compileStage(GL_FRAGMENT_SHADER, *fragment, fragmentName, out);
+  } else {
+    out.diagnostics.push_back(includeError(fragment.error(), fragmentName));
+  }
+  if (vs && fs) link(*vs, *fs, vertexName + " + " + fragmentName, extra, out);
+  out.compileLinkMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace
+
+std::string BuildOutcome::report() const {
+  std::string out;
+  for (const auto& d : diagnostics) out += formatDiagnostic(d) + "\n";
+  return out;
+}
+
+BuildOutcome buildProgramFromText(const std::string& vertexText, const std::string& vertexName,
+                                  const std::string& fragmentText, const std::string& fragmentName,
+                                  const gl::LinkOptions& extra) {
+  return build(expandIncludesInText(vertexText, vertexName, readTextFile), vertexName,
+               expandIncludesInText(fragmentText, fragmentName, readTextFile), fragmentName, extra);
+}
+
+BuildOutcome buildProgram(const ProgramSources& sources, const gl::LinkOptions& extra) {
+  auto out = build(expandIncludes(sources.vertex, readTextFile), sources.vertex.string(),
+                   expandIncludes(sources.fragment, readTextFile), sources.fragment.string(), extra);
+  // Watch the shader files even when they could not be read, so that
+  // creating or fixing them triggers a build.
+  std::vector<std::filesystem::path> deps = {sources.vertex, sources.fragment};
+  addDependencies(deps, out.dependencies);
+  out.dependencies = std::move(deps);
+  return out;
+}
+
+}  // namespace ps::live

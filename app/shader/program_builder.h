@@ -1,0 +1,42 @@
+#pragma once
+// Builds a program from a vertex and a fragment shader file. A failed build
+// is an ordinary outcome, reported in words with file and line, not an error
+// path: the caller decides whether to keep an older program on screen.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gl/program.h"
+#include "shader/diagnostics.h"
+
+namespace ps::live {
+
+struct ProgramSources {
+  std::filesystem::path vertex;
+  std::filesystem::path fragment;
+};
+
+struct BuildOutcome {
+  std::optional<gl::Program> program;  // set on success only
+  std::vector<Diagnostic> diagnostics; // warnings too, on success
+  std::string rawLog;                  // every driver log, labelled by stage
+  double compileLinkMs = 0.0;
+  // Every file read for this build, shader files first: what to watch.
+  std::vector<std::filesystem::path> dependencies;
+
+  bool ok() const { return program.has_value(); }
+  // The diagnostics, one per line, ready for a terminal.
+  std::string report() const;
+};
+
+// extra may add transform-feedback varyings; the contract's attribute
+// locations are always bound.
+BuildOutcome buildProgram(const ProgramSources& sources, const gl::LinkOptions& extra = {});
+
+// The same from source text, for tests and for the built-in fallback program.
+BuildOutcome buildProgramFromText(const std::string& vertexText, const std::string& vertexName,
+                                  const std::string& fragmentText, const std::string& fragmentName,
+                                  const gl::LinkOptions& extra = {});
+
+}  // namespace ps::live
