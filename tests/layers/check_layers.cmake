@@ -9,7 +9,8 @@
 #                  render/, platform/): image tools and the watcher need no
 #                  context, and the watcher touches no GL object;
 #   links          the link closure of each core target holds no glfw, ImGui
-#                  or OpenImageIO; that of io and watch no GL; that of the
+#                  or OpenImageIO; that of io, watch and the image commands
+#                  (probe, normalmap: CPU only) no GL; that of the
 #                  benchmark (the binary that travels to the GPU machine) no
 #                  glfw, ImGui or OpenImageIO.
 #
@@ -102,7 +103,7 @@ endfunction()
 
 set(window_ui_image "^(glfw|PkgConfig::IMGUI|imgui.*|ps_imgui.*|OpenImageIO::.*|ps_ui|ps_io|ps_platform_glfw)$")
 forbid_links("ps_gl;ps_render;ps_watch;ps_shader;ps_uniforms;ps_live" "${window_ui_image}" "the core links no window system, ImGui or image library")
-forbid_links("ps_io;ps_watch" "^(ps_gl|ps_render|GLEW::GLEW|OpenGL::.*|ps_platform_.*)$" "no GL here")
+forbid_links("ps_io;ps_watch;ps_image_commands" "^(ps_gl|ps_render|GLEW::GLEW|OpenGL::.*|ps_platform_.*)$" "no GL here")
 forbid_links("ps_bench" "${window_ui_image}" "the benchmark travels without them")
 
 if(DEFINED EXPECT)
