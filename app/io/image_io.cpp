@@ -1,5 +1,6 @@
 #include "io/image_io.h"
 
+#include "io/image_format.h"
 #include "io/metadata_packing.h"
 
 #include <OpenImageIO/imageio.h>
@@ -29,13 +30,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string lowerExtension(const fs::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char ch) { return char(std::tolower(ch)); });
-  return ext;
-}
-
 // OpenImageIO's messages sometimes end in newlines, and an empty one would
 // leave the user with "cannot read x: ".
 std::string tidy(std::string message) {
@@ -43,26 +37,31 @@ std::string tidy(std::string message) {
   return message.empty() ? std::string("unknown OpenImageIO error") : message;
 }
 
-// The storage type for `ext` at the requested depth, or a message saying why
-// that format cannot hold it.
-Result<OIIO::TypeDesc> pickFormat(const std::string& ext, int bits) {
-  const bool jpeg = ext == ".jpg" || ext == ".jpeg";
-  if (ext == ".exr") {
-    if (bits == 0 || bits == 16) return OIIO::TypeDesc(OIIO::TypeDesc::HALF);
-    if (bits == 32) return OIIO::TypeDesc(OIIO::TypeDesc::FLOAT);
-  } else if (ext == ".hdr") {
-    if (bits == 0 || bits == 32) return OIIO::TypeDesc(OIIO::TypeDesc::FLOAT);
-  } else if (jpeg) {
-    if (bits == 0 || bits == 8) return OIIO::TypeDesc(OIIO::TypeDesc::UINT8);
-  } else if (ext == ".png") {
-    if (bits == 0 || bits == 8) return OIIO::TypeDesc(OIIO::TypeDesc::UINT8);
-    if (bits == 16) return OIIO::TypeDesc(OIIO::TypeDesc::UINT16);
-  } else {
-    if (bits == 0 || bits == 8) return OIIO::TypeDesc(OIIO::TypeDesc::UINT8);
-    if (bits == 16) return OIIO::TypeDesc(OIIO::TypeDesc::UINT16);
-    if (bits == 32) return OIIO::TypeDesc(OIIO::TypeDesc::FLOAT);
+// The storage type for the format at the requested depth, or a message
+// saying why that format cannot hold it.
+Result<OIIO::TypeDesc> pickFormat(ImageFormat format, int bits) {
+  switch (format) {
+    case ImageFormat::Exr:
+      if (bits == 0 || bits == 16) return OIIO::TypeDesc(OIIO::TypeDesc::HALF);
+      if (bits == 32) return OIIO::TypeDesc(OIIO::TypeDesc::FLOAT);
+      break;
+    case ImageFormat::Hdr:
+      if (bits == 0 || bits == 32) return OIIO::TypeDesc(OIIO::TypeDesc::FLOAT);
+      break;
+    case ImageFormat::Jpeg:
+      if (bits == 0 || bits == 8) return OIIO::TypeDesc(OIIO::TypeDesc::UINT8);
+      break;
+    case ImageFormat::Png:
+      if (bits == 0 || bits == 8) return OIIO::TypeDesc(OIIO::TypeDesc::UINT8);
+      if (bits == 16) return OIIO::TypeDesc(OIIO::TypeDesc::UINT16);
+      break;
+    case ImageFormat::Tiff:
+      if (bits == 0 || bits == 8) return OIIO::TypeDesc(OIIO::TypeDesc::UINT8);
+      if (bits == 16) return OIIO::TypeDesc(OIIO::TypeDesc::UINT16);
+      if (bits == 32) return OIIO::TypeDesc(OIIO::TypeDesc::FLOAT);
+      break;
   }
-  return fail(std::to_string(bits) + " bits per channel is not supported for " + ext + " files");
+  return fail(std::to_string(bits) + " bits per channel is not supported for " + formatName(format) + " files");
 }
 
 // A name no other writer uses: hidden, in the target's directory (so the
@@ -84,10 +83,10 @@ fs::path temporaryPath(const fs::path& target) {
 // The channels a format can hold, as indices into the image's: JPEG keeps
 // grey or RGB and drops alpha; Radiance HDR holds RGB only, so grey is
 // repeated into it.
-std::vector<int> channelsFor(const std::string& ext, int channels) {
+std::vector<int> channelsFor(ImageFormat format, int channels) {
   const bool hasAlpha = channels == 2 || channels == 4;
-  if (ext == ".hdr") return channels >= 3 ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 0, 0};
-  if ((ext == ".jpg" || ext == ".jpeg") && hasAlpha) channels -= 1;
+  if (format == ImageFormat::Hdr) return channels >= 3 ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 0, 0};
+  if (format == ImageFormat::Jpeg && hasAlpha) channels -= 1;
   std::vector<int> map(channels);
   for (int c = 0; c < channels; ++c) map[c] = c;
   return map;
@@ -169,8 +168,8 @@ std::string spaceHint(const fs::path& dir, const ps::Image& image) {
 }  // namespace
 
 bool isFloatFormat(const fs::path& file) {
-  const std::string ext = lowerExtension(file);
-  return ext == ".exr" || ext == ".hdr";
+  const auto format = formatForPath(file);
+  return format && holdsFloats(*format);
 }
 
 Result<ps::Image> loadImage(const fs::path& file) {
@@ -202,11 +201,12 @@ Result<ps::Image> loadImage(const fs::path& file) {
 Status writeImage(const fs::path& file, const ps::Image& image, const WriteOptions& options) {
   assert(image.pixels.size() == std::size_t(image.width) * image.height * image.channels);
   const std::string name = file.string();
-  const std::string ext = lowerExtension(file);
   if (image.empty()) return fail("cannot write " + name + ": the image is empty");
-  auto format = pickFormat(ext, options.bitsPerChannel);
+  const auto chosen = formatForPath(file);
+  if (!chosen) return fail("cannot write " + name + ": " + chosen.error());
+  auto format = pickFormat(*chosen, options.bitsPerChannel);
   if (!format) return fail("cannot write " + name + ": " + format.error());
-  const detail::Container container = detail::containerOf(ext);
+  const detail::Container container = detail::containerOf(*chosen);
   auto metadata =
       detail::storedForm(container, container == detail::Container::None ? Metadata{} : options.metadata);
   if (!metadata) return fail("cannot write " + name + ": " + metadata.error());
@@ -222,12 +222,12 @@ Status writeImage(const fs::path& file, const ps::Image& image, const WriteOptio
   auto out = OIIO::ImageOutput::create(name);
   if (!out) {
     (void)OIIO::geterror();  // "could not find a format writer", which says less than we do
-    return fail("cannot write " + name + ": unknown image format '" + ext + "'");
+    return fail("cannot write " + name + ": this OpenImageIO has no " + formatName(*chosen) + " writer");
   }
-  const std::vector<int> map = channelsFor(ext, image.channels);
+  const std::vector<int> map = channelsFor(*chosen, image.channels);
   OIIO::ImageSpec spec(image.width, image.height, int(map.size()), *format);
   spec.attribute("oiio:UnassociatedAlpha", 1);
-  if (ext == ".jpg" || ext == ".jpeg")
+  if (*chosen == ImageFormat::Jpeg)
     spec.attribute("Compression", "jpeg:" + std::to_string(std::clamp(options.jpegQuality, 1, 100)));
   for (const auto& [key, value] : *metadata) spec.attribute(key, value);
 

@@ -22,11 +22,10 @@ Result<ps::Image> loadImage(const std::filesystem::path& file);
 using Metadata = std::vector<std::pair<std::string, std::string>>;
 
 struct WriteOptions {
-  // 0 = the format's default: 8 for png/jpg/tif/bmp/tga/..., half (16) for
-  // exr, 32 for hdr. 8 and 16 mean integers for integer formats (png, tif);
-  // 16 and 32 mean half and float for exr; 32 means float for tif. For exr,
-  // hdr, jpg, png and tif a depth the format cannot hold is an error; other
-  // formats get the nearest depth they have.
+  // 0 = the format's default: 8 for png/jpg/tif, half (16) for exr, 32 for
+  // hdr. 8 and 16 mean integers for integer formats (png, tif); 16 and 32
+  // mean half and float for exr; 32 means float for tif. A depth the format
+  // cannot hold is an error.
   int bitsPerChannel = 0;
   int jpegQuality = 95;  // 1..100
   // Name/value text stored with the pixels; readImageMetadata returns the
@@ -46,8 +45,8 @@ struct WriteOptions {
   //        a marker over 64 KiB).
   // Every other name (those a format drops, renames, as png does Title, or
   // reads as a setting, as all do "compression") is packed with its value
-  // into ImageDescription, and readImageMetadata unpacks it. Other formats
-  // (bmp, tga, hdr, ...) get no metadata: they keep none or cut it short.
+  // into ImageDescription, and readImageMetadata unpacks it. hdr gets no
+  // metadata: it keeps none.
   // Names must be non-empty and distinct, and no name or value may hold a
   // NUL byte; a violation or a size limit fails the write.
   // (= {} so that designated initialisers may leave it out under -Wextra.)
@@ -58,7 +57,8 @@ struct WriteOptions {
   bool overwrite = true;
 };
 
-// Writes `image` in the format named by the file's extension. Integer outputs
+// Writes `image` in the format named by the file's extension (image_format.h;
+// an extension it does not know is refused in its words). Integer outputs
 // clamp to [0,1] and round (v*max + 0.5). JPEG cannot hold alpha, so a 2- or
 // 4-channel image is written without its last channel there; Radiance .hdr
 // holds RGB only, so alpha is dropped and grey repeated into RGB.

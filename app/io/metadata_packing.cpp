@@ -14,11 +14,14 @@ namespace ps::io::detail {
 // What OpenImageIO 2.4 keeps was found by writing each name alone and
 // reading it back.
 
-Container containerOf(const std::string& ext) {
-  if (ext == ".png") return Container::Png;
-  if (ext == ".exr") return Container::Exr;
-  if (ext == ".tif" || ext == ".tiff") return Container::Tiff;
-  if (ext == ".jpg" || ext == ".jpeg") return Container::Jpeg;
+Container containerOf(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::Png: return Container::Png;
+    case ImageFormat::Exr: return Container::Exr;
+    case ImageFormat::Tiff: return Container::Tiff;
+    case ImageFormat::Jpeg: return Container::Jpeg;
+    case ImageFormat::Hdr: break;
+  }
   return Container::None;
 }
 

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "base/output_spec.h"
 #include "base/result.h"
 #include "io/image_io.h"
 
@@ -14,8 +15,8 @@ namespace ps::io::detail {
 
 enum class Container { Png, Exr, Tiff, Jpeg, None };
 
-// From a lower-case extension (".png").
-Container containerOf(const std::string& ext);
+// Where a format keeps text; HDR keeps none.
+Container containerOf(ImageFormat format);
 
 // The entries as the format will hold them: the ones it keeps as they are,
 // plus the packing of the rest under ImageDescription. Fails in words when
