@@ -6,6 +6,9 @@
 #include <variant>
 #include <vector>
 
+#include "base/output_spec.h"
+#include "base/scene_state.h"
+
 namespace ps::cli {
 
 // The handout's four files; relative paths are looked up in data_paths.h.
@@ -16,7 +19,7 @@ struct SceneFiles {
   std::string normalMap = "images/normalmap.png";
 };
 
-enum class MeshChoice { Plane, Teapot };
+using MeshChoice = ps::MeshKind;
 
 struct Size {
   int width = 0;
@@ -41,6 +44,9 @@ struct WindowOptions {
 
 enum class ReadbackChoice { Async, Sync };
 
+// The parser binds each option to a field of its own; sceneOf and outputOf
+// (below) are the one place they become the scene value and output spec
+// that the export core takes.
 struct RenderOptions {
   SceneFiles files;
   UniformOverrides uniforms;
@@ -59,6 +65,11 @@ struct RenderOptions {
   ReadbackChoice readback = ReadbackChoice::Async;
   std::string fromImage;       // render again from this image's metadata
 };
+
+// The camera is the default view: the command line has no options for it.
+SceneState sceneOf(const RenderOptions& options);
+// The format is left for the export entry point to read from --out.
+OutputSpec outputOf(const RenderOptions& options);
 
 struct ProbeOptions {
   std::string in;

@@ -6,7 +6,7 @@
 #include "commands/render_job.h"
 #include "commands/render_sequence.h"
 #include "commands/uniform_overrides.h"
-#include "export/still_export.h"
+#include "export/export_entry.h"
 #include "io/image_io.h"
 #include "uniforms/preset.h"
 #include "platform/egl_context.h"
@@ -27,36 +27,17 @@ void say(const std::string& message) {
 // Problems are reported and the other values still apply.
 void applyUniforms(const RenderJob& job, live::ShaderSession& shaders) {
   if (!job.uniformsWhere.empty()) {
-    for (const auto& problem : live::applyPresetJson(job.scene.uniforms, job.uniformsWhere, shaders.uniforms()).problems)
+    for (const auto& problem : live::applyPresetJson(job.uniforms, job.uniformsWhere, shaders.uniforms()).problems)
       say(problem);
     return;
   }
   for (const auto& problem : applyUniformOverrides(job.overrides, shaders)) say(problem);
 }
 
-// The job's settings with what the loaded session says about its sources:
-// the files as they are now (hashes), the uniform values as applied.
-exporting::SceneRecord recordFor(const live::SceneSession& session, const RenderJob& job) {
-  exporting::SceneRecord captured = exporting::captureScene(session, cli::versionString());
-  exporting::SceneRecord record = job.scene;
-  record.program = std::move(captured.program);
-  record.files = std::move(captured.files);
-  record.uniforms = std::move(captured.uniforms);
-  record.planeQuads = captured.planeQuads;
-  return record;
-}
-
-int renderStill(const cli::RenderOptions& options, const RenderJob& job, const render::FrameInputs& in,
-                const render::UniformHook& hook, exporting::SceneRecord record) {
-  exporting::StillRequest request;
-  request.out = options.out;
-  const exporting::SceneRecord& s = job.scene;
-  request.settings = {s.width, s.height, s.supersample, s.samples, s.transparent};
-  request.write.bitsPerChannel = options.bits;
-  request.write.jpegQuality = options.quality;
+int renderStill(const cli::RenderOptions& options, const exporting::ExportSource& source, const RenderJob& job) {
   // Written through a temporary file and a rename: a failure leaves no
   // partial image behind.
-  auto written = exporting::exportStill(in, hook, request, std::move(record));
+  auto written = exporting::exportStill(source, {options.out, job.scene, job.output, true});
   if (!written) {
     say(written.error());
     return cli::kExitInput;
@@ -67,7 +48,7 @@ int renderStill(const cli::RenderOptions& options, const RenderJob& job, const r
 }  // namespace
 
 int runRender(const cli::RenderOptions& options) {
-  auto job = options.fromImage.empty() ? jobFromOptions(options) : jobFromImage(options.fromImage);
+  auto job = options.fromImage.empty() ? jobFromOptions(options) : jobFromImage(options);
   if (!job) {
     say(job.error());
     return cli::kExitInput;
@@ -91,15 +72,11 @@ int runRender(const cli::RenderOptions& options) {
   }
   applyUniforms(*job, shaders);
 
-  render::SceneParams params = render::defaultSceneParams();
-  params.time = job->scene.time;
-  const render::OrbitCamera camera = exporting::cameraOf(job->scene);
-  const render::FrameInputs in{shaders.program(), session->mesh(job->scene.mesh), camera, params, session->textures()};
-  const render::UniformHook hook = [&](const gl::Program& program) { shaders.uniforms().apply(program); };
-  exporting::SceneRecord record = recordFor(*session, *job);
-  if (options.frames || options.out == "-")
-    return runSequence(options, in, hook, std::move(record));
-  return renderStill(options, *job, in, hook, std::move(record));
+  const exporting::ExportSource source{*session,
+                                       [&](const gl::Program& program) { shaders.uniforms().apply(program); },
+                                       render::defaultSceneParams(), cli::versionString()};
+  if (options.frames || options.out == "-") return runSequence(options, source, *job);
+  return renderStill(options, source, *job);
 }
 
 }  // namespace ps::commands

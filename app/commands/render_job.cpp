@@ -12,16 +12,8 @@ Result<RenderJob> jobFromOptions(const cli::RenderOptions& options) {
   RenderJob job;
   job.files = *files;
   job.overrides = options.uniforms;
-  exporting::SceneRecord& s = job.scene;
-  exporting::recordCamera(s, render::OrbitCamera());
-  s.planeQuads = options.planeQuads;
-  s.mesh = meshKind(options.mesh);
-  s.time = options.time;
-  s.width = options.size.width;
-  s.height = options.size.height;
-  s.samples = options.samples;
-  s.supersample = options.supersample;
-  s.transparent = options.transparent;
+  job.scene = cli::sceneOf(options);
+  job.output = cli::outputOf(options);
   return job;
 }
 
@@ -41,7 +33,8 @@ Result<exporting::SceneRecord> readRecord(const std::string& image) {
 
 }  // namespace
 
-Result<RenderJob> jobFromImage(const std::string& image) {
+Result<RenderJob> jobFromImage(const cli::RenderOptions& options) {
+  const std::string& image = options.fromImage;
   auto record = readRecord(image);
   if (!record) return fail(record.error());
   RenderJob job;
@@ -64,7 +57,11 @@ Result<RenderJob> jobFromImage(const std::string& image) {
   if (!missing.empty()) return fail(missing);
   for (const auto& changed : exporting::changedSources(*record)) job.warnings.push_back(changed);
 
-  job.scene = std::move(*record);
+  job.scene = record->scene;
+  job.output = record->output;
+  job.output.bits = options.bits;
+  job.output.jpegQuality = options.quality;
+  job.uniforms = std::move(record->uniforms);
   job.uniformsWhere = image + " (metadata)";
   return job;
 }

@@ -2,14 +2,12 @@
 // `render --frames N`: a numbered sequence, or raw RGBA frames on stdout
 // (--out -), with a progress line on stderr.
 #include "cli/options.h"
-#include "export/scene_record.h"
-#include "render/scene_renderer.h"
+#include "commands/render_job.h"
+#include "export/export_entry.h"
 
 namespace ps::commands {
 
-// `in` is the first frame's scene; each frame gets its own time. The
-// record gives the size and settings. Returns an exit status.
-int runSequence(const cli::RenderOptions& options, const render::FrameInputs& in,
-                const render::UniformHook& userUniforms, exporting::SceneRecord record);
+// The job's scene from its time on, one frame each 1/fps. Returns an exit status.
+int runSequence(const cli::RenderOptions& options, const exporting::ExportSource& source, const RenderJob& job);
 
 }  // namespace ps::commands

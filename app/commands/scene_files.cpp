@@ -24,8 +24,4 @@ Result<live::SceneFiles> resolveSceneFiles(const cli::SceneFiles& names) {
   return files;
 }
 
-live::MeshKind meshKind(cli::MeshChoice choice) {
-  return choice == cli::MeshChoice::Teapot ? live::MeshKind::Teapot : live::MeshKind::Plane;
-}
-
 }  // namespace ps::commands

@@ -8,6 +8,4 @@ namespace ps::commands {
 
 Result<live::SceneFiles> resolveSceneFiles(const cli::SceneFiles& names);
 
-live::MeshKind meshKind(cli::MeshChoice choice);
-
 }  // namespace ps::commands

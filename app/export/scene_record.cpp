@@ -177,13 +177,13 @@ void readFiles(Reader& top, const json* files, std::vector<FileRecord>& out, std
 void readCamera(const json* camera, SceneRecord& record, std::string& problem) {
   if (camera == nullptr) return;
   Reader r(*camera, "camera.", &problem);
-  r.read("target", record.camera.target);
-  r.read("distance", record.camera.distance);
-  r.read("yaw", record.camera.yaw);
-  r.read("pitch", record.camera.pitch);
-  r.read("fovY", record.fovY);
-  r.read("near", record.nearPlane);
-  r.read("far", record.farPlane);
+  r.read("target", record.scene.camera.target);
+  r.read("distance", record.scene.camera.distance);
+  r.read("yaw", record.scene.camera.yaw);
+  r.read("pitch", record.scene.camera.pitch);
+  r.read("fovY", record.scene.lens.fovY);
+  r.read("near", record.scene.lens.nearPlane);
+  r.read("far", record.scene.lens.farPlane);
 }
 
 void readUniforms(Reader& top, SceneRecord& record) {
@@ -198,8 +198,8 @@ void readMesh(Reader& top, SceneRecord& record, std::string& problem) {
   std::string mesh;
   top.read("mesh", mesh);
   if (!problem.empty()) return;
-  if (mesh == "plane") record.mesh = live::MeshKind::Plane;
-  else if (mesh == "teapot") record.mesh = live::MeshKind::Teapot;
+  if (mesh == "plane") record.scene.mesh = live::MeshKind::Plane;
+  else if (mesh == "teapot") record.scene.mesh = live::MeshKind::Teapot;
   else problem = "the scene record's mesh '" + mesh + "' is not one this program draws (plane or teapot)";
 }
 
@@ -242,68 +242,57 @@ FileRecord recordFile(std::string role, const fs::path& file) {
   return out;
 }
 
-SceneRecord captureScene(const live::SceneSession& scene, std::string program) {
+SceneRecord captureScene(const live::SceneSession& session, std::string program, const SceneState& scene,
+                         const OutputSpec& output) {
   SceneRecord record;
   record.program = std::move(program);
-  const fs::path vertex = absoluteNormal(scene.files().vertex);
-  const fs::path fragment = absoluteNormal(scene.files().fragment);
+  const fs::path vertex = absoluteNormal(session.files().vertex);
+  const fs::path fragment = absoluteNormal(session.files().fragment);
   record.files.push_back(recordFile("vertex shader", vertex));
   record.files.push_back(recordFile("fragment shader", fragment));
   std::vector<fs::path> seen{vertex, fragment};
-  for (const fs::path& dependency : scene.shaders().dependencies()) {
+  for (const fs::path& dependency : session.shaders().dependencies()) {
     const fs::path file = absoluteNormal(dependency);
     if (std::find(seen.begin(), seen.end(), file) != seen.end()) continue;
     seen.push_back(file);
     record.files.push_back(recordFile("include", file));
   }
-  const fs::path& probe = scene.texturePath(live::TextureSlot::LightProbe);
+  const fs::path& probe = session.texturePath(live::TextureSlot::LightProbe);
   if (!probe.empty()) record.files.push_back(recordFile("light probe", absoluteNormal(probe)));
-  const fs::path& normalMap = scene.texturePath(live::TextureSlot::NormalMap);
+  const fs::path& normalMap = session.texturePath(live::TextureSlot::NormalMap);
   if (!normalMap.empty()) record.files.push_back(recordFile("normal map", absoluteNormal(normalMap)));
-  record.planeQuads = scene.planeQuads();
-  record.uniforms = live::presetJson(scene.shaders().uniforms());
+  record.uniforms = live::presetJson(session.shaders().uniforms());
+  record.scene = scene;
+  // The plane drawn is the session's, whatever the caller thought it was.
+  record.scene.planeQuads = session.planeQuads();
+  record.output = output;
   return record;
-}
-
-void recordCamera(SceneRecord& record, const render::OrbitCamera& camera) {
-  record.camera = camera.pose();
-  record.fovY = camera.fovY;
-  record.nearPlane = camera.nearPlane;
-  record.farPlane = camera.farPlane;
-}
-
-render::OrbitCamera cameraOf(const SceneRecord& record) {
-  render::OrbitCamera camera(record.camera);
-  camera.fovY = record.fovY;
-  camera.nearPlane = record.nearPlane;
-  camera.farPlane = record.farPlane;
-  return camera;
 }
 
 std::string toJson(const SceneRecord& record) {
   json files = json::array();
   for (const FileRecord& file : record.files)
     files.push_back(json{{"role", file.role}, {"path", file.path}, {"hash", file.hash}});
-  json camera = {{"target", vec3Json(record.camera.target)},
-                 {"distance", floatForJson(record.camera.distance)},
-                 {"yaw", floatForJson(record.camera.yaw)},
-                 {"pitch", floatForJson(record.camera.pitch)},
-                 {"fovY", floatForJson(record.fovY)},
-                 {"near", floatForJson(record.nearPlane)},
-                 {"far", floatForJson(record.farPlane)}};
+  json camera = {{"target", vec3Json(record.scene.camera.target)},
+                 {"distance", floatForJson(record.scene.camera.distance)},
+                 {"yaw", floatForJson(record.scene.camera.yaw)},
+                 {"pitch", floatForJson(record.scene.camera.pitch)},
+                 {"fovY", floatForJson(record.scene.lens.fovY)},
+                 {"near", floatForJson(record.scene.lens.nearPlane)},
+                 {"far", floatForJson(record.scene.lens.farPlane)}};
   json out = {{"format", record.format},
               {"program", record.program},
               {"files", std::move(files)},
               {"uniforms", uniformsJson(record.uniforms)},
               {"camera", std::move(camera)},
-              {"mesh", meshName(record.mesh)},
-              {"planeQuads", record.planeQuads},
-              {"time", floatForJson(record.time)},
-              {"width", record.width},
-              {"height", record.height},
-              {"samples", record.samples},
-              {"supersample", record.supersample},
-              {"transparent", record.transparent}};
+              {"mesh", meshName(record.scene.mesh)},
+              {"planeQuads", record.scene.planeQuads},
+              {"time", floatForJson(record.scene.time)},
+              {"width", record.output.width},
+              {"height", record.output.height},
+              {"samples", record.output.samples},
+              {"supersample", record.output.supersample},
+              {"transparent", record.output.transparent}};
   return out.dump(2);
 }
 
@@ -322,13 +311,13 @@ Result<SceneRecord> sceneRecordFromJson(std::string_view text) {
   readUniforms(top, record);
   readCamera(top.object("camera"), record, problem);
   readMesh(top, record, problem);
-  top.read("planeQuads", record.planeQuads);
-  top.read("time", record.time);
-  top.read("width", record.width);
-  top.read("height", record.height);
-  top.read("samples", record.samples);
-  top.read("supersample", record.supersample);
-  top.read("transparent", record.transparent);
+  top.read("planeQuads", record.scene.planeQuads);
+  top.read("time", record.scene.time);
+  top.read("width", record.output.width);
+  top.read("height", record.output.height);
+  top.read("samples", record.output.samples);
+  top.read("supersample", record.output.supersample);
+  top.read("transparent", record.output.transparent);
   if (!problem.empty()) return fail(problem);
   return record;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // What an exported image carries so that it can be made again: the files
-// with a content hash of each, every uniform value, the camera, the mesh,
-// the time and the render settings. It travels as one JSON text in the
+// with a content hash of each, every uniform value, the scene value
+// (base/scene_state.h) and the output spec (base/output_spec.h). It travels as one JSON text in the
 // image's metadata (a PNG text chunk, an EXR string attribute) under
 // kSceneRecordKey, and `render --from-image` reads it back.
 //
@@ -12,9 +12,10 @@
 #include <string_view>
 #include <vector>
 
+#include "base/output_spec.h"
 #include "base/result.h"
+#include "base/scene_state.h"
 #include "live/scene_session.h"
-#include "render/camera.h"
 
 namespace ps::exporting {
 
@@ -31,18 +32,11 @@ struct SceneRecord {
   std::string program;      // cli::versionString(), e.g. "ProgrammableShading 0.1.0"
   std::vector<FileRecord> files;  // vertex, fragment, their includes, light probe, normal map
   std::string uniforms;     // a preset's JSON object text (live/preset.h): every value the user can set
-  render::CameraPose camera;
-  float fovY = 0.785398f;
-  float nearPlane = 0.05f;
-  float farPlane = 100.0f;
-  live::MeshKind mesh = live::MeshKind::Plane;
-  int planeQuads = 256;
-  float time = 0.0f;
-  int width = 0;
-  int height = 0;
-  int samples = 4;
-  int supersample = 1;
-  bool transparent = false;
+  SceneState scene;         // camera, lens, mesh, plane tessellation, time
+  // Of the output the JSON keeps the size, samples, supersampling and
+  // transparency; the format and its encoding are not kept, since a render
+  // made again takes them from its own file name and options.
+  OutputSpec output;
 
   const FileRecord* find(std::string_view role) const;
 };
@@ -52,14 +46,12 @@ std::string hashText(std::string_view bytes);
 // Reads and hashes one file; an unreadable file gets an empty hash.
 FileRecord recordFile(std::string role, const std::filesystem::path& file);
 
-// The record of what `scene` would draw now: its files, uniforms and plane
-// tessellation. The caller fills in the camera, mesh, time and settings it
-// uses (they live outside the session).
-SceneRecord captureScene(const live::SceneSession& scene, std::string program);
-
-// The camera into a record and back: its pose and lens, all a render needs.
-void recordCamera(SceneRecord& record, const render::OrbitCamera& camera);
-render::OrbitCamera cameraOf(const SceneRecord& record);
+// The record of what `session` draws of `scene` now: its files (hashed as
+// they are), the uniform values in its table, the scene with the session's
+// plane tessellation, and the output. The export entry point
+// (export_entry.h) is its one caller.
+SceneRecord captureScene(const live::SceneSession& session, std::string program, const SceneState& scene,
+                         const OutputSpec& output);
 
 std::string toJson(const SceneRecord& record);
 // Fails in words on text that is not a record: bad JSON, a missing field,

@@ -20,15 +20,15 @@ namespace {
 // overlaps drawing the next two, few enough to stay small at 4K.
 constexpr int kReadbackDepth = 3;
 
-Status checkSettings(const SequenceSettings& s, const std::ostream* stream) {
+Status checkSettings(const SequenceSettings& s, const OutputSpec& o, const std::ostream* stream) {
   if (s.frames < 1) return fail("a sequence needs at least one frame, not " + std::to_string(s.frames));
   if (!(s.fps > 0.0) || !std::isfinite(s.fps)) return fail("the frame rate must be above 0");
-  if (s.supersample != 1 && s.supersample != 2 && s.supersample != 4)
-    return fail("supersampling is 1, 2 or 4, not " + std::to_string(s.supersample));
+  if (o.supersample != 1 && o.supersample != 2 && o.supersample != 4)
+    return fail("supersampling is 1, 2 or 4, not " + std::to_string(o.supersample));
   const int limit = render::kMaxStillSize;
-  if (s.width < 1 || s.height < 1 || s.width * s.supersample > limit || s.height * s.supersample > limit)
-    return fail("a sequence frame is drawn at " + std::to_string(s.width * s.supersample) + "x" +
-                std::to_string(s.height * s.supersample) + ", outside 1x1 .. " + std::to_string(limit) + "x" +
+  if (o.width < 1 || o.height < 1 || o.width * o.supersample > limit || o.height * o.supersample > limit)
+    return fail("a sequence frame is drawn at " + std::to_string(o.width * o.supersample) + "x" +
+                std::to_string(o.height * o.supersample) + ", outside 1x1 .. " + std::to_string(limit) + "x" +
                 std::to_string(limit) + " (size times supersampling)");
   if (s.out == "-" && stream == nullptr) return fail("raw output needs a stream to write to");
   return {};
@@ -67,24 +67,20 @@ SequenceExport::~SequenceExport() {
 
 Result<std::unique_ptr<SequenceExport>> SequenceExport::start(const SequenceSettings& settings, SceneRecord record,
                                                               std::ostream* stream) {
-  if (auto ok = checkSettings(settings, stream); !ok) return fail(ok.error());
+  if (auto ok = checkSettings(settings, record.output, stream); !ok) return fail(ok.error());
+  const OutputSpec output = record.output;
   std::unique_ptr<SequenceExport> self(new SequenceExport(settings, std::move(record), stream));
   if (settings.out != "-") {
     auto pattern = FramePattern::parse(settings.out);
     if (!pattern) return fail(pattern.error());
-    // A new folder for the frames is the usual case; make it rather than fail.
-    const fs::path dir = pattern->format(0).parent_path();
-    std::error_code ec;
-    if (!dir.empty() && !fs::is_directory(dir, ec) && !fs::create_directories(dir, ec))
-      return fail("cannot make the directory " + dir.string() + ": " + ec.message());
     self->pattern_ = std::move(*pattern);
   }
-  const int k = settings.supersample;
-  auto target = render::RenderTarget::create(settings.width * k, settings.height * k, settings.samples);
+  const int k = output.supersample;
+  auto target = render::RenderTarget::create(output.width * k, output.height * k, output.samples);
   if (!target) return fail(target.error());
   self->target_ = std::move(*target);
   if (settings.readback == Readback::Async) {
-    auto readback = render::AsyncReadback::create(settings.width * k, settings.height * k, kReadbackDepth);
+    auto readback = render::AsyncReadback::create(output.width * k, output.height * k, kReadbackDepth);
     if (!readback) return fail(readback.error());
     self->readback_ = std::move(*readback);
     // A stream must stay in frame order, so it gets one encoder.
@@ -94,11 +90,6 @@ Result<std::unique_ptr<SequenceExport>> SequenceExport::start(const SequenceSett
     self->pool_ = std::make_unique<EncoderPool>(
         threads, threads * 2, [raw](std::int64_t index, const ps::Image& image) { return raw->encode(index, image); });
   }
-  self->record_.width = settings.width;
-  self->record_.height = settings.height;
-  self->record_.samples = settings.samples;
-  self->record_.supersample = settings.supersample;
-  self->record_.transparent = settings.transparent;
   self->started_ = std::chrono::steady_clock::now();
   return self;
 }
@@ -106,7 +97,7 @@ Result<std::unique_ptr<SequenceExport>> SequenceExport::start(const SequenceSett
 Status SequenceExport::encode(std::int64_t index, const ps::Image& drawn) {
   // AsyncReadback hands back an empty image when the driver would not map its buffer.
   if (drawn.empty()) return fail("frame " + std::to_string(index) + " could not be read back from the GPU");
-  ps::Image image = render::downsample(drawn, settings_.supersample);
+  ps::Image image = render::downsample(drawn, record_.output.supersample);
   if (!pattern_) {
     unpremultiply(image);
     const auto bytes = rgba8(image);
@@ -116,10 +107,9 @@ Status SequenceExport::encode(std::int64_t index, const ps::Image& drawn) {
     return {};
   }
   SceneRecord record = record_;
-  record.time = float(settings_.startTime + double(index) / settings_.fps);
+  record.scene.time = float(record_.scene.time + double(index) / settings_.fps);
   const fs::path file = pattern_->format(int(index));
-  StillRequest request{file, {}, settings_.write, true};
-  if (auto written = writeExport(std::move(image), request, record); !written) return fail(written.error());
+  if (auto written = writeExport(std::move(image), file, true, record); !written) return fail(written.error());
   return {};
 }
 
@@ -134,7 +124,7 @@ void SequenceExport::collect(bool wait) {
 bool SequenceExport::step(const DrawAt& draw) {
   if (cancelled_ || !error_.empty() || next_ >= settings_.frames || (pool_ && pool_->failed())) return false;
   const int index = next_++;
-  draw(float(settings_.startTime + double(index) / settings_.fps), *target_);
+  draw(float(record_.scene.time + double(index) / settings_.fps), *target_);
   if (!readback_) {
     // The plain path: wait for the frame, then encode it here.
     if (auto ok = encode(index, target_->readPixels()); !ok) error_ = ok.error();

@@ -32,18 +32,14 @@ namespace ps::exporting {
 
 enum class Readback { Sync, Async };
 
+// What makes a sequence of a still: the frames and their timing. The size,
+// samples, supersampling, background and encoding are the record's output
+// spec, and the first frame's time is the record's scene time.
 struct SequenceSettings {
   std::string out;        // pattern, or "-"
   int frames = 1;
   double fps = 30.0;
-  double startTime = 0.0;
-  int width = 0;
-  int height = 0;
-  int samples = 4;
-  int supersample = 1;    // drawn larger, filtered down on the encoder threads
-  bool transparent = false;
   Readback readback = Readback::Async;
-  io::WriteOptions write;
   int encoderThreads = 0;  // 0: one per core, at least 1 (always 1 for a stream)
 };
 
@@ -57,13 +53,16 @@ struct SequenceProgress {
 };
 
 // Draws one frame at `time` into the target (already bound by the caller's
-// drawFrame); the sequence sets the record's time per frame itself.
+// drawFrame); the sequence sets the record's time per frame itself. The
+// export entry point (export_entry.h) draws the scene value through it.
 using DrawAt = std::function<void(float time, const render::RenderTarget& target)>;
 
 class SequenceExport {
  public:
   // Checks the settings (pattern, sizes, fps > 0, frames >= 1) and makes the
-  // targets. stream is where "-" writes; it must outlive the export.
+  // targets; the pattern's folder must exist (the entry point makes it).
+  // record.output.format must be the pattern's. stream is where "-"
+  // writes; it must outlive the export.
   static Result<std::unique_ptr<SequenceExport>> start(const SequenceSettings& settings, SceneRecord record,
                                                        std::ostream* stream = nullptr);
   ~SequenceExport();
@@ -77,6 +76,7 @@ class SequenceExport {
   Status finish();
   SequenceProgress progress() const;
   const SequenceSettings& settings() const { return settings_; }
+  const SceneRecord& record() const { return record_; }
 
  private:
   SequenceExport(SequenceSettings settings, SceneRecord record, std::ostream* stream);

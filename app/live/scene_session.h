@@ -7,6 +7,7 @@
 #include <string>
 
 #include "base/result.h"
+#include "base/scene_state.h"
 #include "live/shader_session.h"
 #include "render/gpu_mesh.h"
 #include "base/image.h"
@@ -14,7 +15,7 @@
 
 namespace ps::live {
 
-enum class MeshKind { Plane, Teapot };
+using MeshKind = ps::MeshKind;  // the scene value's (base/scene_state.h)
 enum class TextureSlot { NormalMap, LightProbe };
 
 // Decoding image files needs an image library, which this layer must not

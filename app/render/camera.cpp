@@ -38,4 +38,17 @@ glm::mat4 OrbitCamera::projection(float aspect) const {
   return glm::perspective(fovY, aspect > 0.0f ? aspect : 1.0f, nearPlane, farPlane);
 }
 
+OrbitCamera cameraOf(const SceneState& scene) {
+  OrbitCamera camera(scene.camera);
+  camera.fovY = scene.lens.fovY;
+  camera.nearPlane = scene.lens.nearPlane;
+  camera.farPlane = scene.lens.farPlane;
+  return camera;
+}
+
+void storeCamera(SceneState& scene, const OrbitCamera& camera) {
+  scene.camera = camera.pose();
+  scene.lens = {camera.fovY, camera.nearPlane, camera.farPlane};
+}
+
 }  // namespace ps::render

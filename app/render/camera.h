@@ -6,14 +6,12 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "base/scene_state.h"
+
 namespace ps::render {
 
-struct CameraPose {
-  glm::vec3 target{0.0f};
-  float distance = 3.0f;
-  float yaw = 0.0f;      // radians, around world +y; 0 looks down -z
-  float pitch = 0.611f;  // radians above the horizon (35 degrees)
-};
+// The pose is plain data shared with the scene value (base/scene_state.h).
+using CameraPose = ps::CameraPose;
 
 class OrbitCamera {
  public:
@@ -39,13 +37,18 @@ class OrbitCamera {
   glm::mat4 view() const;
   glm::mat4 projection(float aspect) const;
 
-  float fovY = 0.785398f;  // 45 degrees
-  float nearPlane = 0.05f;
-  float farPlane = 100.0f;
+  float fovY = Lens{}.fovY;  // 45 degrees
+  float nearPlane = Lens{}.nearPlane;
+  float farPlane = Lens{}.farPlane;
 
  private:
   CameraPose home_;
   CameraPose pose_;
 };
+
+// The scene value's camera as an OrbitCamera (its pose is also the home
+// that reset() returns to), and an OrbitCamera's pose and lens back into it.
+OrbitCamera cameraOf(const SceneState& scene);
+void storeCamera(SceneState& scene, const OrbitCamera& camera);
 
 }  // namespace ps::render

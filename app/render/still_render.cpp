@@ -33,14 +33,13 @@ glm::mat4 tileTransform(const Tile& t, int fullWidth, int fullHeight) {
   return m;
 }
 
-Status checkSettings(const StillSettings& s) {
+Status checkSettings(const OutputSpec& s) {
   const std::string limit = std::to_string(kMaxStillSize);
   if (s.width < 1 || s.height < 1 || s.width > kMaxStillSize || s.height > kMaxStillSize)
     return fail("the image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                 " is outside 1x1 .. " + limit + "x" + limit);
   if (s.supersample != 1 && s.supersample != 2 && s.supersample != 4)
     return fail("supersampling is 1, 2 or 4, not " + std::to_string(s.supersample));
-  assert(s.maxTile >= s.supersample);
   return {};
 }
 
@@ -50,12 +49,14 @@ void paste(const Image& tile, Image& into, int x0, int y0) {
 
 }  // namespace
 
-Result<Image> renderStill(const FrameInputs& in, const StillSettings& settings, const UniformHook& userUniforms) {
+Result<Image> renderStill(const FrameInputs& in, const OutputSpec& settings, const UniformHook& userUniforms,
+                          int maxTile) {
   if (auto ok = checkSettings(settings); !ok) return fail(ok.error());
+  assert(maxTile >= settings.supersample);
   const int k = settings.supersample;
   const int fullW = settings.width * k, fullH = settings.height * k;
   // Tiles are whole blocks of k x k samples, so each filters down on its own.
-  const int step = std::max(k, settings.maxTile / k * k);
+  const int step = std::max(k, maxTile / k * k);
   Image out(settings.width, settings.height, 4);
 
   FrameInputs tileIn = in;

@@ -5,6 +5,7 @@
 // is drawn in tiles, each through the full image's projection cut to the
 // tile, and the tiles are put together. What a tile cannot reproduce is a
 // shader that reads gl_FragCoord as if it were the whole image.
+#include "base/output_spec.h"
 #include "base/result.h"
 #include "base/image.h"
 #include "render/scene_renderer.h"
@@ -12,23 +13,17 @@
 namespace ps::render {
 
 inline constexpr int kMaxStillSize = 8192;
-
-struct StillSettings {
-  int width = 0;
-  int height = 0;
-  int supersample = 1;   // 1, 2 or 4: samples per pixel along each axis
-  int samples = 4;       // multisampling of each drawn tile (0 or 1: none)
-  bool transparent = false;  // clear to alpha 0 instead of opaque black
-  // Largest tile side drawn at once, in drawn pixels: 2048 keeps one
-  // multisampled tile near 200 MB, which llvmpipe and any GPU can hold.
-  int maxTile = 2048;
-};
+// Largest tile side drawn at once, in drawn pixels: 2048 keeps one
+// multisampled tile near 200 MB, which llvmpipe and any GPU can hold.
+inline constexpr int kMaxTile = 2048;
 
 // RGBA floats, top row first, premultiplied by alpha as the GPU blends
-// (only transparent images have alpha below 1). Fails in words on a size
-// out of range, a supersample not in {1, 2, 4}, or a target the driver
-// cannot make. in.clipTransform and in.aspect are set per tile and ignored.
-Result<Image> renderStill(const FrameInputs& in, const StillSettings& settings,
-                          const UniformHook& userUniforms = {});
+// (only transparent images have alpha below 1). Of the output spec it reads
+// the size, samples, supersampling and transparency; the format is the
+// writer's business. Fails in words on a size out of range, a supersample
+// not in {1, 2, 4}, or a target the driver cannot make. in.clipTransform and
+// in.aspect are set per tile and ignored.
+Result<Image> renderStill(const FrameInputs& in, const OutputSpec& output, const UniformHook& userUniforms = {},
+                          int maxTile = kMaxTile);
 
 }  // namespace ps::render

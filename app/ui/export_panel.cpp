@@ -4,10 +4,10 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 
 #include "export/output_names.h"
+#include "io/image_format.h"
 #include "render/still_render.h"
 #include "ui/export_layout.h"
 
@@ -16,29 +16,16 @@ namespace ps::ui {
 namespace layout = export_layout;
 namespace fs = std::filesystem;
 
-ImageFormat formatOf(const fs::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (ext == ".png") return ImageFormat::Png;
-  if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
-  if (ext == ".exr") return ImageFormat::Exr;
-  if (ext == ".tif" || ext == ".tiff") return ImageFormat::Tiff;
-  return ImageFormat::Unknown;
-}
-
-std::string describeFormat(ImageFormat format, const fs::path& file) {
+std::string describeFormat(ImageFormat format) {
   switch (format) {
     case ImageFormat::Png: return "PNG: lossless, keeps alpha";
     case ImageFormat::Jpeg: return "JPEG: lossy, no alpha";
     case ImageFormat::Exr: return "OpenEXR: linear floats, keeps alpha";
-    case ImageFormat::Tiff: return "TIFF: lossless, opaque";
-    case ImageFormat::Unknown: break;
+    case ImageFormat::Tiff: return "TIFF: lossless, keeps alpha";
+    case ImageFormat::Hdr: return "Radiance HDR: linear floats, no alpha, no scene record";
   }
-  const std::string ext = file.extension().string();
-  return ext.empty() ? "no extension: add .png, .jpg, .exr or .tif" : "unknown \"" + ext + "\": use png, jpg, exr, tif";
+  return "";
 }
-
-bool formatKeepsAlpha(ImageFormat format) { return format == ImageFormat::Png || format == ImageFormat::Exr; }
 
 PixelSize exportSize(const ExportSettings& settings, PixelSize viewport) {
   switch (settings.size) {
@@ -65,20 +52,27 @@ std::string clampSettings(ExportSettings& settings) {
   return note;
 }
 
-io::WriteOptions writeOptionsFor(const ExportSettings& settings, ImageFormat format) {
-  io::WriteOptions out;
-  switch (format) {
-    case ImageFormat::Png: out.bitsPerChannel = settings.pngBits; break;
-    case ImageFormat::Jpeg: out.jpegQuality = settings.jpegQuality; break;
-    case ImageFormat::Exr: out.bitsPerChannel = settings.exrFloat ? 32 : 16; break;
-    case ImageFormat::Tiff: out.bitsPerChannel = settings.tiffBits; break;
-    case ImageFormat::Unknown: break;
-  }
-  return out;
+bool wantsTransparency(const ExportSettings& settings, ImageFormat format) {
+  return settings.transparent && io::keepsAlpha(format) && settings.source == SourceChoice::Scene;
 }
 
-bool wantsTransparency(const ExportSettings& settings, ImageFormat format) {
-  return settings.transparent && formatKeepsAlpha(format) && settings.source == SourceChoice::Scene;
+OutputSpec outputSpecFor(const ExportSettings& settings, ImageFormat format, PixelSize size, int samples) {
+  OutputSpec out;
+  out.width = size.width;
+  out.height = size.height;
+  out.samples = samples;
+  out.supersample = settings.supersample;
+  out.transparent = wantsTransparency(settings, format);
+  out.format = format;
+  out.jpegQuality = settings.jpegQuality;
+  switch (format) {
+    case ImageFormat::Png: out.bits = settings.pngBits; break;
+    case ImageFormat::Exr: out.bits = settings.exrFloat ? 32 : 16; break;
+    case ImageFormat::Tiff: out.bits = settings.tiffBits; break;
+    case ImageFormat::Jpeg:
+    case ImageFormat::Hdr: break;
+  }
+  return out;
 }
 
 int sequenceFrames(const ExportSettings& settings) {
@@ -102,14 +96,18 @@ void radioAt(int slot, const char* label, T& value, T choice) {
   if (ImGui::RadioButton(label, value == choice)) value = choice;
 }
 
-void drawFormatRows(ExportSettings& s, ImageFormat format) {
+void drawFormatRows(ExportSettings& s, const Result<ImageFormat>& format) {
   rowLabel("Format");
   ImGui::SameLine(layout::kLabelColumn);
-  if (format == ImageFormat::Unknown)
-    ImGui::TextColored(kErrorColour, "%s", describeFormat(format, s.file).c_str());
-  else
-    ImGui::TextUnformatted(describeFormat(format, s.file).c_str());
-  switch (format) {
+  if (!format) {
+    ImGui::TextColored(kErrorColour, "%s", format.error().c_str());
+    rowLabel("Options");
+    ImGui::SameLine(layout::kLabelColumn);
+    ImGui::TextDisabled("none until the format is known");
+    return;
+  }
+  ImGui::TextUnformatted(describeFormat(*format).c_str());
+  switch (*format) {
     case ImageFormat::Png:
       rowLabel("Depth");
       radioAt(0, "8-bit", s.pngBits, 8);
@@ -132,10 +130,10 @@ void drawFormatRows(ExportSettings& s, ImageFormat format) {
       radioAt(1, "16-bit", s.tiffBits, 16);
       radioAt(2, "32-bit float", s.tiffBits, 32);
       break;
-    case ImageFormat::Unknown:
+    case ImageFormat::Hdr:
       rowLabel("Options");
       ImGui::SameLine(layout::kLabelColumn);
-      ImGui::TextDisabled("none until the format is known");
+      ImGui::TextDisabled("32-bit float, nothing to choose");
       break;
   }
 }
@@ -173,12 +171,14 @@ void drawSizeRows(ExportSettings& s, const ExportPanelView& view) {
   ImGui::EndDisabled();
 }
 
-void drawSourceRow(ExportSettings& s, ImageFormat format) {
+bool keepsAlpha(const Result<ImageFormat>& format) { return format && io::keepsAlpha(*format); }
+
+void drawSourceRow(ExportSettings& s, const Result<ImageFormat>& format) {
   rowLabel("Picture");
   radioAt(0, "Scene only", s.source, SourceChoice::Scene);
   radioAt(1, "With UI", s.source, SourceChoice::WindowWithUi);
   ImGui::SameLine(layout::kLabelColumn + 2.0f * layout::kSlotWidth);
-  ImGui::BeginDisabled(!formatKeepsAlpha(format) || s.source == SourceChoice::WindowWithUi);
+  ImGui::BeginDisabled(!keepsAlpha(format) || s.source == SourceChoice::WindowWithUi);
   ImGui::Checkbox("Transparent", &s.transparent);
   ImGui::EndDisabled();
 }
@@ -192,17 +192,16 @@ void outcomeLine(const ExportOutcome& outcome) {
 
 // Why something the user chose does not apply, below the Export row so
 // that the rows above never move.
-void drawNotes(const ExportPanelState& state, ImageFormat format, const ExportPanelView& view) {
+void drawNotes(const ExportPanelState& state, const Result<ImageFormat>& format, const ExportPanelView& view) {
   const ExportSettings& s = state.settings;
   if (!state.clampNote.empty()) ImGui::TextWrapped("%s", state.clampNote.c_str());
-  if (format == ImageFormat::Unknown)
-    ImGui::TextWrapped("Export needs a name ending in .png, .jpg, .jpeg, .exr, .tif or .tiff.");
+  if (!format) ImGui::TextWrapped("Export needs a name whose extension names an image format.");
   if (s.source == SourceChoice::WindowWithUi)
     ImGui::TextWrapped("With UI reads the window back at its size, %dx%d: the size, supersampling and "
                        "transparency above do not apply.",
                        view.window.width, view.window.height);
-  else if (s.transparent && !formatKeepsAlpha(format) && format != ImageFormat::Unknown)
-    ImGui::TextWrapped("Only PNG and EXR keep a transparent background; this file will be opaque.");
+  else if (s.transparent && format && !io::keepsAlpha(*format))
+    ImGui::TextWrapped("Only PNG, EXR and TIFF keep a transparent background; this file will be opaque.");
 }
 
 // A progress bar with Cancel beside it, and the rate below; true on Cancel.
@@ -244,22 +243,22 @@ ExportAction drawSequence(ExportPanelState& state, const ExportPanelView& view) 
   ImGui::InputText("##pattern", &s.pattern);
 
   const auto pattern = exporting::FramePattern::parse(s.pattern);
-  const ImageFormat format = formatOf(s.pattern);
+  const auto format = io::formatForPath(s.pattern);
   const int frames = sequenceFrames(s);
   if (!pattern)
     ImGui::TextColored(kErrorColour, "%s", pattern.error().c_str());
-  else if (format == ImageFormat::Unknown)
-    ImGui::TextColored(kErrorColour, "%s", describeFormat(format, s.pattern).c_str());
+  else if (!format)
+    ImGui::TextColored(kErrorColour, "%s", format.error().c_str());
   else
     ImGui::TextDisabled("%d frames, %.3g s to %.3g s; %s", frames, s.startTime,
-                        s.startTime + double(frames - 1) / s.fps, describeFormat(format, s.pattern).c_str());
+                        s.startTime + double(frames - 1) / s.fps, describeFormat(*format).c_str());
 
   ExportAction action = ExportAction::None;
   if (view.running) {
     if (drawSequenceProgress(*view.running)) action = ExportAction::CancelSequence;
     return action;
   }
-  ImGui::BeginDisabled(!pattern || format == ImageFormat::Unknown);
+  ImGui::BeginDisabled(!pattern || !format);
   if (ImGui::Button("Export sequence")) action = ExportAction::StartSequence;
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
@@ -279,14 +278,14 @@ ExportAction drawExportControls(ExportPanelState& state, const ExportPanelView& 
   ImGui::SameLine(layout::kLabelColumn);
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::InputText("##file", &s.file);
-  const ImageFormat format = formatOf(s.file);
+  const auto format = io::formatForPath(s.file);
   drawFormatRows(s, format);
   drawSizeRows(s, view);
   drawSourceRow(s, format);
   if (const std::string note = clampSettings(s); !note.empty()) state.clampNote = note;
 
   ExportAction action = ExportAction::None;
-  ImGui::BeginDisabled(format == ImageFormat::Unknown || view.running.has_value());
+  ImGui::BeginDisabled(!format || view.running.has_value());
   if (ImGui::Button("Export", ImVec2(layout::kExportButtonWidth, 0.0f))) action = ExportAction::Still;
   ImGui::EndDisabled();
   ImGui::SameLine(layout::kLabelColumn);

@@ -11,19 +11,13 @@
 #include <optional>
 #include <string>
 
+#include "base/output_spec.h"
 #include "export/sequence_export.h"
-#include "io/image_io.h"
 
 namespace ps::ui {
 
-enum class ImageFormat { Png, Jpeg, Exr, Tiff, Unknown };
-
-// From the extension, in any case: .png, .jpg/.jpeg, .exr, .tif/.tiff.
-ImageFormat formatOf(const std::filesystem::path& file);
-// The format in words, or for Unknown what is wrong and what would work.
-std::string describeFormat(ImageFormat format, const std::filesystem::path& file);
-// PNG and EXR keep an alpha channel that means a transparent background.
-bool formatKeepsAlpha(ImageFormat format);
+// The format (io::formatForPath chose it from the name) in the tab's words.
+std::string describeFormat(ImageFormat format);
 
 enum class SizeChoice { Viewport, TwiceViewport, Custom };
 enum class SourceChoice { Scene, WindowWithUi };
@@ -58,10 +52,12 @@ PixelSize exportSize(const ExportSettings& settings, PixelSize viewport);
 // Brings the custom size into 1..render::kMaxStillSize and the supersample
 // into {1, 2, 4}; what was changed in words, or empty.
 std::string clampSettings(ExportSettings& settings);
-// Bits per channel and JPEG quality for a file of this format.
-io::WriteOptions writeOptionsFor(const ExportSettings& settings, ImageFormat format);
 // A transparent background, when asked for and the format and source allow it.
 bool wantsTransparency(const ExportSettings& settings, ImageFormat format);
+// What the export entry point takes: the size (before supersampling), the
+// samples, the supersampling, the background, and the depth or quality the
+// widgets hold for a file of this format.
+OutputSpec outputSpecFor(const ExportSettings& settings, ImageFormat format, PixelSize size, int samples);
 // round(duration * fps), at least 1.
 int sequenceFrames(const ExportSettings& settings);
 

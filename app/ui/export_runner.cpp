@@ -4,7 +4,7 @@
 #include <system_error>
 
 #include "cli/options.h"
-#include "export/still_export.h"
+#include "io/image_format.h"
 #include "render/window_frame.h"
 
 namespace ps::ui {
@@ -13,12 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-render::FrameInputs inputsFor(const ExportScene& scene, const render::SceneParams& params) {
-  return {scene.session.shaders().program(), scene.session.mesh(scene.mesh), scene.camera, params,
-          scene.session.textures()};
+exporting::ExportSource sourceOf(const ExportScene& scene) {
+  return {scene.session, scene.uniforms, scene.params, cli::versionString()};
 }
-
-std::string sizeText(PixelSize size) { return std::to_string(size.width) + "x" + std::to_string(size.height); }
 
 std::string absoluteText(const fs::path& file) {
   std::error_code ec;
@@ -26,127 +23,83 @@ std::string absoluteText(const fs::path& file) {
   return (ec ? file : absolute).string();
 }
 
-// A still into a folder that is not there yet makes the folder, as a
-// sequence does; the folder made (for the message), or why it could not be.
-Result<std::string> makeFolderFor(const fs::path& file) {
-  const fs::path dir = file.parent_path();
-  std::error_code ec;
-  if (dir.empty() || fs::is_directory(dir, ec)) return std::string();
-  if (!fs::create_directories(dir, ec))
-    return fail("cannot make the folder " + dir.string() + " for " + file.string() + ": " + ec.message());
-  return dir.string();
+// The entry point's line, with the file absolute: the IDE's working
+// directory is not one the user sees.
+ExportOutcome outcomeOf(Result<exporting::Written> written) {
+  if (!written) return {written.error(), true};
+  written->file = absoluteText(written->file);
+  return {exporting::writtenLine(*written), false};
 }
 
-ExportOutcome written(const fs::path& file, PixelSize size, int supersample, const std::string& madeFolder) {
-  std::string text = "wrote " + absoluteText(file) + ", " + sizeText(size);
-  if (supersample > 1) text += " (" + std::to_string(supersample) + "x supersampled)";
-  if (!madeFolder.empty()) text += "; made the folder " + madeFolder;
-  return {text, false};
-}
-
-exporting::StillRequest requestFor(const ExportSettings& settings, ImageFormat format, PixelSize size,
-                                   int supersample, bool transparent, int samples) {
-  exporting::StillRequest request;
-  request.out = settings.file;
-  request.settings.width = size.width;
-  request.settings.height = size.height;
-  request.settings.supersample = supersample;
-  request.settings.samples = samples;
-  request.settings.transparent = transparent;
-  request.write = writeOptionsFor(settings, format);
-  request.overwrite = settings.overwrite;
-  return request;
+// The panel's request for a still of `size`; the format is asked of the
+// one format function only to pick the widgets' depth for it.
+Result<exporting::StillRequest> stillRequest(const ExportScene& scene, const ExportSettings& settings, PixelSize size) {
+  auto format = io::formatForPath(settings.file);
+  if (!format) return fail("cannot export: " + format.error());
+  return exporting::StillRequest{settings.file, sceneStateOf(scene),
+                                 outputSpecFor(settings, *format, size, scene.samples), settings.overwrite};
 }
 
 }  // namespace
 
-exporting::SceneRecord recordScene(const ExportScene& scene) {
-  exporting::SceneRecord record = exporting::captureScene(scene.session, cli::versionString());
-  exporting::recordCamera(record, scene.camera);
-  record.mesh = scene.mesh;
-  record.time = scene.params.time;
-  record.samples = scene.samples;
-  return record;
+SceneState sceneStateOf(const ExportScene& scene) {
+  SceneState state;
+  render::storeCamera(state, scene.camera);
+  state.mesh = scene.mesh;
+  state.planeQuads = scene.session.planeQuads();
+  state.time = scene.params.time;
+  return state;
 }
 
 ExportOutcome exportSceneStill(const ExportScene& scene, const ExportSettings& settings, PixelSize viewport) {
-  const ImageFormat format = formatOf(settings.file);
-  if (format == ImageFormat::Unknown) return {"cannot export: " + describeFormat(format, settings.file), true};
-  auto folder = makeFolderFor(settings.file);
-  if (!folder) return {folder.error(), true};
-  const PixelSize size = exportSize(settings, viewport);
-  const auto request = requestFor(settings, format, size, settings.supersample, wantsTransparency(settings, format),
-                                  scene.samples);
-  auto file = exporting::exportStill(inputsFor(scene, scene.params), scene.uniforms, request, recordScene(scene));
-  if (!file) return {file.error(), true};
-  return written(*file, size, settings.supersample, *folder);
+  auto request = stillRequest(scene, settings, exportSize(settings, viewport));
+  if (!request) return {request.error(), true};
+  return outcomeOf(exporting::exportStill(sourceOf(scene), *request));
 }
 
 ExportOutcome exportWindow(const ExportScene& scene, const ExportSettings& settings, PixelSize window) {
-  const ImageFormat format = formatOf(settings.file);
-  if (format == ImageFormat::Unknown) return {"cannot export: " + describeFormat(format, settings.file), true};
-  auto folder = makeFolderFor(settings.file);
-  if (!folder) return {folder.error(), true};
+  auto request = stillRequest(scene, settings, window);
+  if (!request) return {request.error(), true};
   auto image = render::readWindowPixels(window.width, window.height);
   if (!image) return {"cannot export the window: " + image.error(), true};
-  exporting::SceneRecord record = recordScene(scene);
-  record.width = window.width;
-  record.height = window.height;
-  record.supersample = 1;
-  record.transparent = false;
-  const auto request = requestFor(settings, format, window, 1, false, scene.samples);
-  auto file = exporting::writeExport(std::move(*image), request, record);
-  if (!file) return {file.error(), true};
-  return written(*file, window, 1, *folder);
+  return outcomeOf(exporting::exportPixels(std::move(*image), sourceOf(scene), *request));
 }
 
 Result<fs::path> exportScreenshot(const ExportScene& scene, PixelSize framebuffer) {
-  exporting::StillRequest request;
-  request.out = "screenshot.jpg";
-  request.settings.width = std::max(1, framebuffer.width);
-  request.settings.height = std::max(1, framebuffer.height);
-  request.settings.samples = scene.samples;
-  request.overwrite = true;
-  return exporting::exportStill(inputsFor(scene, scene.params), scene.uniforms, request, recordScene(scene));
+  exporting::StillRequest request{"screenshot.jpg", sceneStateOf(scene), {}, true};
+  request.output.width = std::max(1, framebuffer.width);
+  request.output.height = std::max(1, framebuffer.height);
+  request.output.samples = scene.samples;
+  auto written = exporting::exportStill(sourceOf(scene), request);
+  if (!written) return fail(written.error());
+  return written->file;
 }
 
 Status SequenceRunner::start(const ExportScene& scene, const ExportSettings& settings, PixelSize viewport) {
   if (running()) return fail("a sequence is already being exported");
-  const ImageFormat format = formatOf(settings.pattern);
-  if (format == ImageFormat::Unknown) return fail("cannot export the sequence: " + describeFormat(format, settings.pattern));
-  const PixelSize size = exportSize(settings, viewport);
-  exporting::SequenceSettings s;
-  s.out = settings.pattern;
-  s.frames = sequenceFrames(settings);
-  s.fps = settings.fps;
-  s.startTime = settings.startTime;
-  s.width = size.width;
-  s.height = size.height;
-  s.samples = scene.samples;
-  s.supersample = settings.supersample;
+  auto format = io::formatForPath(settings.pattern);
+  if (!format) return fail("cannot export the sequence: " + format.error());
+  exporting::SequenceRequest request;
+  request.settings.out = settings.pattern;
+  request.settings.frames = sequenceFrames(settings);
+  request.settings.fps = settings.fps;
+  request.scene = sceneStateOf(scene);
+  request.scene.time = float(settings.startTime);
+  request.output = outputSpecFor(settings, *format, exportSize(settings, viewport), scene.samples);
   // With UI is for stills; a sequence is always the scene alone.
-  s.transparent = settings.transparent && formatKeepsAlpha(format);
-  s.write = writeOptionsFor(settings, format);
-  auto started = exporting::SequenceExport::start(s, recordScene(scene));
+  request.output.transparent = settings.transparent && io::keepsAlpha(*format);
+  auto started = exporting::SceneSequence::start(sourceOf(scene), request);
   if (!started) return fail("cannot export the sequence: " + started.error());
   export_ = std::move(*started);
   return {};
 }
 
-std::optional<ExportOutcome> SequenceRunner::step(const ExportScene& scene, std::chrono::milliseconds budget) {
+std::optional<ExportOutcome> SequenceRunner::step(std::chrono::milliseconds budget) {
   if (!export_) return std::nullopt;
-  const bool transparent = export_->settings().transparent;
-  auto draw = [&scene, transparent](float time, const render::RenderTarget& target) {
-    render::SceneParams params = scene.params;
-    params.time = time;
-    render::FrameInputs in = inputsFor(scene, params);
-    if (transparent) in.clearColor.a = 0.0f;
-    render::drawFrame(in, target, scene.uniforms);
-  };
   const auto until = std::chrono::steady_clock::now() + budget;
   bool more = true;
   do {
-    more = export_->step(draw);
+    more = export_->step();
   } while (more && std::chrono::steady_clock::now() < until);
   if (more) return std::nullopt;
   return finish();
@@ -162,20 +115,17 @@ std::optional<exporting::SequenceProgress> SequenceRunner::progress() const {
 }
 
 ExportOutcome SequenceRunner::finish() {
-  const Status finished = export_->finish();
+  auto written = export_->finish();
   const exporting::SequenceProgress p = export_->progress();
-  const exporting::SequenceSettings& s = export_->settings();
   const bool cancelled = export_->cancelled();
   const std::string frames = std::to_string(p.written) + " of " + std::to_string(p.total) + " frames";
-  const std::string where = absoluteText(s.out);
   ExportOutcome outcome;
-  if (!finished)
-    outcome = {"the sequence stopped after " + frames + ": " + finished.error(), true};
+  if (!written)
+    outcome = {"the sequence stopped after " + frames + ": " + written.error(), true};
   else if (cancelled)
-    outcome = {"cancelled: " + frames + " written to " + where, false};
+    outcome = {"cancelled: " + frames + " written to " + absoluteText(written->file), false};
   else
-    outcome = {"wrote " + std::to_string(p.written) + " frames, " + sizeText({s.width, s.height}) + ", to " + where,
-               false};
+    outcome = outcomeOf(std::move(written));
   export_.reset();
   return outcome;
 }

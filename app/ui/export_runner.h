@@ -1,16 +1,18 @@
 #pragma once
 // Runs what the Export panel asks for with the IDE's scene as it is now:
 // the current program, mesh, camera, parameters (with the current time),
-// textures and the user's uniforms. Everything here runs on the render
-// thread between UI frames; the GL work happens in app/render and
-// app/export, never here.
+// textures and the user's uniforms. It turns the panel's settings into a
+// SceneState and an OutputSpec and hands them to the export entry point
+// (export/export_entry.h), which chooses the format, makes folders, draws,
+// captures the record and writes. Everything here runs on the render thread
+// between UI frames.
 #include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "base/result.h"
-#include "export/scene_record.h"
+#include "export/export_entry.h"
 #include "export/sequence_export.h"
 #include "live/scene_session.h"
 #include "render/camera.h"
@@ -29,9 +31,8 @@ struct ExportScene {
   int samples;
 };
 
-// captureScene's record plus what lives outside the session: the camera,
-// the mesh, the time and the multisampling.
-exporting::SceneRecord recordScene(const ExportScene& scene);
+// The scene value of what the viewport shows now: camera, mesh, plane, time.
+SceneState sceneStateOf(const ExportScene& scene);
 
 // Renders the scene offscreen at the panel's size and writes it; what was
 // written, or why not, in words.
@@ -52,13 +53,13 @@ class SequenceRunner {
   // Draws frames until `budget` has passed (at least one). Once the last
   // frame is drawn, or after cancel(), it waits for the encoders and
   // returns the outcome; nullopt while frames remain.
-  std::optional<ExportOutcome> step(const ExportScene& scene, std::chrono::milliseconds budget);
+  std::optional<ExportOutcome> step(std::chrono::milliseconds budget);
   void cancel();
   std::optional<exporting::SequenceProgress> progress() const;
 
  private:
   ExportOutcome finish();
-  std::unique_ptr<exporting::SequenceExport> export_;
+  std::unique_ptr<exporting::SceneSequence> export_;
 };
 
 }  // namespace ps::ui

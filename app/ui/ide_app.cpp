@@ -362,7 +362,7 @@ void IdeApp::stepSequence() {
   // Keep the loop awake until the last frame is written; a few frames per
   // UI frame keep the window (and Cancel) responsive meanwhile.
   framesPending_ = std::max(framesPending_, 2);
-  if (auto done = sequence_.step(exportScene(), std::chrono::milliseconds(30))) {
+  if (auto done = sequence_.step(std::chrono::milliseconds(30))) {
     exportPanel_.sequence = *done;
     (done->failed ? std::cerr : std::cout) << "ProgrammableShading: sequence: " << done->text << std::endl;
   }

@@ -159,9 +159,9 @@ TEST_F(ExportCommandTest, FromImageRendersTheSameImagePixelForPixel) {
   ASSERT_TRUE(metadata) << metadata.error();
   auto record = exporting::sceneRecordFromJson(metadata->at(exporting::kSceneRecordKey));
   ASSERT_TRUE(record) << record.error();
-  EXPECT_EQ(record->mesh, live::MeshKind::Teapot);
-  EXPECT_FLOAT_EQ(record->time, 0.7f);
-  EXPECT_EQ(record->supersample, 2);
+  EXPECT_EQ(record->scene.mesh, live::MeshKind::Teapot);
+  EXPECT_FLOAT_EQ(record->scene.time, 0.7f);
+  EXPECT_EQ(record->output.supersample, 2);
   EXPECT_NE(record->uniforms.find("shininess"), std::string::npos);
 }
 
@@ -191,13 +191,18 @@ TEST_F(ExportCommandTest, FromImageRefusesAnImageWithoutARecordAndExtraSceneOpti
   EXPECT_NE(run.output.find("excludes"), std::string::npos) << run.output;
 }
 
+TEST_F(ExportCommandTest, AStillIntoAMissingFolderMakesTheFolder) {
+  PS_REQUIRE_GL_CONTEXT();
+  const fs::path file = dir_ / "missing" / "deeper" / "x.png";
+  const RunResult run = render({"--size", "16x16", "--out", file.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_EQ(load(file).width, 16);
+}
+
 TEST_F(ExportCommandTest, AnUnwritableTargetGivesAClearErrorAndNoFile) {
   PS_REQUIRE_GL_CONTEXT();
-  RunResult run = render({"--size", "16x16", "--out", (dir_ / "missing" / "x.png").string()});
-  EXPECT_EQ(run.exitCode, kExitInput);
-  EXPECT_NE(run.output.find("does not exist"), std::string::npos) << run.output;
   std::ofstream(dir_ / "file") << "not a directory";
-  run = render({"--size", "16x16", "--out", (dir_ / "file" / "x.png").string()});
+  RunResult run = render({"--size", "16x16", "--out", (dir_ / "file" / "x.png").string()});
   EXPECT_EQ(run.exitCode, kExitInput);
   EXPECT_NE(run.output.find("not a directory"), std::string::npos) << run.output;
   for (const auto& entry : fs::directory_iterator(dir_))
@@ -247,7 +252,7 @@ TEST_F(ExportCommandTest, ASequenceIsNumberedSizedAndAnimated) {
   ASSERT_TRUE(metadata) << metadata.error();
   auto record = exporting::sceneRecordFromJson(metadata->at(exporting::kSceneRecordKey));
   ASSERT_TRUE(record) << record.error();
-  EXPECT_FLOAT_EQ(record->time, 1.3f);
+  EXPECT_FLOAT_EQ(record->scene.time, 1.3f);
 }
 
 TEST_F(ExportCommandTest, SyncAndAsyncReadbackWriteTheSameFrames) {

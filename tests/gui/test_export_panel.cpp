@@ -257,9 +257,9 @@ TEST_F(ExportPanel, ExportsTheSceneAtTwiceTheViewportWithoutOverwriting) {
   ASSERT_NE(entry, metadata->end()) << "no scene record in " << doubled;
   auto record = ps::exporting::sceneRecordFromJson(entry->second);
   ASSERT_TRUE(record) << record.error() << "\n" << entry->second;
-  EXPECT_EQ(record->supersample, 2);
-  EXPECT_EQ(record->width, twice->width);
-  EXPECT_EQ(record->height, twice->height);
+  EXPECT_EQ(record->output.supersample, 2);
+  EXPECT_EQ(record->output.width, twice->width);
+  EXPECT_EQ(record->output.height, twice->height);
 
   // Export again: a new counter name; the earlier files stay as they were.
   const auto before = fs::last_write_time(doubled);

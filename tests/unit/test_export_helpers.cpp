@@ -1,8 +1,9 @@
 // The export pieces that need no GL: the supersampling filter, alpha for
-// each format, and the progress line's words.
+// each format, the success line, and the progress line's words.
 #include <gtest/gtest.h>
 
 #include "commands/progress_line.h"
+#include "export/export_entry.h"
 #include "export/still_export.h"
 #include "render/downsample.h"
 
@@ -42,13 +43,43 @@ TEST(ExportAlpha, PngGetsStraightAlphaAndExrKeepsPremultiplied) {
   float* empty = image.at(1, 0);
   empty[3] = 0.0f;
   ps::Image png = image, exr = image;
-  exporting::prepareAlpha(png, "a.png");
-  exporting::prepareAlpha(exr, "a.EXR");
+  exporting::prepareAlpha(png, ImageFormat::Png);
+  exporting::prepareAlpha(exr, ImageFormat::Exr);
   EXPECT_FLOAT_EQ(png.at(0, 0)[0], 0.5f);
   EXPECT_FLOAT_EQ(png.at(0, 0)[1], 0.2f);
   EXPECT_FLOAT_EQ(png.at(0, 0)[3], 0.5f);
   EXPECT_FLOAT_EQ(png.at(1, 0)[0], 0.0f) << "no colour to recover at alpha 0";
   EXPECT_EQ(exr.pixels, image.pixels);
+}
+
+TEST(WrittenLine, SaysTheFileTheSizeAndTheEncoding) {
+  exporting::Written w;
+  w.file = "poster.png";
+  w.output.width = 3840;
+  w.output.height = 2160;
+  EXPECT_EQ(exporting::writtenLine(w), "wrote poster.png (3840x2160, 8-bit PNG)");
+  w.file = "out/shot.exr";
+  w.output.format = ImageFormat::Exr;
+  w.output.bits = 32;
+  w.output.supersample = 2;
+  w.output.transparent = true;
+  w.madeFolder = "out";
+  EXPECT_EQ(exporting::writtenLine(w),
+            "wrote out/shot.exr (3840x2160, 32-bit float OpenEXR, 2x supersampled, transparent); made the folder out");
+}
+
+TEST(WrittenLine, ASequenceSaysTheCountAndThePattern) {
+  exporting::Written w;
+  w.file = "frames/f_%04d.jpg";
+  w.frames = 120;
+  w.output.width = 64;
+  w.output.height = 48;
+  w.output.format = ImageFormat::Jpeg;
+  w.output.jpegQuality = 80;
+  EXPECT_EQ(exporting::writtenLine(w), "wrote 120 frames to frames/f_%04d.jpg (64x48, 8-bit JPEG, quality 80)");
+  w.frames = 1;
+  w.stream = true;
+  EXPECT_EQ(exporting::writtenLine(w), "wrote 1 frame to the output stream (64x48, raw 8-bit RGBA)");
 }
 
 TEST(ProgressLine, SaysFramesRateAndTimeLeft) {

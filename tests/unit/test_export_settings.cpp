@@ -1,6 +1,6 @@
-// The Export panel's settings, without ImGui: formats from names, sizes,
-// clamping with a note, write options per format, transparency rules, and
-// the frame count of a sequence.
+// The Export panel's settings, without ImGui: formats in words, sizes,
+// clamping with a note, the output spec per format, transparency rules,
+// and the frame count of a sequence.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -10,17 +10,15 @@
 namespace {
 
 using namespace ps::ui;
+using ps::ImageFormat;
 
-TEST(ExportSettings, FormatComesFromTheExtensionInAnyCase) {
-  EXPECT_EQ(formatOf("a.png"), ImageFormat::Png);
-  EXPECT_EQ(formatOf("dir/a.JPEG"), ImageFormat::Jpeg);
-  EXPECT_EQ(formatOf("a.jpg"), ImageFormat::Jpeg);
-  EXPECT_EQ(formatOf("a.Exr"), ImageFormat::Exr);
-  EXPECT_EQ(formatOf("a.tiff"), ImageFormat::Tiff);
-  EXPECT_EQ(formatOf("a.gif"), ImageFormat::Unknown);
-  EXPECT_EQ(formatOf("noextension"), ImageFormat::Unknown);
-  EXPECT_NE(describeFormat(ImageFormat::Unknown, "a.gif").find(".gif"), std::string::npos);
-  EXPECT_NE(describeFormat(ImageFormat::Unknown, "a").find("no extension"), std::string::npos);
+TEST(ExportSettings, EachFormatIsDescribedInWords) {
+  // The format itself comes from io::formatForPath (test_image_format.cpp).
+  EXPECT_NE(describeFormat(ps::ImageFormat::Png).find("PNG"), std::string::npos);
+  EXPECT_NE(describeFormat(ps::ImageFormat::Jpeg).find("no alpha"), std::string::npos);
+  EXPECT_NE(describeFormat(ps::ImageFormat::Exr).find("OpenEXR"), std::string::npos);
+  EXPECT_NE(describeFormat(ps::ImageFormat::Tiff).find("keeps alpha"), std::string::npos);
+  EXPECT_NE(describeFormat(ps::ImageFormat::Hdr).find("no scene record"), std::string::npos);
 }
 
 TEST(ExportSettings, SizeIsTheViewportTwiceItOrCustom) {
@@ -52,26 +50,40 @@ TEST(ExportSettings, ClampingSaysWhatItChanged) {
   EXPECT_EQ(clampSettings(fine), "");
 }
 
-TEST(ExportSettings, WriteOptionsFollowTheFormat) {
+TEST(ExportSettings, TheOutputSpecTakesTheDepthOfItsFormat) {
   ExportSettings s;
   s.pngBits = 16;
   s.exrFloat = true;
   s.tiffBits = 32;
   s.jpegQuality = 40;
-  EXPECT_EQ(writeOptionsFor(s, ImageFormat::Png).bitsPerChannel, 16);
-  EXPECT_EQ(writeOptionsFor(s, ImageFormat::Exr).bitsPerChannel, 32);
-  EXPECT_EQ(writeOptionsFor(s, ImageFormat::Tiff).bitsPerChannel, 32);
-  EXPECT_EQ(writeOptionsFor(s, ImageFormat::Jpeg).jpegQuality, 40);
+  const PixelSize size{320, 200};
+  EXPECT_EQ(outputSpecFor(s, ImageFormat::Png, size, 4).bits, 16);
+  EXPECT_EQ(outputSpecFor(s, ImageFormat::Exr, size, 4).bits, 32);
+  EXPECT_EQ(outputSpecFor(s, ImageFormat::Tiff, size, 4).bits, 32);
+  EXPECT_EQ(outputSpecFor(s, ImageFormat::Jpeg, size, 4).jpegQuality, 40);
+  EXPECT_EQ(outputSpecFor(s, ImageFormat::Jpeg, size, 4).bits, 0);
   s.exrFloat = false;
-  EXPECT_EQ(writeOptionsFor(s, ImageFormat::Exr).bitsPerChannel, 16);
+  EXPECT_EQ(outputSpecFor(s, ImageFormat::Exr, size, 4).bits, 16);
+  s.supersample = 2;
+  const ps::OutputSpec o = outputSpecFor(s, ImageFormat::Tiff, size, 8);
+  EXPECT_EQ(o.width, 320);
+  EXPECT_EQ(o.height, 200);
+  EXPECT_EQ(o.samples, 8);
+  EXPECT_EQ(o.supersample, 2);
+  EXPECT_EQ(o.format, ImageFormat::Tiff);
+  EXPECT_FALSE(o.transparent);
 }
 
-TEST(ExportSettings, TransparencyOnlyForPngAndExrOfTheSceneAlone) {
+TEST(ExportSettings, TransparencyOnlyForFormatsWithAlphaOfTheSceneAlone) {
   ExportSettings s;
   s.transparent = true;
   EXPECT_TRUE(wantsTransparency(s, ImageFormat::Png));
   EXPECT_TRUE(wantsTransparency(s, ImageFormat::Exr));
+  EXPECT_TRUE(wantsTransparency(s, ImageFormat::Tiff));
   EXPECT_FALSE(wantsTransparency(s, ImageFormat::Jpeg));
+  EXPECT_FALSE(wantsTransparency(s, ImageFormat::Hdr));
+  EXPECT_TRUE(outputSpecFor(s, ImageFormat::Png, {8, 8}, 4).transparent);
+  EXPECT_FALSE(outputSpecFor(s, ImageFormat::Jpeg, {8, 8}, 4).transparent);
   s.source = SourceChoice::WindowWithUi;
   EXPECT_FALSE(wantsTransparency(s, ImageFormat::Png));
   s.source = SourceChoice::Scene;

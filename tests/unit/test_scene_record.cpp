@@ -43,21 +43,21 @@ SceneRecord sampleRecord() {
              {"include", "/abs/shaders/lib/light \"quoted\" \xc3\xa9.glsl", ""},
              {"light probe", "/abs/images/probe.exr", "fnv1a64:00000000000000ff"}};
   r.uniforms = "{\n  \"shininess\": 32,\n  \"materialDiffuse\": [\n    0.1,\n    0.3,\n    0.8\n  ]\n}";
-  r.camera.target = {0.1f, -1e-7f, 3.4e38f};
-  r.camera.distance = 1.0f / 3.0f;
-  r.camera.yaw = yawAfterManyOrbits();
-  r.camera.pitch = -0.611f;
-  r.fovY = 0.9f;
-  r.nearPlane = 1e-7f;
-  r.farPlane = 3.4e38f;
-  r.mesh = ps::live::MeshKind::Teapot;
-  r.planeQuads = 17;
-  r.time = 12345.678f;
-  r.width = 1920;
-  r.height = 1080;
-  r.samples = 8;
-  r.supersample = 3;
-  r.transparent = true;
+  r.scene.camera.target = {0.1f, -1e-7f, 3.4e38f};
+  r.scene.camera.distance = 1.0f / 3.0f;
+  r.scene.camera.yaw = yawAfterManyOrbits();
+  r.scene.camera.pitch = -0.611f;
+  r.scene.lens.fovY = 0.9f;
+  r.scene.lens.nearPlane = 1e-7f;
+  r.scene.lens.farPlane = 3.4e38f;
+  r.scene.mesh = ps::live::MeshKind::Teapot;
+  r.scene.planeQuads = 17;
+  r.scene.time = 12345.678f;
+  r.output.width = 1920;
+  r.output.height = 1080;
+  r.output.samples = 8;
+  r.output.supersample = 3;
+  r.output.transparent = true;
   return r;
 }
 
@@ -82,21 +82,21 @@ TEST(SceneRecord, JsonRoundTripKeepsEveryField) {
     EXPECT_EQ(b.files[i].hash, a.files[i].hash) << i;
   }
   EXPECT_EQ(b.uniforms, a.uniforms);
-  for (int c = 0; c < 3; ++c) EXPECT_EQ(bits(b.camera.target[c]), bits(a.camera.target[c])) << c;
-  EXPECT_EQ(bits(b.camera.distance), bits(a.camera.distance));
-  EXPECT_EQ(bits(b.camera.yaw), bits(a.camera.yaw));
-  EXPECT_EQ(bits(b.camera.pitch), bits(a.camera.pitch));
-  EXPECT_EQ(bits(b.fovY), bits(a.fovY));
-  EXPECT_EQ(bits(b.nearPlane), bits(a.nearPlane));
-  EXPECT_EQ(bits(b.farPlane), bits(a.farPlane));
-  EXPECT_EQ(b.mesh, a.mesh);
-  EXPECT_EQ(b.planeQuads, a.planeQuads);
-  EXPECT_EQ(bits(b.time), bits(a.time));
-  EXPECT_EQ(b.width, a.width);
-  EXPECT_EQ(b.height, a.height);
-  EXPECT_EQ(b.samples, a.samples);
-  EXPECT_EQ(b.supersample, a.supersample);
-  EXPECT_EQ(b.transparent, a.transparent);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(bits(b.scene.camera.target[c]), bits(a.scene.camera.target[c])) << c;
+  EXPECT_EQ(bits(b.scene.camera.distance), bits(a.scene.camera.distance));
+  EXPECT_EQ(bits(b.scene.camera.yaw), bits(a.scene.camera.yaw));
+  EXPECT_EQ(bits(b.scene.camera.pitch), bits(a.scene.camera.pitch));
+  EXPECT_EQ(bits(b.scene.lens.fovY), bits(a.scene.lens.fovY));
+  EXPECT_EQ(bits(b.scene.lens.nearPlane), bits(a.scene.lens.nearPlane));
+  EXPECT_EQ(bits(b.scene.lens.farPlane), bits(a.scene.lens.farPlane));
+  EXPECT_EQ(b.scene.mesh, a.scene.mesh);
+  EXPECT_EQ(b.scene.planeQuads, a.scene.planeQuads);
+  EXPECT_EQ(bits(b.scene.time), bits(a.scene.time));
+  EXPECT_EQ(b.output.width, a.output.width);
+  EXPECT_EQ(b.output.height, a.output.height);
+  EXPECT_EQ(b.output.samples, a.output.samples);
+  EXPECT_EQ(b.output.supersample, a.output.supersample);
+  EXPECT_EQ(b.output.transparent, a.output.transparent);
 }
 
 TEST(SceneRecord, AwkwardFloatsComeBackBitForBit) {
@@ -104,27 +104,27 @@ TEST(SceneRecord, AwkwardFloatsComeBackBitForBit) {
                           1.0f / 3, 16777217.0f, std::nextafter(1.0f, 2.0f), 0.3f, yawAfterManyOrbits()};
   for (float v : values) {
     SceneRecord r;
-    r.time = v;
-    r.camera.yaw = -v;
+    r.scene.time = v;
+    r.scene.camera.yaw = -v;
     auto back = sceneRecordFromJson(toJson(r));
     ASSERT_TRUE(back.ok()) << back.error();
-    EXPECT_EQ(bits(back->time), bits(v)) << v;
-    EXPECT_EQ(bits(back->camera.yaw), bits(-v)) << v;
+    EXPECT_EQ(bits(back->scene.time), bits(v)) << v;
+    EXPECT_EQ(bits(back->scene.camera.yaw), bits(-v)) << v;
   }
 }
 
 TEST(SceneRecord, FloatsAreWrittenShort) {
   SceneRecord r;
-  r.time = 0.1f;
+  r.scene.time = 0.1f;
   const json j = json::parse(toJson(r));
   EXPECT_EQ(j["time"].dump(), "0.1");  // not 0.10000000149011612
 }
 
 TEST(SceneRecord, MeshIsWrittenByName) {
   SceneRecord r;
-  r.mesh = ps::live::MeshKind::Plane;
+  r.scene.mesh = ps::live::MeshKind::Plane;
   EXPECT_EQ(json::parse(toJson(r))["mesh"], "plane");
-  r.mesh = ps::live::MeshKind::Teapot;
+  r.scene.mesh = ps::live::MeshKind::Teapot;
   EXPECT_EQ(json::parse(toJson(r))["mesh"], "teapot");
   json j = sampleJson();
   j["mesh"] = "sphere";
@@ -243,6 +243,58 @@ TEST(SceneRecordFiles, ChangedSourcesNamesEditedAndMissingFilesOnly) {
 
   std::ofstream(frag) << "fragment\n";  // the same bytes again: not a change
   EXPECT_EQ(changedSources(r), std::vector<std::string>{expected[1]});
+}
+
+// Images exported before the record held a SceneState and an OutputSpec
+// carry this text; the record is still format 1, laid out as it was, so
+// they still render again with --from-image.
+TEST(SceneRecord, AFormatOneRecordFromBeforeReadsIntoSceneAndOutput) {
+  const char* old = R"({
+  "format": 1,
+  "program": "ProgrammableShading 0.1.0",
+  "files": [{"role": "vertex shader", "path": "/a/default.vert", "hash": "fnv1a64:0123456789abcdef"}],
+  "uniforms": {"shininess": 12},
+  "camera": {"target": [0.5, 0, -1], "distance": 4.5, "yaw": 0.25, "pitch": -0.5, "fovY": 0.7, "near": 0.1,
+             "far": 50},
+  "mesh": "teapot",
+  "planeQuads": 64,
+  "time": 2.5,
+  "width": 320,
+  "height": 200,
+  "samples": 2,
+  "supersample": 4,
+  "transparent": true
+})";
+  auto r = sceneRecordFromJson(old);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r->format, 1);
+  EXPECT_EQ(r->scene.camera.target, glm::vec3(0.5f, 0.0f, -1.0f));
+  EXPECT_FLOAT_EQ(r->scene.camera.distance, 4.5f);
+  EXPECT_FLOAT_EQ(r->scene.camera.yaw, 0.25f);
+  EXPECT_FLOAT_EQ(r->scene.camera.pitch, -0.5f);
+  EXPECT_FLOAT_EQ(r->scene.lens.fovY, 0.7f);
+  EXPECT_FLOAT_EQ(r->scene.lens.nearPlane, 0.1f);
+  EXPECT_FLOAT_EQ(r->scene.lens.farPlane, 50.0f);
+  EXPECT_EQ(r->scene.mesh, ps::MeshKind::Teapot);
+  EXPECT_EQ(r->scene.planeQuads, 64);
+  EXPECT_FLOAT_EQ(r->scene.time, 2.5f);
+  EXPECT_EQ(r->output.width, 320);
+  EXPECT_EQ(r->output.height, 200);
+  EXPECT_EQ(r->output.samples, 2);
+  EXPECT_EQ(r->output.supersample, 4);
+  EXPECT_TRUE(r->output.transparent);
+  EXPECT_NE(r->uniforms.find("shininess"), std::string::npos);
+}
+
+TEST(SceneRecord, TheJsonKeepsTheFormatOneLayout) {
+  std::vector<std::string> top, camera;
+  const json j = sampleJson();
+  for (const auto& item : j.items()) top.push_back(item.key());
+  for (const auto& item : j["camera"].items()) camera.push_back(item.key());
+  EXPECT_EQ(j["format"], 1);
+  EXPECT_EQ(top, (std::vector<std::string>{"format", "program", "files", "uniforms", "camera", "mesh", "planeQuads",
+                                           "time", "width", "height", "samples", "supersample", "transparent"}));
+  EXPECT_EQ(camera, (std::vector<std::string>{"target", "distance", "yaw", "pitch", "fovY", "near", "far"}));
 }
 
 }  // namespace
