@@ -64,6 +64,7 @@ struct RenderOptions {
   double fps = 30.0;
   ReadbackChoice readback = ReadbackChoice::Async;
   std::string fromImage;       // render again from this image's metadata
+  bool quiet = false;          // no "wrote ..." line and no progress line on success
 };
 
 // The camera is the default view: the command line has no options for it.

@@ -88,6 +88,7 @@ void addExportOptions(CLI::App& cmd, RenderOptions& r) {
                                           CLI::ignore_case)
                       .description(""))
       ->type_name("async|sync");
+  cmd.add_flag("--quiet", r.quiet, "say nothing on success (errors and warnings are still said)");
   CLI::Option* from =
       cmd.add_option("--from-image", r.fromImage, "render again from the metadata of an image this program wrote");
   for (const char* name : {"VERT", "FRAG", "LIGHTPROBE", "NORMALMAP", "--mesh", "--size", "--time", "--samples",

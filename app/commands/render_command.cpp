@@ -42,6 +42,7 @@ int renderStill(const cli::RenderOptions& options, const exporting::ExportSource
     say(written.error());
     return cli::kExitInput;
   }
+  if (!options.quiet) std::cerr << exporting::writtenLine(*written) << "\n";
   return cli::kExitOk;
 }
 

@@ -29,13 +29,15 @@ int runSequence(const cli::RenderOptions& options, const exporting::ExportSource
     return cli::kExitInput;
   }
   ProgressLine progress(std::cerr, ::isatty(STDERR_FILENO) == 1);
-  while ((*sequence)->step()) progress.update((*sequence)->progress());
+  while ((*sequence)->step())
+    if (!options.quiet) progress.update((*sequence)->progress());
   const auto written = (*sequence)->finish();
-  progress.finish((*sequence)->progress(), written ? "done" : "failed");
+  if (!options.quiet || !written) progress.finish((*sequence)->progress(), written ? "done" : "failed");
   if (!written) {
     std::cerr << "ProgrammableShading render: " << written.error() << "\n";
     return cli::kExitInput;
   }
+  if (!options.quiet) std::cerr << exporting::writtenLine(*written) << "\n";
   return cli::kExitOk;
 }
 

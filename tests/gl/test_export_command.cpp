@@ -197,6 +197,8 @@ TEST_F(ExportCommandTest, AStillIntoAMissingFolderMakesTheFolder) {
   const RunResult run = render({"--size", "16x16", "--out", file.string()});
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_EQ(load(file).width, 16);
+  EXPECT_NE(run.output.find("; made the folder " + file.parent_path().string() + "\n"), std::string::npos)
+      << run.output;
 }
 
 TEST_F(ExportCommandTest, AnUnwritableTargetGivesAClearErrorAndNoFile) {
@@ -278,6 +280,9 @@ TEST_F(ExportCommandTest, TheStdoutStreamHasTheExactByteCountAndTheFramesPixels)
                         (dir_ / "err.txt").string() + "'";
   ASSERT_EQ(std::system(command.c_str()), 0) << test::readFileText(dir_ / "err.txt");
   ASSERT_EQ(fs::file_size(raw), 3u * 32u * 24u * 4u);
+  EXPECT_NE(test::readFileText(dir_ / "err.txt").find("wrote 3 frames to the output stream (32x24, raw 8-bit RGBA)"),
+            std::string::npos)
+      << test::readFileText(dir_ / "err.txt");
   // The second frame's bytes are the 8-bit PNG of the same frame.
   ASSERT_EQ(render({"--size", "32x24", "--frames", "3", "--out", (dir_ / "p_%d.png").string()}).exitCode, 0);
   const ps::Image png = load(dir_ / "p_1.png");
@@ -296,6 +301,62 @@ TEST_F(ExportCommandTest, ASequenceNeedsAFrameNumberInItsName) {
   const RunResult run = render({"--size", "16x16", "--frames", "2", "--out", (dir_ / "x.png").string()});
   EXPECT_EQ(run.exitCode, kExitInput);
   EXPECT_NE(run.output.find("frame number"), std::string::npos) << run.output;
+}
+
+// The number of lines in `text` that start with `start`.
+int linesStartingWith(const std::string& text, const std::string& start) {
+  int count = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = text.find('\n', at);
+    count += text.compare(at, start.size(), start) == 0;
+    at = end == std::string::npos ? text.size() : end + 1;
+  }
+  return count;
+}
+
+TEST_F(ExportCommandTest, AStillSaysWhatItWroteInOneLineUnlessQuiet) {
+  PS_REQUIRE_GL_CONTEXT();
+  const fs::path png = dir_ / "said.png";
+  RunResult run = render({"--size", "64x48", "--out", png.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("wrote " + png.string() + " (64x48, 8-bit PNG)\n"), std::string::npos) << run.output;
+  EXPECT_EQ(linesStartingWith(run.output, "wrote "), 1) << run.output;
+  const fs::path exr = dir_ / "said.exr";
+  run = render({"--size", "32x24", "--supersample", "2", "--bits", "32", "--out", exr.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("wrote " + exr.string() + " (32x24, 32-bit float OpenEXR, 2x supersampled)\n"),
+            std::string::npos)
+      << run.output;
+
+  const fs::path quiet = dir_ / "quiet.png";
+  run = render({"--size", "64x48", "--quiet", "--out", quiet.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_TRUE(fs::exists(quiet));
+  EXPECT_EQ(run.output.find("wrote"), std::string::npos) << run.output;
+  // Quiet is only about success: a failure is still said.
+  run = render({"--size", "64x48", "--quiet", "--out", (dir_ / "x.gif").string()});
+  EXPECT_EQ(run.exitCode, kExitInput);
+  EXPECT_NE(run.output.find("unknown image format '.gif'"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x.gif"));
+}
+
+TEST_F(ExportCommandTest, ASequenceSaysTheCountAndThePatternUnlessQuiet) {
+  PS_REQUIRE_GL_CONTEXT();
+  const std::string pattern = (dir_ / "seq" / "f_%02d.jpg").string();
+  RunResult run = render({"--size", "32x24", "--frames", "3", "--quality", "80", "--out", pattern});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("wrote 3 frames to " + pattern + " (32x24, 8-bit JPEG, quality 80); made the folder " +
+                            (dir_ / "seq").string() + "\n"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(linesStartingWith(run.output, "wrote "), 1) << run.output;
+
+  const std::string quiet = (dir_ / "q_%d.png").string();
+  run = render({"--size", "32x24", "--frames", "2", "--quiet", "--out", quiet});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_TRUE(fs::exists(dir_ / "q_1.png"));
+  EXPECT_EQ(run.output.find("wrote"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("frames in"), std::string::npos) << "no progress line when quiet:\n" << run.output;
 }
 
 }  // namespace

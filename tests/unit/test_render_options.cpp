@@ -1,5 +1,5 @@
 // `render`'s options as the scene value and output spec the export core
-// takes (cli::sceneOf, cli::outputOf).
+// takes (cli::sceneOf, cli::outputOf), and --quiet.
 #include <gtest/gtest.h>
 
 #include <initializer_list>
@@ -22,6 +22,11 @@ RenderOptions parseRender(std::initializer_list<const char*> args) {
     return {};
   }
   return std::get<RenderOptions>(*outcome.command);
+}
+
+TEST(RenderOptions, QuietIsOffUnlessAsked) {
+  EXPECT_FALSE(parseRender({"--out", "a.png"}).quiet);
+  EXPECT_TRUE(parseRender({"--out", "a.png", "--quiet"}).quiet);
 }
 
 TEST(RenderOptions, TheSceneValueHoldsMeshPlaneAndTimeWithTheDefaultCamera) {
