@@ -159,9 +159,9 @@ TEST_F(ExportCommandTest, FromImageRendersTheSameImagePixelForPixel) {
   ASSERT_TRUE(metadata) << metadata.error();
   auto record = exporting::sceneRecordFromJson(metadata->at(exporting::kSceneRecordKey));
   ASSERT_TRUE(record) << record.error();
-  EXPECT_EQ(record->mesh, live::MeshKind::Teapot);
-  EXPECT_FLOAT_EQ(record->time, 0.7f);
-  EXPECT_EQ(record->supersample, 2);
+  EXPECT_EQ(record->scene.mesh, live::MeshKind::Teapot);
+  EXPECT_FLOAT_EQ(record->scene.time, 0.7f);
+  EXPECT_EQ(record->output.supersample, 2);
   EXPECT_NE(record->uniforms.find("shininess"), std::string::npos);
 }
 
@@ -191,13 +191,20 @@ TEST_F(ExportCommandTest, FromImageRefusesAnImageWithoutARecordAndExtraSceneOpti
   EXPECT_NE(run.output.find("excludes"), std::string::npos) << run.output;
 }
 
+TEST_F(ExportCommandTest, AStillIntoAMissingFolderMakesTheFolder) {
+  PS_REQUIRE_GL_CONTEXT();
+  const fs::path file = dir_ / "missing" / "deeper" / "x.png";
+  const RunResult run = render({"--size", "16x16", "--out", file.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_EQ(load(file).width, 16);
+  EXPECT_NE(run.output.find("; made the folder " + file.parent_path().string() + "\n"), std::string::npos)
+      << run.output;
+}
+
 TEST_F(ExportCommandTest, AnUnwritableTargetGivesAClearErrorAndNoFile) {
   PS_REQUIRE_GL_CONTEXT();
-  RunResult run = render({"--size", "16x16", "--out", (dir_ / "missing" / "x.png").string()});
-  EXPECT_EQ(run.exitCode, kExitInput);
-  EXPECT_NE(run.output.find("does not exist"), std::string::npos) << run.output;
   std::ofstream(dir_ / "file") << "not a directory";
-  run = render({"--size", "16x16", "--out", (dir_ / "file" / "x.png").string()});
+  RunResult run = render({"--size", "16x16", "--out", (dir_ / "file" / "x.png").string()});
   EXPECT_EQ(run.exitCode, kExitInput);
   EXPECT_NE(run.output.find("not a directory"), std::string::npos) << run.output;
   for (const auto& entry : fs::directory_iterator(dir_))
@@ -247,7 +254,7 @@ TEST_F(ExportCommandTest, ASequenceIsNumberedSizedAndAnimated) {
   ASSERT_TRUE(metadata) << metadata.error();
   auto record = exporting::sceneRecordFromJson(metadata->at(exporting::kSceneRecordKey));
   ASSERT_TRUE(record) << record.error();
-  EXPECT_FLOAT_EQ(record->time, 1.3f);
+  EXPECT_FLOAT_EQ(record->scene.time, 1.3f);
 }
 
 TEST_F(ExportCommandTest, SyncAndAsyncReadbackWriteTheSameFrames) {
@@ -273,6 +280,9 @@ TEST_F(ExportCommandTest, TheStdoutStreamHasTheExactByteCountAndTheFramesPixels)
                         (dir_ / "err.txt").string() + "'";
   ASSERT_EQ(std::system(command.c_str()), 0) << test::readFileText(dir_ / "err.txt");
   ASSERT_EQ(fs::file_size(raw), 3u * 32u * 24u * 4u);
+  EXPECT_NE(test::readFileText(dir_ / "err.txt").find("wrote 3 frames to the output stream (32x24, raw 8-bit RGBA)"),
+            std::string::npos)
+      << test::readFileText(dir_ / "err.txt");
   // The second frame's bytes are the 8-bit PNG of the same frame.
   ASSERT_EQ(render({"--size", "32x24", "--frames", "3", "--out", (dir_ / "p_%d.png").string()}).exitCode, 0);
   const ps::Image png = load(dir_ / "p_1.png");
@@ -291,6 +301,62 @@ TEST_F(ExportCommandTest, ASequenceNeedsAFrameNumberInItsName) {
   const RunResult run = render({"--size", "16x16", "--frames", "2", "--out", (dir_ / "x.png").string()});
   EXPECT_EQ(run.exitCode, kExitInput);
   EXPECT_NE(run.output.find("frame number"), std::string::npos) << run.output;
+}
+
+// The number of lines in `text` that start with `start`.
+int linesStartingWith(const std::string& text, const std::string& start) {
+  int count = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = text.find('\n', at);
+    count += text.compare(at, start.size(), start) == 0;
+    at = end == std::string::npos ? text.size() : end + 1;
+  }
+  return count;
+}
+
+TEST_F(ExportCommandTest, AStillSaysWhatItWroteInOneLineUnlessQuiet) {
+  PS_REQUIRE_GL_CONTEXT();
+  const fs::path png = dir_ / "said.png";
+  RunResult run = render({"--size", "64x48", "--out", png.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("wrote " + png.string() + " (64x48, 8-bit PNG)\n"), std::string::npos) << run.output;
+  EXPECT_EQ(linesStartingWith(run.output, "wrote "), 1) << run.output;
+  const fs::path exr = dir_ / "said.exr";
+  run = render({"--size", "32x24", "--supersample", "2", "--bits", "32", "--out", exr.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("wrote " + exr.string() + " (32x24, 32-bit float OpenEXR, 2x supersampled)\n"),
+            std::string::npos)
+      << run.output;
+
+  const fs::path quiet = dir_ / "quiet.png";
+  run = render({"--size", "64x48", "--quiet", "--out", quiet.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_TRUE(fs::exists(quiet));
+  EXPECT_EQ(run.output.find("wrote"), std::string::npos) << run.output;
+  // Quiet is only about success: a failure is still said.
+  run = render({"--size", "64x48", "--quiet", "--out", (dir_ / "x.gif").string()});
+  EXPECT_EQ(run.exitCode, kExitInput);
+  EXPECT_NE(run.output.find("unknown image format '.gif'"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x.gif"));
+}
+
+TEST_F(ExportCommandTest, ASequenceSaysTheCountAndThePatternUnlessQuiet) {
+  PS_REQUIRE_GL_CONTEXT();
+  const std::string pattern = (dir_ / "seq" / "f_%02d.jpg").string();
+  RunResult run = render({"--size", "32x24", "--frames", "3", "--quality", "80", "--out", pattern});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("wrote 3 frames to " + pattern + " (32x24, 8-bit JPEG, quality 80); made the folder " +
+                            (dir_ / "seq").string() + "\n"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(linesStartingWith(run.output, "wrote "), 1) << run.output;
+
+  const std::string quiet = (dir_ / "q_%d.png").string();
+  run = render({"--size", "32x24", "--frames", "2", "--quiet", "--out", quiet});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_TRUE(fs::exists(dir_ / "q_1.png"));
+  EXPECT_EQ(run.output.find("wrote"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("frames in"), std::string::npos) << "no progress line when quiet:\n" << run.output;
 }
 
 }  // namespace
