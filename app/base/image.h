@@ -10,6 +10,12 @@
 
 namespace ps {
 
+// The largest image side the program renders or accepts on its command line.
+// One number, so that the parser's --size and --window-size checks, their
+// message and the renderer's own check can never disagree. 8192 keeps a
+// still's float RGBA copy at 1 GiB (16384 would be 4 GiB).
+inline constexpr int kMaxImageSide = 8192;
+
 struct Image {
   int width = 0;
   int height = 0;

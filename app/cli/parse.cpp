@@ -3,6 +3,7 @@
 #include <charconv>
 #include <sstream>
 
+#include "base/image.h"
 #include "cli/options.h"
 
 namespace ps::cli {
@@ -29,7 +30,8 @@ std::string parseSize(const std::string& text, Size& out) {
   if (!side(w) || begin == end || (*begin != 'x' && *begin != 'X')) return expected;
   ++begin;
   if (!side(h) || begin != end) return expected;
-  if (w < 1 || h < 1 || w > 16384 || h > 16384) return "each side must be between 1 and 16384, got " + text;
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+    return "each side must be between 1 and " + std::to_string(kMaxImageSide) + ", got " + text;
   out = {w, h};
   return {};
 }
@@ -139,14 +141,14 @@ struct Parser {
     probeCmd->add_option("OUT", probe.out, "probe image; .exr/.hdr stay linear, others are tone-mapped sRGB")
         ->required();
     probeCmd->add_option("--size", probe.size, "probe width and height in pixels")
-        ->check(CLI::Range(8, 8192))
+        ->check(CLI::Range(8, kMaxImageSide))
         ->capture_default_str();
     probeCmd->add_option("--exposure", probe.exposure, "exposure in stops")->capture_default_str();
 
     normalMapCmd = app.add_subcommand("normalmap", "write the ripple normal map that ships as images/normalmap.png");
     normalMapCmd->add_option("OUT", normalMap.out, "output image")->required();
     normalMapCmd->add_option("--size", normalMap.size, "width and height in pixels")
-        ->check(CLI::Range(8, 8192))
+        ->check(CLI::Range(8, kMaxImageSide))
         ->capture_default_str();
 
     CLI::App* benchCmd = app.add_subcommand("bench", "measure the program on this machine");

@@ -11,7 +11,7 @@
 
 namespace ps::render {
 
-inline constexpr int kMaxStillSize = 8192;
+inline constexpr int kMaxStillSize = ps::kMaxImageSide;
 
 struct StillSettings {
   int width = 0;

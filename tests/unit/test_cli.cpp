@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "base/image.h"
+
 #include <initializer_list>
 #include <regex>
 #include <string>
@@ -189,9 +191,43 @@ TEST(CliRender, SizeLimitsAreInclusive) {
   const auto small = commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--size", "1x1"}));
   EXPECT_EQ(small.size.width, 1);
   EXPECT_EQ(small.size.height, 1);
-  const auto large = commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--size", "16384x16384"}));
-  EXPECT_EQ(large.size.width, 16384);
-  EXPECT_EQ(large.size.height, 16384);
+  const std::string side = std::to_string(ps::kMaxImageSide);
+  const std::string largest = side + "x" + side;
+  const auto large = commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--size", largest.c_str()}));
+  EXPECT_EQ(large.size.width, ps::kMaxImageSide);
+  EXPECT_EQ(large.size.height, ps::kMaxImageSide);
+}
+
+// One limit: the parser refuses what the renderer would (render::kMaxStillSize
+// is ps::kMaxImageSide), and the message names it.
+TEST(CliRender, SizeOverTheLimitNamesTheLimit) {
+  const std::string side = std::to_string(ps::kMaxImageSide);
+  const std::string over = std::to_string(ps::kMaxImageSide + 1);
+  for (const std::string& size : {over + "x10", "10x" + over, over + "x" + over}) {
+    const ParseOutcome outcome = parse({"render", "--out", "o.png", "--size", size.c_str()});
+    expectUsageError(outcome);
+    EXPECT_NE(outcome.error.find("--size: each side must be between 1 and " + side + ", got " + size),
+              std::string::npos)
+        << outcome.error;
+  }
+  const ParseOutcome window = parse({"--window-size", (over + "x10").c_str()});
+  expectUsageError(window);
+  EXPECT_NE(window.error.find("--window-size: each side must be between 1 and " + side), std::string::npos)
+      << window.error;
+  const ParseOutcome bench = parse({"bench", "reload", "--size", ("10x" + over).c_str()});
+  expectUsageError(bench);
+  EXPECT_NE(bench.error.find("between 1 and " + side), std::string::npos) << bench.error;
+}
+
+TEST(CliProbe, SizeKeepsToTheSameLimit) {
+  const std::string side = std::to_string(ps::kMaxImageSide);
+  const std::string over = std::to_string(ps::kMaxImageSide + 1);
+  EXPECT_EQ(commandAs<ProbeOptions>(parse({"probe", "env.exr", "probe.png", "--size", side.c_str()})).size,
+            ps::kMaxImageSide);
+  expectUsageError(parse({"probe", "env.exr", "probe.png", "--size", over.c_str()}));
+  EXPECT_EQ(commandAs<NormalMapOptions>(parse({"normalmap", "n.png", "--size", side.c_str()})).size,
+            ps::kMaxImageSide);
+  expectUsageError(parse({"normalmap", "n.png", "--size", over.c_str()}));
 }
 
 class CliBadSize : public ::testing::TestWithParam<const char*> {};
