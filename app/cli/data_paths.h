@@ -14,6 +14,10 @@ namespace ps::cli {
 // and the source tree the binary was built from, in that order.
 std::vector<std::filesystem::path> defaultDataDirs();
 
+// The first place that has something by that name decides: a regular file
+// there is the answer; a directory (or a device, a socket) there is an error
+// that says so ("adir is a directory, not a file"), not a reason to look on.
+// Only when no place has the name: "cannot find NAME; looked in: ...".
 Result<std::filesystem::path> resolveDataPath(const std::string& path,
                                               const std::vector<std::filesystem::path>& dataDirs);
 

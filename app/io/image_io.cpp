@@ -181,6 +181,7 @@ Result<ps::Image> loadImage(const fs::path& file) {
   config.attribute("oiio:UnassociatedAlpha", 1);
   std::error_code ec;
   if (!fs::exists(file, ec)) return fail("cannot read " + name + ": no such file");
+  if (fs::is_directory(file, ec)) return fail("cannot read " + name + ": it is a directory");
   auto in = OIIO::ImageInput::open(name, &config);
   if (!in) return fail("cannot read " + name + ": " + tidy(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
@@ -260,6 +261,7 @@ Result<std::map<std::string, std::string>> readImageMetadata(const fs::path& fil
   const std::string name = file.string();
   std::error_code ec;
   if (!fs::exists(file, ec)) return fail("cannot read " + name + ": no such file");
+  if (fs::is_directory(file, ec)) return fail("cannot read " + name + ": it is a directory");
   auto in = OIIO::ImageInput::open(name);
   if (!in) return fail("cannot read " + name + ": " + tidy(OIIO::geterror()));
   std::map<std::string, std::string> out;

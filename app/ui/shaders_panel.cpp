@@ -6,6 +6,8 @@
 #include <chrono>
 #include <string>
 
+#include "cli/data_paths.h"
+
 namespace ps::ui {
 
 namespace {
@@ -39,12 +41,14 @@ void drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
   const bool entered = ImGui::InputText("##path", &field.text, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   if (ImGui::Button("Open") || entered) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(field.text, ec)) {
-      field.error = "cannot open " + field.text + ": no such file";
+    // The command line's rule, without its data directories: the name is
+    // taken as typed, and a directory is called one.
+    auto found = cli::resolveDataPath(field.text, {});
+    if (!found) {
+      field.error = found.error();
     } else {
       auto next = sources;
-      (vertex ? next.vertex : next.fragment) = field.text;
+      (vertex ? next.vertex : next.fragment) = *found;
       ws.reloader.setShaderSources(next);
       field.error.clear();
     }

@@ -189,6 +189,32 @@ TEST_F(RenderCommandTest, MissingImageIsAnInputError) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A directory where a file belongs is named as a directory, whichever of the
+// four files it stands for; it exists, so "cannot find" would mislead. This
+// is found before any context is made, for the window too.
+TEST_F(RenderCommandTest, DirectoryAsAFileSaysItIsADirectory) {
+  const fs::path adir = dir_ / "adir";
+  ASSERT_TRUE(fs::create_directory(adir));
+  const fs::path out = dir_ / "x.png";
+  const std::string expected = adir.string() + " is a directory, not a file";
+  const std::vector<std::string> good{shader("default.vert"), shader("phong.frag"), lightProbe().string(),
+                                      normalMap().string()};
+  for (std::size_t slot = 0; slot < good.size(); ++slot) {
+    std::vector<std::string> files = good;
+    files[slot] = adir.string();
+    SCOPED_TRACE("the directory in place " + std::to_string(slot + 1));
+    const RunResult r = render(files[0], files[1], files[2], files[3], out);
+    EXPECT_EQ(r.exitCode, kExitInput) << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("cannot find"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(out));
+  // The window resolves its files the same way, before it opens.
+  const RunResult window = runProgram({adir.string(), shader("phong.frag")});
+  EXPECT_EQ(window.exitCode, kExitInput) << window.output;
+  EXPECT_NE(window.output.find(expected), std::string::npos) << window.output;
+}
+
 // A file that is there but is no image is found only when it is decoded,
 // after the context is made.
 TEST_F(RenderCommandTest, UnreadableImageIsAnInputError) {

@@ -149,6 +149,46 @@ TEST(DataPath, EmptyNameIsAnError) {
   EXPECT_FALSE(found.error().empty());
 }
 
+TEST(DataPath, ADirectoryIsNamedAsOneNotAsMissing) {
+  TempDir tmp;
+  std::filesystem::create_directories(tmp.path() / "cwd" / "adir");
+  ScopedCurrentDir inside(tmp.path() / "cwd");
+  const auto found = resolveDataPath("adir", {tmp.path() / "data"});
+  ASSERT_FALSE(found.ok());
+  EXPECT_EQ(found.error(), "adir is a directory, not a file");
+}
+
+TEST(DataPath, ADirectoryInADataDirNamesWhereItIs) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "data" / kName;
+  fs::create_directories(dir);
+  const auto found = resolveDataPath(kName, {tmp.path() / "data"});
+  ASSERT_FALSE(found.ok());
+  EXPECT_EQ(found.error(), kName + " is a directory, not a file (" + dir.string() + ")");
+}
+
+TEST(DataPath, AnAbsoluteDirectoryIsNamedAsOne) {
+  TempDir tmp;
+  const auto found = resolveDataPath(tmp.path().string(), {});
+  ASSERT_FALSE(found.ok());
+  EXPECT_EQ(found.error(), tmp.path().string() + " is a directory, not a file");
+}
+
+TEST(DataPath, TheFirstPlaceWithTheNameDecidesEvenForADirectory) {
+  // A file of that name further down the search is not used: the directory
+  // is what the user's own folder holds, and most likely what was meant.
+  TempDir tmp;
+  fs::create_directories(tmp.path() / "first" / kName);
+  tmp.write("second", kName, "second");
+  const auto found = resolveDataPath(kName, {tmp.path() / "first", tmp.path() / "second"});
+  ASSERT_FALSE(found.ok());
+  EXPECT_NE(found.error().find("is a directory"), std::string::npos) << found.error();
+  // A file before the directory is found as before.
+  const auto reversed = resolveDataPath(kName, {tmp.path() / "second", tmp.path() / "first"});
+  ASSERT_TRUE(reversed.ok()) << reversed.error();
+  EXPECT_EQ(readAll(*reversed), "second");
+}
+
 TEST(DataPath, DefaultDataDirsIncludeTheSourceTree) {
   const auto dirs = ps::cli::defaultDataDirs();
   ASSERT_FALSE(dirs.empty());

@@ -252,6 +252,17 @@ TEST_F(ImageIo, MissingFileErrorNamesTheFile) {
   EXPECT_NE(got.error().find("no such file"), std::string::npos) << got.error();
 }
 
+TEST_F(ImageIo, ADirectoryIsNamedAsOne) {
+  const fs::path folder = dir_ / "a.png";
+  fs::create_directories(folder);
+  auto got = loadImage(folder);
+  ASSERT_FALSE(got.ok());
+  EXPECT_EQ(got.error(), "cannot read " + folder.string() + ": it is a directory");
+  auto metadata = readImageMetadata(folder);
+  ASSERT_FALSE(metadata.ok());
+  EXPECT_EQ(metadata.error(), "cannot read " + folder.string() + ": it is a directory");
+}
+
 TEST_F(ImageIo, CorruptFileIsAnError) {
   std::ofstream(dir_ / "bad.png") << "this is not a png";
   auto got = loadImage(dir_ / "bad.png");
