@@ -12,6 +12,10 @@ namespace ps::live {
 
 namespace {
 
+// Every shader file, root or included, is read through this, so a binary
+// file given as a shader is named as one rather than failing to parse.
+Result<std::string> readGlslFile(const std::filesystem::path& path) { return readTextFileAs(path, "GLSL text"); }
+
 gl::LinkOptions withContractAttributes(gl::LinkOptions options) {
   options.attributeLocations = {{"position", render::kAttribPosition},
                                 {"normal", render::kAttribNormal},
@@ -119,13 +123,13 @@ std::string BuildOutcome::report() const {
 BuildOutcome buildProgramFromText(const std::string& vertexText, const std::string& vertexName,
                                   const std::string& fragmentText, const std::string& fragmentName,
                                   const gl::LinkOptions& extra) {
-  return build(expandIncludesInText(vertexText, vertexName, readTextFile), vertexName,
-               expandIncludesInText(fragmentText, fragmentName, readTextFile), fragmentName, extra);
+  return build(expandIncludesInText(vertexText, vertexName, readGlslFile), vertexName,
+               expandIncludesInText(fragmentText, fragmentName, readGlslFile), fragmentName, extra);
 }
 
 BuildOutcome buildProgram(const ProgramSources& sources, const gl::LinkOptions& extra) {
-  auto out = build(expandIncludes(sources.vertex, readTextFile), sources.vertex.string(),
-                   expandIncludes(sources.fragment, readTextFile), sources.fragment.string(), extra);
+  auto out = build(expandIncludes(sources.vertex, readGlslFile), sources.vertex.string(),
+                   expandIncludes(sources.fragment, readGlslFile), sources.fragment.string(), extra);
   // Watch the shader files even when they could not be read, so that
   // creating or fixing them triggers a build.
   std::vector<std::filesystem::path> deps = {sources.vertex, sources.fragment};

@@ -20,7 +20,7 @@
 //   // or parseExpandedLog(log, e)
 //
 // Pure text processing: no GL, no file system access of its own (the caller
-// passes the reader; the app uses live::readTextFile).
+// passes the reader; the app uses live::readTextFileAs, which refuses binary files).
 #include <cstddef>
 #include <filesystem>
 #include <functional>

@@ -215,6 +215,35 @@ TEST_F(RenderCommandTest, DirectoryAsAFileSaysItIsADirectory) {
   EXPECT_NE(window.output.find(expected), std::string::npos) << window.output;
 }
 
+// A binary file given as a shader, root or included, is named as not GLSL
+// text (watch/text_file.h's rule) instead of failing to parse at 1:1.
+TEST_F(RenderCommandTest, BinaryFileAsAShaderSaysItIsNotGlslText) {
+  PS_REQUIRE_GL_CONTEXT();
+  const fs::path out = dir_ / "x.png";
+  const std::string expected = normalMap().string() + " is not GLSL text (it holds NUL bytes)";
+  for (bool asVertex : {false, true}) {
+    SCOPED_TRACE(asVertex ? "as the vertex shader" : "as the fragment shader");
+    const std::string png = normalMap().string();
+    const RunResult r = asVertex ? render(png, shader("phong.frag"), lightProbe().string(), png, out)
+                                 : render(shader("default.vert"), png, lightProbe().string(), png, out);
+    EXPECT_EQ(r.exitCode, kExitInput) << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("syntax error"), std::string::npos) << "the driver should never see it:\n" << r.output;
+    EXPECT_EQ(r.output.find(png + ":1:1"), std::string::npos) << r.output;
+  }
+  // Through an #include, the message says which line included it.
+  const fs::path includer = dir_ / "includes_png.frag";
+  std::ofstream(includer) << "#version 330 core\n#include \"normal.png\"\nout vec4 fragColor;\n"
+                             "void main() { fragColor = vec4(1.0); }\n";
+  const RunResult r = render(shader("default.vert"), includer.string(), lightProbe().string(),
+                             normalMap().string(), out);
+  EXPECT_EQ(r.exitCode, kExitInput) << r.output;
+  EXPECT_NE(r.output.find("includes_png.frag:2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cannot include \"normal.png\""), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("is not GLSL text (it holds NUL bytes)"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // A file that is there but is no image is found only when it is decoded,
 // after the context is made.
 TEST_F(RenderCommandTest, UnreadableImageIsAnInputError) {
