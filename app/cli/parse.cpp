@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "base/image.h"
+#include "cli/option_checks.h"
 #include "cli/options.h"
 
 namespace ps::cli {
@@ -62,7 +63,7 @@ void addUniformOverrides(CLI::App& app, UniformOverrides& u) {
 
 void addRenderQuality(CLI::App& app, int& samples, int& planeQuads) {
   app.add_option("--samples", samples, "multisample antialiasing: 0 or 1 (off), 2, 4, 8 or 16")
-      ->check(CLI::IsMember({0, 1, 2, 4, 8, 16}))
+      ->check(oneOf({0, 1, 2, 4, 8, 16}))
       ->capture_default_str();
   app.add_option("--plane-quads", planeQuads, "plane tessellation, quads per side")
       ->check(CLI::Range(1, 2048))
@@ -73,23 +74,19 @@ void addRenderQuality(CLI::App& app, int& samples, int& planeQuads) {
 // image's metadata and so excludes every option that would describe it.
 void addExportOptions(CLI::App& cmd, RenderOptions& r) {
   cmd.add_option("--supersample", r.supersample, "draw at N times the size and filter down: 1, 2 or 4")
-      ->check(CLI::IsMember({1, 2, 4}))
+      ->check(oneOf({1, 2, 4}))
       ->capture_default_str();
   cmd.add_flag("--transparent", r.transparent, "transparent background (PNG, EXR, TIFF and raw output)");
   cmd.add_option("--bits", r.bits, "bits per channel: PNG 8|16, EXR 16 (half)|32 (float), TIFF 8|16|32")
-      ->check(CLI::IsMember({8, 16, 32}));
+      ->check(oneOf({8, 16, 32}));
   cmd.add_option("--quality", r.quality, "JPEG quality")->check(CLI::Range(1, 100))->capture_default_str();
   cmd.add_option("--frames", r.frames, "render a sequence of N frames; --out needs a frame number (%04d) or -")
       ->check(CLI::Range(1, 1000000));
   cmd.add_option("--fps", r.fps, "frames per second of a sequence (time advances 1/fps per frame)")
-      ->check(CLI::PositiveNumber)
+      ->check(aboveZero())
       ->capture_default_str();
-  cmd.add_option("--readback", r.readback, "how sequence frames come back: async (pixel buffers) or sync")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, ReadbackChoice>{{"async", ReadbackChoice::Async},
-                                                                               {"sync", ReadbackChoice::Sync}},
-                                          CLI::ignore_case)
-                      .description(""))
-      ->type_name("async|sync");
+  addNamedChoice(cmd, "--readback", r.readback, {{"async", ReadbackChoice::Async}, {"sync", ReadbackChoice::Sync}},
+                 "readback", "how sequence frames come back: async (pixel buffers) or sync");
   CLI::Option* from =
       cmd.add_option("--from-image", r.fromImage, "render again from the metadata of an image this program wrote");
   for (const char* name : {"VERT", "FRAG", "LIGHTPROBE", "NORMALMAP", "--mesh", "--size", "--time", "--samples",
@@ -124,12 +121,8 @@ struct Parser {
     addSceneFiles(*renderCmd, render.files);
     renderCmd->add_option("--out,-o", render.out, "output image (the extension picks the format), or - for raw RGBA")
         ->required();
-    renderCmd->add_option("--mesh", render.mesh, "plane (default) or teapot")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, MeshChoice>{{"plane", MeshChoice::Plane},
-                                                                             {"teapot", MeshChoice::Teapot}},
-                                            CLI::ignore_case)
-                       .description(""))
-        ->type_name("plane|teapot");
+    addNamedChoice(*renderCmd, "--mesh", render.mesh, {{"plane", MeshChoice::Plane}, {"teapot", MeshChoice::Teapot}},
+                   "mesh", "plane (default) or teapot");
     addSize(*renderCmd, "--size", render.size, "image size (default 1024x768)");
     renderCmd->add_option("--time", render.time, "the 'time' uniform, in seconds")->capture_default_str();
     addRenderQuality(*renderCmd, render.samples, render.planeQuads);

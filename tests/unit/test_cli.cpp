@@ -181,6 +181,51 @@ TEST(CliRender, UnknownMeshIsAUsageError) {
   expectUsageError(parse({"render", "--out", "o.png", "--mesh", "cube"}));
 }
 
+// The message a user meets names the bad value and lists the good ones, in
+// words rather than in the text of CLI11's transformer ("{plane->0,teapot->1}").
+void expectWordsOnly(const ParseOutcome& outcome, const std::string& words) {
+  expectUsageError(outcome);
+  EXPECT_NE(outcome.error.find(words), std::string::npos) << outcome.error;
+  for (const char* raw : {"->", "{", "}", "FAILED", "Check "})
+    EXPECT_EQ(outcome.error.find(raw), std::string::npos) << "CLI11's own text leaks: " << outcome.error;
+}
+
+TEST(CliRender, UnknownMeshListsTheMeshes) {
+  expectWordsOnly(parse({"render", "--out", "o.png", "--mesh", "cube"}), "--mesh: unknown mesh 'cube' (plane, teapot)");
+  // Case is kept as typed in the message.
+  expectWordsOnly(parse({"render", "--out", "o.png", "--mesh", "Cube"}), "unknown mesh 'Cube'");
+}
+
+TEST(CliRender, UnknownReadbackListsTheChoices) {
+  expectWordsOnly(parse({"render", "--out", "o.png", "--readback", "fast"}),
+                  "--readback: unknown readback 'fast' (async, sync)");
+  EXPECT_EQ(commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--readback", "SYNC"})).readback,
+            ps::cli::ReadbackChoice::Sync);
+}
+
+TEST(CliRender, ValuesFromAShortListAreListedInWords) {
+  expectWordsOnly(parse({"render", "--out", "o.png", "--samples", "3"}),
+                  "--samples: '3' is not one of 0, 1, 2, 4, 8, 16");
+  // CLI11 said only "--samples: many".
+  expectWordsOnly(parse({"render", "--out", "o.png", "--samples", "many"}),
+                  "--samples: 'many' is not one of 0, 1, 2, 4, 8, 16");
+  expectWordsOnly(parse({"render", "--out", "o.png", "--samples", "4.0"}), "'4.0' is not one of");
+  expectWordsOnly(parse({"render", "--out", "o.png", "--supersample", "3"}),
+                  "--supersample: '3' is not one of 1, 2, 4");
+  expectWordsOnly(parse({"render", "--out", "o.png", "--bits", "12"}), "--bits: '12' is not one of 8, 16, 32");
+  expectWordsOnly(parse({"--samples", "5"}), "--samples: '5' is not one of 0, 1, 2, 4, 8, 16");
+}
+
+TEST(CliRender, FpsMustBeAboveZeroSaidShortly) {
+  for (const char* fps : {"0", "-2", "nan", "inf", "fast"}) {
+    const ParseOutcome outcome = parse({"render", "--out", "o.png", "--fps", fps});
+    expectWordsOnly(outcome, std::string("--fps: must be above 0, got '") + fps + "'");
+    // CLI11's PositiveNumber wrote out the largest double, 300-odd digits.
+    EXPECT_LT(outcome.error.size(), 120u) << outcome.error;
+  }
+  EXPECT_DOUBLE_EQ(commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--fps", "0.5"})).fps, 0.5);
+}
+
 TEST(CliRender, SizeAcceptsUpperCaseX) {
   const auto r = commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--size", "16X9"}));
   EXPECT_EQ(r.size.width, 16);
