@@ -6,6 +6,7 @@
 #include "base/image.h"
 #include "cli/option_checks.h"
 #include "cli/options.h"
+#include "cli/window_help.h"
 
 namespace ps::cli {
 
@@ -159,6 +160,9 @@ struct Parser {
         ->check(CLI::Range(1, 60000));
     addSize(*benchReloadCmd, "--size", benchReload.size, "size of the frame drawn after each reload (default 256x256)");
     app.require_subcommand(0, 1);
+    // Last: a subcommand copies its parent's footer when it is added, and
+    // the controls belong to the window alone.
+    app.footer(windowControlsHelp());
   }
 };
 

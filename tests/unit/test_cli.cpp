@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "base/image.h"
+#include "cli/window_help.h"
 
 #include <initializer_list>
 #include <regex>
@@ -399,6 +400,29 @@ TEST(CliHelp, TopLevelHelpListsTheSubcommandsAndExitsZero) {
     EXPECT_NE(outcome.output.find("probe"), std::string::npos) << outcome.output;
     EXPECT_NE(outcome.output.find("normalmap"), std::string::npos) << outcome.output;
     EXPECT_NE(outcome.output.find("--version"), std::string::npos) << outcome.output;
+  }
+}
+
+TEST(CliHelp, TopLevelHelpEndsWithTheWindowControls) {
+  const ParseOutcome outcome = parse({"--help"});
+  EXPECT_EQ(outcome.exitCode, 0);
+  const std::string footer = ps::cli::windowControlsHelp();
+  ASSERT_FALSE(footer.empty());
+  const std::size_t at = outcome.output.find(footer);
+  ASSERT_NE(at, std::string::npos) << outcome.output;
+  // After every option and subcommand.
+  EXPECT_GT(at, outcome.output.find("--window-size")) << outcome.output;
+  EXPECT_GT(at, outcome.output.find("normalmap")) << outcome.output;
+  for (const char* control : {"left-drag", "right-drag", "arrow keys", "Esc"})
+    EXPECT_NE(outcome.output.find(control), std::string::npos) << control << " missing from:\n" << outcome.output;
+}
+
+TEST(CliHelp, SubcommandHelpLeavesTheWindowControlsOut) {
+  for (auto args : {std::initializer_list<const char*>{"render", "--help"}, {"probe", "--help"}, {"bench", "reload", "--help"}}) {
+    const ParseOutcome outcome = parse(args);
+    EXPECT_EQ(outcome.exitCode, 0);
+    EXPECT_FALSE(outcome.output.empty());
+    EXPECT_EQ(outcome.output.find("left-drag"), std::string::npos) << outcome.output;
   }
 }
 

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
+
+#include "cli/window_help.h"
 
 #include <glm/geometric.hpp>
 
@@ -190,6 +194,38 @@ TEST_F(ViewerControlsTest, KeyReleasesDoNothing) {
   for (Key key : {Key::Left, Key::Right, Key::Up, Key::Down, Key::R, Key::T, Key::S, Key::Escape, Key::Unknown}) {
     EXPECT_EQ(controls.key(key, false), ViewerAction::None) << "key " << int(key);
     expectPoseEq(camera.pose(), moved);
+  }
+}
+
+// --help's footer (cli/window_help.cpp) is written by hand, since cli cannot
+// see this layer; every key and button that does something here must be in
+// it, and one that does nothing must not.
+TEST_F(ViewerControlsTest, HelpFooterListsEveryControlThatActs) {
+  const std::string help = ps::cli::windowControlsHelp();
+  const auto listed = [&help](const std::string& words) { return help.find(words) != std::string::npos; };
+  const std::map<Key, std::string> words{{Key::Left, "arrow keys"}, {Key::Right, "arrow keys"},
+                                         {Key::Up, "arrow keys"},   {Key::Down, "arrow keys"},
+                                         {Key::R, "\n  r "},        {Key::T, "\n  t "},
+                                         {Key::S, "\n  s "},        {Key::Escape, "\n  Esc "}};
+  for (int k = int(Key::Unknown); k <= int(Key::Escape); ++k) {
+    const Key key = Key(k);
+    const bool acts = controls.key(key, true) != ViewerAction::None;
+    camera.reset();
+    const auto found = words.find(key);
+    if (acts) {
+      ASSERT_NE(found, words.end()) << "key " << k << " acts but this test does not know its name";
+      EXPECT_TRUE(listed(found->second)) << found->second << " is missing from:\n" << help;
+    } else {
+      EXPECT_EQ(found, words.end()) << "key " << k << " does nothing but the help lists it";
+    }
+  }
+  for (auto [button, name] : {std::pair{MouseButton::Left, "left-drag"}, std::pair{MouseButton::Right, "right-drag"},
+                              std::pair{MouseButton::Middle, "middle-drag"}}) {
+    controls.mouseButton(button, true, 100.0, 100.0);
+    const bool acts = controls.cursor(120.0, 130.0) != ViewerAction::None;
+    controls.mouseButton(button, false, 120.0, 130.0);
+    EXPECT_EQ(listed(name), acts) << name << (acts ? " acts but is missing from" : " does nothing but is in") << ":\n"
+                                  << help;
   }
 }
 
