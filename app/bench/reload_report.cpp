@@ -1,0 +1,152 @@
+#include "bench/reload_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+namespace ps::bench {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json toJson(const Stats& s) {
+  auto round3 = [](double x) { return std::round(x * 1000.0) / 1000.0; };
+  return {{"min", round3(s.min)}, {"p50", round3(s.p50)}, {"p90", round3(s.p90)},
+          {"p99", round3(s.p99)}, {"max", round3(s.max)}, {"mean", round3(s.mean)}};
+}
+
+struct Metric {
+  const char* key;
+  double Sample::*field;
+};
+constexpr Metric kMetrics[] = {{"latency_ms", &Sample::latency},
+                               {"compile_link_ms", &Sample::compileLink},
+                               {"overhead_ms", &Sample::overhead},
+                               {"overhead_watcher_ms", &Sample::watcher},
+                               {"overhead_reload_rest_ms", &Sample::reloadRest},
+                               {"overhead_first_frame_ms", &Sample::frame},
+                               {"next_frame_ms", &Sample::nextFrame},
+                               {"save_to_frame_ms", &Sample::saveToFrame}};
+
+// A style's results, or all styles' together.
+struct Row {
+  std::string key, label;
+  const std::vector<Sample>& samples;
+  int saves, timeouts, failed, extra;
+};
+
+Json summary(const Row& r) {
+  Json j = {{"style", r.key},         {"label", r.label},           {"saves", r.saves},
+            {"measured", r.samples.size()}, {"timeouts", r.timeouts}, {"failed_builds", r.failed},
+            {"extra_rebuilds", r.extra}};
+  for (const auto& m : kMetrics) j[m.key] = toJson(statsOf(r.samples, m.field));
+  return j;
+}
+
+std::string cell(const Stats& s) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.1f / %.1f", s.p50, s.p99);
+  return text;
+}
+
+std::string tableRow(const Row& r) {
+  std::ostringstream row;
+  row << "| " << r.label << " | " << r.saves << " | " << r.timeouts << " | " << r.failed << " / " << r.extra << " | ";
+  for (double Sample::*field : {&Sample::latency, &Sample::compileLink, &Sample::overhead, &Sample::watcher,
+                                &Sample::frame, &Sample::nextFrame, &Sample::saveToFrame})
+    row << cell(statsOf(r.samples, field)) << " |" << (field == &Sample::saveToFrame ? "\n" : " ");
+  return row.str();
+}
+
+std::string describeLoad(const std::vector<double>& load) {
+  if (load.size() != 3) return "unknown";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.2f %.2f %.2f", load[0], load[1], load[2]);
+  return text;
+}
+
+std::string tableHead(const RunDescription& run) {
+  std::ostringstream head;
+  head << "reload latency: " << run.saves << " saves per style, frame " << run.width << "x" << run.height << " with "
+       << run.samples << "x MSAA, plane of " << run.planeQuads << "x" << run.planeQuads << " quads\n";
+  head << "watcher: " << run.watcherDescription << ", debounce " << run.debounce.count() << " ms\n";
+  head << "GL renderer: " << run.glRenderer << " (OpenGL " << run.glVersion << ", " << run.glPlatform << ")\n";
+  head << "CPU: " << std::thread::hardware_concurrency() << " threads, load average " << describeLoad(run.loadBefore)
+       << " before, " << describeLoad(run.loadAfter) << " after\n";
+  head << "all times in ms, p50 / p99 (nearest rank); overhead = latency - compile+link, of which 'watcher' is\n"
+          "first file event -> the poll that rebuilt, and 'first frame' is drawing + glFinish of the frame after;\n"
+          "'next frame' is the frame after that, with no new program; 'save -> frame' starts when the save\n"
+          "starts (so it includes the writer's own time and, when polling, the wait for the next poll)\n\n";
+  head << "| save style | saves | timeouts | failed / extra builds | latency | compile+link | overhead | "
+          "watcher | first frame | next frame | save -> frame |\n";
+  head << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  return head.str();
+}
+
+Json runJson(const RunDescription& run) {
+  Json j;
+  j["command"] = "bench reload";
+  j["saves_per_style"] = run.saves;
+  j["frame"] = {{"width", run.width}, {"height", run.height}, {"samples", run.samples},
+                {"plane_quads", run.planeQuads}};
+  j["watcher"] = {{"mode", run.inotify ? "inotify" : "polling"},
+                  {"description", run.watcherDescription},
+                  {"debounce_ms", run.debounce.count()},
+                  {"poll_ms", run.pollMs ? Json(*run.pollMs) : Json(nullptr)}};
+  j["gl"] = {{"renderer", run.glRenderer}, {"vendor", run.glVendor}, {"version", run.glVersion},
+             {"platform", run.glPlatform}};
+  j["between_saves_ms"] = run.betweenSavesMs;
+  j["cpu_threads"] = std::thread::hardware_concurrency();
+  j["load_average"] = {{"before", run.loadBefore}, {"after", run.loadAfter}};
+  return j;
+}
+
+}  // namespace
+
+std::vector<double> loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::vector<double> out(3, 0.0);
+  for (double& v : out) in >> v;
+  return in ? out : std::vector<double>{};
+}
+
+Report makeReport(const RunDescription& run, const std::vector<StyleResult>& results) {
+  std::vector<Sample> all;
+  int timeouts = 0, failed = 0, extra = 0;
+  std::vector<Row> rows;
+  for (const auto& r : results) {
+    rows.push_back({styleKey(r.style), styleLabel(r.style), r.samples, run.saves, r.timeouts, r.failedBuilds,
+                    r.extraRebuilds});
+    all.insert(all.end(), r.samples.begin(), r.samples.end());
+    timeouts += r.timeouts;
+    failed += r.failedBuilds;
+    extra += r.extraRebuilds;
+  }
+  const Row allRow{"all", "all", all, run.saves * int(results.size()), timeouts, failed, extra};
+  const Stats overheadAll = statsOf(all, &Sample::overhead);
+  const bool met = !all.empty() && overheadAll.p99 <= kTargetOverheadP99Ms;
+
+  std::string table = tableHead(run);
+  for (const auto& row : rows) table += tableRow(row);
+  table += tableRow(allRow);
+  char verdict[160];
+  std::snprintf(verdict, sizeof verdict, "\ntarget overhead p99 <= %.0f ms: %s (%.1f ms)\n", kTargetOverheadP99Ms,
+                met ? "met" : "missed", overheadAll.p99);
+  table += verdict;
+  for (const auto& r : results)
+    if (!r.firstFailure.empty()) table += std::string(styleKey(r.style)) + ": first problem: " + r.firstFailure + "\n";
+
+  Json j = runJson(run);
+  j["styles"] = Json::array();
+  for (const auto& row : rows) j["styles"].push_back(summary(row));
+  j["all"] = summary(allRow);
+  j["target"] = {{"overhead_p99_ms", kTargetOverheadP99Ms}, {"met", met}};
+  return {table, j.dump(2) + "\n"};
+}
+
+}  // namespace ps::bench

@@ -1,0 +1,43 @@
+#pragma once
+// What `bench reload` measures per save, and the order statistics it reports.
+#include <string>
+#include <vector>
+
+#include "bench/save_styles.h"
+
+namespace ps::bench {
+
+// One save's times, in ms.
+struct Sample {
+  double latency = 0;      // ReloadRecord::latencyMs
+  double compileLink = 0;  // ReloadRecord::compileLinkMs
+  double overhead = 0;     // latency - compileLink, which is the sum of the three below
+  double watcher = 0;      // first raw event -> the poll() that rebuilt: debounce, read, wake-up
+  double reloadRest = 0;   // that poll() less compile+link: reading and expanding the files
+  double frame = 0;        // drawFrame + glFinish of the first frame after the rebuild
+  double nextFrame = 0;    // the same for the frame after it (no new program)
+  double saveToFrame = 0;  // the save call's start -> frame finished (includes a poll's wait)
+};
+
+// One save style's run: the saves that reached the screen and those that did not.
+struct StyleResult {
+  SaveStyle style;
+  std::vector<Sample> samples;
+  int timeouts = 0;
+  int failedBuilds = 0;   // a rebuild that did not build: the watcher read a half-written file
+  int extraRebuilds = 0;  // more than one rebuild for one save
+  std::string firstFailure;
+};
+
+struct Stats {
+  double min = 0, p50 = 0, p90 = 0, p99 = 0, max = 0, mean = 0;
+};
+
+// Nearest-rank percentiles: p99 of 100 samples is the 99th smallest. All
+// zero for no values.
+Stats stats(std::vector<double> values);
+
+// stats() of one field of every sample: statsOf(samples, &Sample::latency).
+Stats statsOf(const std::vector<Sample>& samples, double Sample::*field);
+
+}  // namespace ps::bench
