@@ -12,7 +12,7 @@
 
 namespace ps::render {
 
-inline constexpr int kMaxStillSize = 8192;
+inline constexpr int kMaxStillSize = ps::kMaxImageSide;
 // Largest tile side drawn at once, in drawn pixels: 2048 keeps one
 // multisampled tile near 200 MB, which llvmpipe and any GPU can hold.
 inline constexpr int kMaxTile = 2048;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "base/image.h"
+#include "cli/window_help.h"
+
 #include <initializer_list>
 #include <regex>
 #include <string>
@@ -179,6 +182,51 @@ TEST(CliRender, UnknownMeshIsAUsageError) {
   expectUsageError(parse({"render", "--out", "o.png", "--mesh", "cube"}));
 }
 
+// The message a user meets names the bad value and lists the good ones, in
+// words rather than in the text of CLI11's transformer ("{plane->0,teapot->1}").
+void expectWordsOnly(const ParseOutcome& outcome, const std::string& words) {
+  expectUsageError(outcome);
+  EXPECT_NE(outcome.error.find(words), std::string::npos) << outcome.error;
+  for (const char* raw : {"->", "{", "}", "FAILED", "Check "})
+    EXPECT_EQ(outcome.error.find(raw), std::string::npos) << "CLI11's own text leaks: " << outcome.error;
+}
+
+TEST(CliRender, UnknownMeshListsTheMeshes) {
+  expectWordsOnly(parse({"render", "--out", "o.png", "--mesh", "cube"}), "--mesh: unknown mesh 'cube' (plane, teapot)");
+  // Case is kept as typed in the message.
+  expectWordsOnly(parse({"render", "--out", "o.png", "--mesh", "Cube"}), "unknown mesh 'Cube'");
+}
+
+TEST(CliRender, UnknownReadbackListsTheChoices) {
+  expectWordsOnly(parse({"render", "--out", "o.png", "--readback", "fast"}),
+                  "--readback: unknown readback 'fast' (async, sync)");
+  EXPECT_EQ(commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--readback", "SYNC"})).readback,
+            ps::cli::ReadbackChoice::Sync);
+}
+
+TEST(CliRender, ValuesFromAShortListAreListedInWords) {
+  expectWordsOnly(parse({"render", "--out", "o.png", "--samples", "3"}),
+                  "--samples: '3' is not one of 0, 1, 2, 4, 8, 16");
+  // CLI11 said only "--samples: many".
+  expectWordsOnly(parse({"render", "--out", "o.png", "--samples", "many"}),
+                  "--samples: 'many' is not one of 0, 1, 2, 4, 8, 16");
+  expectWordsOnly(parse({"render", "--out", "o.png", "--samples", "4.0"}), "'4.0' is not one of");
+  expectWordsOnly(parse({"render", "--out", "o.png", "--supersample", "3"}),
+                  "--supersample: '3' is not one of 1, 2, 4");
+  expectWordsOnly(parse({"render", "--out", "o.png", "--bits", "12"}), "--bits: '12' is not one of 8, 16, 32");
+  expectWordsOnly(parse({"--samples", "5"}), "--samples: '5' is not one of 0, 1, 2, 4, 8, 16");
+}
+
+TEST(CliRender, FpsMustBeAboveZeroSaidShortly) {
+  for (const char* fps : {"0", "-2", "nan", "inf", "fast"}) {
+    const ParseOutcome outcome = parse({"render", "--out", "o.png", "--fps", fps});
+    expectWordsOnly(outcome, std::string("--fps: must be above 0, got '") + fps + "'");
+    // CLI11's PositiveNumber wrote out the largest double, 300-odd digits.
+    EXPECT_LT(outcome.error.size(), 120u) << outcome.error;
+  }
+  EXPECT_DOUBLE_EQ(commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--fps", "0.5"})).fps, 0.5);
+}
+
 TEST(CliRender, SizeAcceptsUpperCaseX) {
   const auto r = commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--size", "16X9"}));
   EXPECT_EQ(r.size.width, 16);
@@ -189,9 +237,43 @@ TEST(CliRender, SizeLimitsAreInclusive) {
   const auto small = commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--size", "1x1"}));
   EXPECT_EQ(small.size.width, 1);
   EXPECT_EQ(small.size.height, 1);
-  const auto large = commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--size", "16384x16384"}));
-  EXPECT_EQ(large.size.width, 16384);
-  EXPECT_EQ(large.size.height, 16384);
+  const std::string side = std::to_string(ps::kMaxImageSide);
+  const std::string largest = side + "x" + side;
+  const auto large = commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--size", largest.c_str()}));
+  EXPECT_EQ(large.size.width, ps::kMaxImageSide);
+  EXPECT_EQ(large.size.height, ps::kMaxImageSide);
+}
+
+// One limit: the parser refuses what the renderer would (render::kMaxStillSize
+// is ps::kMaxImageSide), and the message names it.
+TEST(CliRender, SizeOverTheLimitNamesTheLimit) {
+  const std::string side = std::to_string(ps::kMaxImageSide);
+  const std::string over = std::to_string(ps::kMaxImageSide + 1);
+  for (const std::string& size : {over + "x10", "10x" + over, over + "x" + over}) {
+    const ParseOutcome outcome = parse({"render", "--out", "o.png", "--size", size.c_str()});
+    expectUsageError(outcome);
+    EXPECT_NE(outcome.error.find("--size: each side must be between 1 and " + side + ", got " + size),
+              std::string::npos)
+        << outcome.error;
+  }
+  const ParseOutcome window = parse({"--window-size", (over + "x10").c_str()});
+  expectUsageError(window);
+  EXPECT_NE(window.error.find("--window-size: each side must be between 1 and " + side), std::string::npos)
+      << window.error;
+  const ParseOutcome bench = parse({"bench", "reload", "--size", ("10x" + over).c_str()});
+  expectUsageError(bench);
+  EXPECT_NE(bench.error.find("between 1 and " + side), std::string::npos) << bench.error;
+}
+
+TEST(CliProbe, SizeKeepsToTheSameLimit) {
+  const std::string side = std::to_string(ps::kMaxImageSide);
+  const std::string over = std::to_string(ps::kMaxImageSide + 1);
+  EXPECT_EQ(commandAs<ProbeOptions>(parse({"probe", "env.exr", "probe.png", "--size", side.c_str()})).size,
+            ps::kMaxImageSide);
+  expectUsageError(parse({"probe", "env.exr", "probe.png", "--size", over.c_str()}));
+  EXPECT_EQ(commandAs<NormalMapOptions>(parse({"normalmap", "n.png", "--size", side.c_str()})).size,
+            ps::kMaxImageSide);
+  expectUsageError(parse({"normalmap", "n.png", "--size", over.c_str()}));
 }
 
 class CliBadSize : public ::testing::TestWithParam<const char*> {};
@@ -318,6 +400,29 @@ TEST(CliHelp, TopLevelHelpListsTheSubcommandsAndExitsZero) {
     EXPECT_NE(outcome.output.find("probe"), std::string::npos) << outcome.output;
     EXPECT_NE(outcome.output.find("normalmap"), std::string::npos) << outcome.output;
     EXPECT_NE(outcome.output.find("--version"), std::string::npos) << outcome.output;
+  }
+}
+
+TEST(CliHelp, TopLevelHelpEndsWithTheWindowControls) {
+  const ParseOutcome outcome = parse({"--help"});
+  EXPECT_EQ(outcome.exitCode, 0);
+  const std::string footer = ps::cli::windowControlsHelp();
+  ASSERT_FALSE(footer.empty());
+  const std::size_t at = outcome.output.find(footer);
+  ASSERT_NE(at, std::string::npos) << outcome.output;
+  // After every option and subcommand.
+  EXPECT_GT(at, outcome.output.find("--window-size")) << outcome.output;
+  EXPECT_GT(at, outcome.output.find("normalmap")) << outcome.output;
+  for (const char* control : {"left-drag", "right-drag", "arrow keys", "Esc"})
+    EXPECT_NE(outcome.output.find(control), std::string::npos) << control << " missing from:\n" << outcome.output;
+}
+
+TEST(CliHelp, SubcommandHelpLeavesTheWindowControlsOut) {
+  for (auto args : {std::initializer_list<const char*>{"render", "--help"}, {"probe", "--help"}, {"bench", "reload", "--help"}}) {
+    const ParseOutcome outcome = parse(args);
+    EXPECT_EQ(outcome.exitCode, 0);
+    EXPECT_FALSE(outcome.output.empty());
+    EXPECT_EQ(outcome.output.find("left-drag"), std::string::npos) << outcome.output;
   }
 }
 
