@@ -90,4 +90,68 @@ void Program::set(std::string_view name, const glm::mat4& v) const {
     onBound(id(), [&] { glUniformMatrix4fv(l, 1, GL_FALSE, glm::value_ptr(v)); });
 }
 
+namespace {
+// Whole elements of `components` numbers: a short or ragged span is a
+// programmer error, not something to send to GL.
+GLsizei elements(std::size_t size, int components) {
+  assert(components >= 1 && components <= 4 && size % std::size_t(components) == 0);
+  return GLsizei(size / std::size_t(components));
+}
+}  // namespace
+
+void Program::setFloats(GLint location, int components, std::span<const float> v) const {
+  if (location < 0) return;
+  const GLsizei n = elements(v.size(), components);
+  onBound(id(), [&] {
+    switch (components) {
+      case 1: glUniform1fv(location, n, v.data()); break;
+      case 2: glUniform2fv(location, n, v.data()); break;
+      case 3: glUniform3fv(location, n, v.data()); break;
+      case 4: glUniform4fv(location, n, v.data()); break;
+    }
+  });
+}
+
+void Program::setInts(GLint location, int components, std::span<const GLint> v) const {
+  if (location < 0) return;
+  const GLsizei n = elements(v.size(), components);
+  onBound(id(), [&] {
+    switch (components) {
+      case 1: glUniform1iv(location, n, v.data()); break;
+      case 2: glUniform2iv(location, n, v.data()); break;
+      case 3: glUniform3iv(location, n, v.data()); break;
+      case 4: glUniform4iv(location, n, v.data()); break;
+    }
+  });
+}
+
+void Program::setUints(GLint location, int components, std::span<const GLuint> v) const {
+  if (location < 0) return;
+  const GLsizei n = elements(v.size(), components);
+  onBound(id(), [&] {
+    switch (components) {
+      case 1: glUniform1uiv(location, n, v.data()); break;
+      case 2: glUniform2uiv(location, n, v.data()); break;
+      case 3: glUniform3uiv(location, n, v.data()); break;
+      case 4: glUniform4uiv(location, n, v.data()); break;
+    }
+  });
+}
+
+void Program::setMatrices(GLint location, int columns, int rows, std::span<const float> v) const {
+  if (location < 0) return;
+  assert(columns >= 2 && columns <= 4 && rows >= 2 && rows <= 4);
+  const std::size_t size = std::size_t(columns * rows);
+  assert(v.size() % size == 0);
+  const GLsizei n = GLsizei(v.size() / size);
+  // glUniformMatrixCxRfv: C columns of R rows; the square forms have no "x".
+  using Setter = void (*)(GLint, GLsizei, GLboolean, const GLfloat*);
+  const Setter setters[3][3] = {
+      {glUniformMatrix2fv, glUniformMatrix2x3fv, glUniformMatrix2x4fv},
+      {glUniformMatrix3x2fv, glUniformMatrix3fv, glUniformMatrix3x4fv},
+      {glUniformMatrix4x2fv, glUniformMatrix4x3fv, glUniformMatrix4fv},
+  };
+  onBound(id(), [&] { setters[columns - 2][rows - 2](location, n, GL_FALSE, v.data()); });
+}
+
 }  // namespace ps::gl

@@ -2,6 +2,7 @@
 // A linked program, and uniform setters that quietly skip names the program
 // does not have: the app feeds every shader the same uniforms, and a shader
 // that ignores one (or that the compiler optimised away) is not an error.
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -54,6 +55,17 @@ class Program {
   void set(std::string_view name, const glm::vec4& v) const;
   void set(std::string_view name, const glm::mat3& v) const;
   void set(std::string_view name, const glm::mat4& v) const;
+
+  // Typed setters at a location, for values whose GLSL type is only known at
+  // run time (the uniform table's): v holds whole elements of `components`
+  // (1..4) numbers each, set from `location` on, one element per array slot.
+  // Bools and samplers take the int form. A location of -1 is skipped, as GL
+  // does. The program must be bound (use()).
+  void setFloats(GLint location, int components, std::span<const float> v) const;
+  void setInts(GLint location, int components, std::span<const GLint> v) const;
+  void setUints(GLint location, int components, std::span<const GLuint> v) const;
+  // columns x rows (2..4 each) float matrices, column after column.
+  void setMatrices(GLint location, int columns, int rows, std::span<const float> v) const;
 
  private:
   Handle<detail::deleteProgram> handle_;
