@@ -1,41 +1,17 @@
 #include "render/scene_renderer.h"
 
-#include <glm/mat3x3.hpp>
-#include <glm/matrix.hpp>
-
 namespace ps::render {
 
-void applyUniforms(const gl::Program& program, const OrbitCamera& camera, const SceneParams& params, float aspect,
-                   const glm::mat4& clipTransform) {
+FrameValues cameraFrameValues(const OrbitCamera& camera, float time, float aspect, const glm::mat4& clipTransform) {
+  FrameValues v;
   // Both meshes are modelled in world units already (the teapot is scaled to
   // the plane at load), so the model matrix is the identity.
-  const glm::mat4 model(1.0f);
-  const glm::mat4 view = camera.view();
-  const glm::mat4 projection = clipTransform * camera.projection(aspect);
-  const glm::mat4 modelView = view * model;
-
-  program.set("modelMatrix", model);
-  program.set("viewMatrix", view);
-  program.set("projectionMatrix", projection);
-  program.set("modelViewMatrix", modelView);
-  // Eye-space normals, as gl_NormalMatrix was.
-  program.set("normalMatrix", glm::transpose(glm::inverse(glm::mat3(modelView))));
-  program.set("mvp", projection * modelView);
-  program.set("cameraPosition", camera.position());
-
-  program.set("lightPosition", params.light.position);
-  program.set("lightAmbient", params.light.ambient);
-  program.set("lightDiffuse", params.light.diffuse);
-  program.set("lightSpecular", params.light.specular);
-  program.set("materialAmbient", params.material.ambient);
-  program.set("materialDiffuse", params.material.diffuse);
-  program.set("materialSpecular", params.material.specular);
-  program.set("shininess", params.material.shininess);
-  program.set("heightAmplitude", params.height.amplitude);
-  program.set("heightFrequency", params.height.frequency);
-  program.set("time", params.time);
-  program.set("normalMap", kNormalMapUnit);
-  program.set("lightProbe", kLightProbeUnit);
+  v.model = glm::mat4(1.0f);
+  v.view = camera.view();
+  v.projection = clipTransform * camera.projection(aspect);
+  v.cameraPosition = camera.position();
+  v.time = time;
+  return v;
 }
 
 void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms) {
@@ -53,9 +29,18 @@ void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformH
   if (target.samples() > 0) glEnable(GL_MULTISAMPLE);
 
   in.program.use();
-  const float aspect = in.aspect > 0.0f ? in.aspect : float(target.width()) / float(target.height());
-  applyUniforms(in.program, in.camera, in.params, aspect, in.clipTransform);
-  if (userUniforms) userUniforms(in.program);
+  const glm::vec2 targetSize(float(target.width()), float(target.height()));
+  const float aspect = in.aspect > 0.0f ? in.aspect : targetSize.x / targetSize.y;
+  FrameValues values = cameraFrameValues(in.camera, in.params.time, aspect, in.clipTransform);
+  values.frame = in.frame;
+  values.mouse = in.mouse;
+  values.resolution = in.resolution.x > 0.0f && in.resolution.y > 0.0f ? in.resolution : targetSize;
+  setProgramUniforms(in.program, values);
+  if (userUniforms) {
+    userUniforms(in.program);
+  } else {
+    setUserUniformsFromParams(in.program, in.params);
+  }
   in.textures.normalMap.bind(kNormalMapUnit);
   in.textures.lightProbe.bind(kLightProbeUnit);
   in.mesh.draw();

@@ -1,10 +1,12 @@
 #pragma once
 // Draws one frame: clears to black, feeds the shader contract's uniforms
-// (shaders/README.md) and draws the chosen mesh. The window, the headless
-// renderer and the tests all draw through here, so they agree pixel for pixel.
+// (render/shader_contract.h, shaders/README.md) and draws the chosen mesh.
+// The window, the headless renderer and the tests all draw through here, so
+// they agree pixel for pixel.
 #include <functional>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include "gl/program.h"
@@ -13,6 +15,7 @@
 #include "render/render_target.h"
 #include "render/scene_params.h"
 #include "render/scene_textures.h"
+#include "render/shader_contract.h"
 
 namespace ps::render {
 
@@ -29,17 +32,27 @@ struct FrameInputs {
   float aspect = 0.0f;
   // Alpha 0 gives a transparent background for PNG and EXR exports.
   glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
+  // The contract's `frame`: frames drawn since the program was built (the
+  // window counts them), a sequence frame's index, 0 for a still.
+  int frame = 0;
+  // The contract's `mouse`, in target pixels.
+  glm::vec4 mouse{0.0f};
+  // The contract's `resolution`; 0 means the target's size. A tile passes the
+  // whole image's.
+  glm::vec2 resolution{0.0f};
 };
 
-// Sets every uniform the contract names; ones the program lacks are skipped.
-void applyUniforms(const gl::Program& program, const OrbitCamera& camera, const SceneParams& params, float aspect,
-                   const glm::mat4& clipTransform = glm::mat4(1.0f));
+// The Program rows' values for the camera at the given aspect ratio; the
+// rest of FrameValues (frame, resolution, mouse) is the caller's.
+FrameValues cameraFrameValues(const OrbitCamera& camera, float time, float aspect,
+                              const glm::mat4& clipTransform = glm::mat4(1.0f));
 
 using UniformHook = std::function<void(const gl::Program&)>;
 
 // Draws into the target and resolves it, ready to read or present.
-// userUniforms, if set, runs after the contract's uniforms (with the program
-// bound), so the user's values from the Uniforms panel win.
+// Each uniform is set once: the contract's Program rows from the inputs, then
+// the uniforms the user sets by userUniforms (the uniform table, with the
+// program bound), or, without one, the contract's User rows from in.params.
 void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms = {});
 
 }  // namespace ps::render

@@ -6,17 +6,17 @@
 
 #include "shader/shader_source.h"
 #include "watch/text_file.h"
-#include "render/gpu_mesh.h"
+#include "render/shader_contract.h"
 
 namespace ps::live {
 
 namespace {
 
 gl::LinkOptions withContractAttributes(gl::LinkOptions options) {
-  options.attributeLocations = {{"position", render::kAttribPosition},
-                                {"normal", render::kAttribNormal},
-                                {"uv", render::kAttribUv},
-                                {"tangent", render::kAttribTangent}};
+  options.attributeLocations.clear();
+  for (const auto& a : render::contractAttributes()) {
+    options.attributeLocations.emplace_back(std::string(a.name), a.location);
+  }
   return options;
 }
 

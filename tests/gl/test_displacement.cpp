@@ -135,7 +135,8 @@ class DisplacementTest : public GlTest {
     std::vector<Captured> out(count);
 
     program_->use();
-    render::applyUniforms(*program_, render::OrbitCamera(), params, 4.0f / 3.0f);
+    render::setProgramUniforms(*program_, render::cameraFrameValues(render::OrbitCamera(), params.time, 4.0f / 3.0f));
+    render::setUserUniformsFromParams(*program_, params);
     const gl::Buffer feedback = gl::Buffer::create();
     feedback.upload(GL_TRANSFORM_FEEDBACK_BUFFER, nullptr, count * sizeof(Captured), GL_STATIC_READ);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback.id());

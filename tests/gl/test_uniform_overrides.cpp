@@ -136,8 +136,9 @@ class UniformOverrideTest : public GlTest {
     ASSERT_TRUE(applied) << argument << ": " << applied.error();
   }
 
-  // Draws with the app's default SceneParams and then the table's values,
-  // as the window and the render command do.
+  // Draws with the table setting the user's uniforms (the default
+  // SceneParams only for time and the camera), as the window and the render
+  // command do.
   ps::Image render(const live::ShaderSession& s) {
     auto target = render::RenderTarget::create(kWidth, kHeight, 0);
     if (!target) {
