@@ -3,7 +3,6 @@
 #include <cassert>
 
 #include "shader/fallback_shaders.h"
-#include "watch/text_file.h"
 #include "uniforms/uniform_annotations.h"
 #include "uniforms/uniform_reflection.h"
 
@@ -54,11 +53,10 @@ const ReloadRecord& ShaderSession::reload(const std::string& trigger, Clock::tim
 }
 
 void ShaderSession::refreshUniforms() {
-  std::vector<std::pair<std::string, std::string>> texts;
-  for (const auto& file : dependencies_) {
-    if (auto text = readTextFile(file)) texts.emplace_back(file.string(), std::move(*text));
-  }
-  const AnnotationScan scan = scanAnnotations(texts);
+  // The build's own text: reading the files again could see a newer save
+  // than the one that was compiled, and costs a second read.
+  AnnotationScan scan;
+  for (const auto& stage : last_.expanded) mergeScans(scan, scanExpandedSource(stage));
   // A malformed annotation is a warning in the log, never a failed build.
   for (const auto& w : scan.warnings) last_.diagnostics.push_back(w);
   uniforms_.update(reflectUniforms(*good_), scan);

@@ -93,12 +93,14 @@ BuildOutcome build(const Expanded& vertex, const std::string& vertexName, const 
   std::optional<gl::Shader> vs, fs;
   if (vertex) {
     addDependencies(out.dependencies, vertex->dependencies);
+    out.expanded.push_back(*vertex);
     vs = compileStage(GL_VERTEX_SHADER, *vertex, vertexName, out);
   } else {
     out.diagnostics.push_back(includeError(vertex.error(), vertexName));
   }
   if (fragment) {
     addDependencies(out.dependencies, fragment->dependencies);
+    out.expanded.push_back(*fragment);
     fs = compileStage(GL_FRAGMENT_SHADER, *fragment, fragmentName, out);
   } else {
     out.diagnostics.push_back(includeError(fragment.error(), fragmentName));

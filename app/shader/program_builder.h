@@ -9,6 +9,7 @@
 
 #include "gl/program.h"
 #include "shader/diagnostics.h"
+#include "shader/shader_source.h"
 
 namespace ps::live {
 
@@ -24,6 +25,11 @@ struct BuildOutcome {
   double compileLinkMs = 0.0;
   // Every file read for this build, shader files first: what to watch.
   std::vector<std::filesystem::path> dependencies;
+  // The text each stage was compiled from, includes expanded: vertex, then
+  // fragment, leaving out a stage whose files could not be read. Whatever
+  // else reads the shaders (the annotation scan) reads this, so a build
+  // reads each file once.
+  std::vector<ExpandedSource> expanded;
 
   bool ok() const { return program.has_value(); }
   // The diagnostics, one per line, ready for a terminal.

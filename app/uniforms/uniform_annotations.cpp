@@ -192,7 +192,13 @@ void mergeScans(AnnotationScan& a, const AnnotationScan& b) {
   std::vector<std::pair<std::string, UniformAnnotation>> ordered(b.byName.begin(), b.byName.end());
   std::sort(ordered.begin(), ordered.end(), [](const auto& x, const auto& y) { return x.second.order < y.second.order; });
   for (auto& [name, u] : ordered) addUniform(a, name, u);
-  a.warnings.insert(a.warnings.end(), b.warnings.begin(), b.warnings.end());
+  // Both stages may include the same file: its warnings count once.
+  for (const auto& w : b.warnings) {
+    const bool seen = std::any_of(a.warnings.begin(), a.warnings.end(), [&](const Diagnostic& x) {
+      return x.file == w.file && x.line == w.line && x.column == w.column && x.message == w.message;
+    });
+    if (!seen) a.warnings.push_back(w);
+  }
 }
 
 }  // namespace ps::live

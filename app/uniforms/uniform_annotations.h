@@ -78,7 +78,8 @@ AnnotationScan scanAnnotations(const std::vector<std::pair<std::string /*file*/,
 // The same over the text a driver gets (expandIncludes' strings, joined),
 // naming each line's file and line from e.lines (a /* */ comment may run
 // from one string into the next, as it does for the driver). Several expanded sources
-// (stages) can be merged with mergeScans.
+// (stages) can be merged with mergeScans. This is what a reload scans: the
+// text the build already read (BuildOutcome::expanded), not the files again.
 AnnotationScan scanExpandedSource(const ExpandedSource& e);
 
 // Reads and scans each file (a ShaderSession's dependencies(): both stages
@@ -86,7 +87,9 @@ AnnotationScan scanExpandedSource(const ExpandedSource& e);
 AnnotationScan scanFiles(const std::vector<std::filesystem::path>& files,
                          const std::function<Result<std::string>(const std::filesystem::path&)>& read);
 
-// Adds b's uniforms and warnings to a, by the same rules as above.
+// Adds b's uniforms and warnings to a, by the same rules as above; a
+// warning a already has (the same file, line, column and text: an include
+// both stages share) is not added again.
 void mergeScans(AnnotationScan& a, const AnnotationScan& b);
 
 // The annotation names, in the order the warnings list them.

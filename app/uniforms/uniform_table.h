@@ -1,8 +1,8 @@
 #pragma once
 // The values the user edits for a shader's uniforms, kept across recompiles.
 //
-// After every successful link:
-//   table.update(reflectUniforms(program), scanAnnotations(files));
+// After every successful link, with the text the build compiled:
+//   table.update(reflectUniforms(program), scan);  // scanExpandedSource of each stage, merged
 // and every frame, as render::drawFrame's user-uniform hook (the program
 // bound; the contract's Program rows are the renderer's, the rest ours):
 //   render::drawFrame(in, target, [&](const gl::Program& p) { table.apply(p); });

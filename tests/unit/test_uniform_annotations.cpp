@@ -383,6 +383,28 @@ TEST(AnnotationScan, ExpandedSourceNamesEachLinesFile) {
   EXPECT_EQ(s.warnings[0].line, 2);
 }
 
+// A reload scans the text each stage was built from; an include both
+// stages share is in both, and its warnings must not show twice.
+TEST(AnnotationScan, MergedStagesSharingAnIncludeWarnOnce) {
+  const auto files = [](const std::filesystem::path& p) -> ps::Result<std::string> {
+    if (p.filename() == "common.glsl") return std::string("uniform float gain; // @rnage(0, 1)\n");
+    return ps::fail("no " + p.string());
+  };
+  auto vertex = expandIncludesInText("#version 330 core\n#include \"common.glsl\"\nuniform float k; // @step(0)\n",
+                                     "s.vert", files);
+  auto fragment = expandIncludesInText("#version 330 core\n#include \"common.glsl\"\nuniform float k; // @step(0)\n",
+                                       "s.frag", files);
+  ASSERT_TRUE(vertex) << vertex.error();
+  ASSERT_TRUE(fragment) << fragment.error();
+  auto s = scanExpandedSource(*vertex);
+  mergeScans(s, scanExpandedSource(*fragment));
+  ASSERT_EQ(s.warnings.size(), 3u) << warningsText(s);  // @rnage once, @step(0) in each stage's own file
+  EXPECT_EQ(s.warnings[0].file, "common.glsl");
+  EXPECT_EQ(s.warnings[1].file, "s.vert");
+  EXPECT_EQ(s.warnings[2].file, "s.frag");
+  EXPECT_EQ(only(s, "gain").file, "common.glsl");
+}
+
 TEST(AnnotationScan, MergeScansOfTwoStages) {
   auto vertex = scan("uniform float heightAmplitude; // @range(0, 0.2)\n", "d.vert");
   auto fragment = scan("uniform vec3 materialDiffuse; // @rnage\n", "p.frag");
