@@ -37,10 +37,11 @@ int runSequence(const cli::RenderOptions& options, const render::FrameInputs& in
     std::cerr << "ProgrammableShading render: " << sequence.error() << "\n";
     return cli::kExitInput;
   }
-  auto draw = [&](float time, const render::RenderTarget& target) {
+  auto draw = [&](int index, float time, const render::RenderTarget& target) {
     render::SceneParams params = in.params;
     params.time = time;
     render::FrameInputs frame{in.program, in.mesh, in.camera, params, in.textures};
+    frame.frame = index;
     if (transparent) frame.clearColor.a = 0.0f;
     render::drawFrame(frame, target, userUniforms);
   };

@@ -134,7 +134,7 @@ void SequenceExport::collect(bool wait) {
 bool SequenceExport::step(const DrawAt& draw) {
   if (cancelled_ || !error_.empty() || next_ >= settings_.frames || (pool_ && pool_->failed())) return false;
   const int index = next_++;
-  draw(float(settings_.startTime + double(index) / settings_.fps), *target_);
+  draw(index, float(settings_.startTime + double(index) / settings_.fps), *target_);
   if (!readback_) {
     // The plain path: wait for the frame, then encode it here.
     if (auto ok = encode(index, target_->readPixels()); !ok) error_ = ok.error();

@@ -56,9 +56,10 @@ struct SequenceProgress {
   std::chrono::duration<double> remaining() const;  // at the rate so far
 };
 
-// Draws one frame at `time` into the target (already bound by the caller's
-// drawFrame); the sequence sets the record's time per frame itself.
-using DrawAt = std::function<void(float time, const render::RenderTarget& target)>;
+// Draws frame `index` (from 0, the contract's `frame`) at `time` into the
+// target (bound by the caller's drawFrame); the sequence sets the record's
+// time per frame itself.
+using DrawAt = std::function<void(int index, float time, const render::RenderTarget& target)>;
 
 class SequenceExport {
  public:

@@ -43,6 +43,7 @@ const ReloadRecord& ShaderSession::reload(const std::string& trigger, Clock::tim
   record.when = Clock::now();
   if (last_.ok()) {
     good_ = std::move(*last_.program);
+    framesDrawn_ = 0;
     refreshUniforms();
   }
   last_.program.reset();

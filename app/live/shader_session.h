@@ -43,6 +43,11 @@ class ShaderSession {
 
   const gl::Program& program() const;
   ProgramState state() const;
+  // The contract's `frame` for a draw about to happen with program(): the
+  // frames drawn since it was built, 0 for the first. A successful reload
+  // starts again from 0; a failed one keeps counting, as the same program
+  // stays on screen.
+  int nextFrame() { return framesDrawn_++; }
   // The latest build's diagnostics and raw log; its program, when there was
   // one, has moved into the session (see history().back().ok).
   const BuildOutcome& lastOutcome() const { return last_; }
@@ -73,6 +78,7 @@ class ShaderSession {
   std::vector<ReloadRecord> history_;
   std::vector<std::filesystem::path> dependencies_;
   UniformTable uniforms_;
+  int framesDrawn_ = 0;
   bool awaitingPresent_ = false;
   Clock::time_point triggerTime_;
 };

@@ -35,7 +35,7 @@ struct FrameInputs {
   // The contract's `frame`: frames drawn since the program was built (the
   // window counts them), a sequence frame's index, 0 for a still.
   int frame = 0;
-  // The contract's `mouse`, in target pixels.
+  // The contract's `mouse` (render/shader_mouse.h), in target pixels.
   glm::vec4 mouse{0.0f};
   // The contract's `resolution`; 0 means the target's size. A tile passes the
   // whole image's.

@@ -60,6 +60,10 @@ Result<Image> renderStill(const FrameInputs& in, const StillSettings& settings, 
 
   FrameInputs tileIn = in;
   tileIn.aspect = float(fullW) / float(fullH);
+  // Every tile is part of one image, so it sees that image's size: anything
+  // derived from it (aspect, pixel size) agrees across the seams. gl_FragCoord
+  // stays the tile's own, as the header says.
+  tileIn.resolution = {float(fullW), float(fullH)};
   if (settings.transparent) tileIn.clearColor.a = 0.0f;
   std::optional<RenderTarget> target;
   for (int y0 = 0; y0 < fullH; y0 += step) {

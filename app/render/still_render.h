@@ -4,7 +4,9 @@
 // down (downsample.h); when that is larger than one render target may be, it
 // is drawn in tiles, each through the full image's projection cut to the
 // tile, and the tiles are put together. What a tile cannot reproduce is a
-// shader that reads gl_FragCoord as if it were the whole image.
+// shader that reads gl_FragCoord as if it were the whole image: every tile
+// sees the whole image's drawn size (width and height times supersample) as
+// `resolution`, but gl_FragCoord counts from the tile's corner.
 #include "base/result.h"
 #include "base/image.h"
 #include "render/scene_renderer.h"
@@ -27,7 +29,7 @@ struct StillSettings {
 // RGBA floats, top row first, premultiplied by alpha as the GPU blends
 // (only transparent images have alpha below 1). Fails in words on a size
 // out of range, a supersample not in {1, 2, 4}, or a target the driver
-// cannot make. in.clipTransform and in.aspect are set per tile and ignored.
+// cannot make. in.clipTransform, in.aspect and in.resolution are set per tile and ignored.
 Result<Image> renderStill(const FrameInputs& in, const StillSettings& settings,
                           const UniformHook& userUniforms = {});
 

@@ -136,10 +136,11 @@ Status SequenceRunner::start(const ExportScene& scene, const ExportSettings& set
 std::optional<ExportOutcome> SequenceRunner::step(const ExportScene& scene, std::chrono::milliseconds budget) {
   if (!export_) return std::nullopt;
   const bool transparent = export_->settings().transparent;
-  auto draw = [&scene, transparent](float time, const render::RenderTarget& target) {
+  auto draw = [&scene, transparent](int index, float time, const render::RenderTarget& target) {
     render::SceneParams params = scene.params;
     params.time = time;
     render::FrameInputs in = inputsFor(scene, params);
+    in.frame = index;
     if (transparent) in.clearColor.a = 0.0f;
     render::drawFrame(in, target, scene.uniforms);
   };

@@ -75,8 +75,18 @@ void IdeApp::replayInput() {
         break;
       case InputEvent::Kind::Cursor: apply(controls_.cursor(e.x, e.y)); break;
     }
+    feedShaderMouse(e);
   }
   input_.clear();
+}
+
+void IdeApp::feedShaderMouse(const InputEvent& e) {
+  const bool over = overViewport(e.x, e.y);
+  if (e.kind == InputEvent::Kind::Button && e.button == platform::MouseButton::Left) {
+    if (e.pressed && over) shaderMouse_.press(targetPixel(viewport_, e.x, e.y));
+    if (!e.pressed) shaderMouse_.release();
+  }
+  if (e.kind == InputEvent::Kind::Cursor && over) shaderMouse_.move(targetPixel(viewport_, e.x, e.y));
 }
 
 void IdeApp::onFramebufferResize(int, int) { framesPending_ = std::max(framesPending_, 2); }
@@ -90,9 +100,10 @@ int IdeApp::run() {
       askToQuit_ = true;
       framesPending_ = 2;
     }
-    // Only a shader that reads time, while time plays, needs frames without
-    // input; otherwise the app sleeps and uses no CPU.
-    const bool animated = time_.playing() && scene_.shaders().program().has("time");
+    // Only a shader that reads time or frame, while time plays, needs frames
+    // without input; otherwise the app sleeps and uses no CPU.
+    const auto& program = scene_.shaders().program();
+    const bool animated = time_.playing() && (program.has("time") || program.has("frame"));
     if (animated || framesPending_ > 0) {
       window_.pollEvents();
     } else {
@@ -163,8 +174,10 @@ void IdeApp::drawScene() {
     sceneTarget_ = std::move(*created);
   }
   params_.time = float(time_.advance(std::chrono::steady_clock::now()));
-  render::drawFrame({scene_.shaders().program(), scene_.mesh(mesh_), camera_, params_, scene_.textures()},
-                    *sceneTarget_, userUniforms());
+  render::FrameInputs in{scene_.shaders().program(), scene_.mesh(mesh_), camera_, params_, scene_.textures()};
+  in.frame = scene_.shaders().nextFrame();
+  in.mouse = shaderMouse_.value();
+  render::drawFrame(in, *sceneTarget_, userUniforms());
 }
 
 render::UniformHook IdeApp::userUniforms() const {

@@ -18,6 +18,7 @@
 #include "render/render_target.h"
 #include "render/scene_params.h"
 #include "render/scene_renderer.h"
+#include "render/shader_mouse.h"
 #include "ui/export_panel.h"
 #include "ui/export_runner.h"
 #include "ui/frame_stats.h"
@@ -55,6 +56,8 @@ class IdeApp final : public platform::InputHandler {
     double x = 0.0, y = 0.0;
   };
   void replayInput();
+  // The left button and the cursor as the shader's `mouse` sees them.
+  void feedShaderMouse(const InputEvent& e);
   void frame();
   void syncEditors(const live::ReloadStep& step);
   void drawScene();
@@ -80,6 +83,8 @@ class IdeApp final : public platform::InputHandler {
   render::OrbitCamera camera_;
   ViewerControls controls_{camera_};
   render::SceneParams params_ = render::defaultSceneParams();
+  // The contract's mouse: the left button over the viewport.
+  render::ShaderMouse shaderMouse_;
   live::MeshKind mesh_ = live::MeshKind::Plane;
   std::optional<render::RenderTarget> sceneTarget_;
   int viewportWidth_ = 640;  // pixels, as laid out last frame

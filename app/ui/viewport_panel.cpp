@@ -4,7 +4,6 @@
 
 #include <cstdint>
 
-
 namespace ps::ui {
 
 namespace {
@@ -20,6 +19,12 @@ void drawBanner(const ViewportView& view, ImVec2 origin, float width) {
 }
 
 }  // namespace
+
+glm::vec2 targetPixel(const ViewportFrame& f, double x, double y) {
+  const double w = f.maxX - f.minX, h = f.maxY - f.minY;
+  if (w <= 0.0 || h <= 0.0) return {0.0f, 0.0f};
+  return {float((x - f.minX) / w * f.pixelWidth), float((f.maxY - y) / h * f.pixelHeight)};
+}
 
 ViewportFrame drawViewportPanel(const ViewportView& view) {
   ViewportFrame out;

@@ -6,6 +6,8 @@
 // from the window's own events and asks this panel where it was.
 #include <string>
 
+#include <glm/vec2.hpp>
+
 namespace ps::ui {
 
 struct ViewportView {
@@ -23,5 +25,11 @@ struct ViewportFrame {
 };
 
 ViewportFrame drawViewportPanel(const ViewportView& view);
+
+// A window position (x right, y down) as a pixel position in the scene's
+// target, from its bottom-left corner as gl_FragCoord counts: what the
+// contract's `mouse` holds. The image fills the frame, so the target's
+// pixelWidth x pixelHeight spread over it evenly.
+glm::vec2 targetPixel(const ViewportFrame& frame, double x, double y);
 
 }  // namespace ps::ui
