@@ -139,9 +139,10 @@ bool SceneSequence::step() {
   const SceneRecord& record = export_->record();
   const render::OrbitCamera camera = render::cameraOf(record.scene);
   const bool transparent = record.output.transparent;
-  return export_->step([&](float time, const render::RenderTarget& target) {
+  return export_->step([&](int index, float time, const render::RenderTarget& target) {
     const render::SceneParams params = paramsAt(source_, time);
     render::FrameInputs frame = inputsFor(source_, record.scene, camera, params);
+    frame.frame = index;  // in a sequence, the contract's `frame` is the frame's index
     if (transparent) frame.clearColor.a = 0.0f;
     render::drawFrame(frame, target, source_.uniforms);
   });

@@ -6,7 +6,7 @@
 
 #include "shader/shader_source.h"
 #include "watch/text_file.h"
-#include "render/gpu_mesh.h"
+#include "render/shader_contract.h"
 
 namespace ps::live {
 
@@ -17,10 +17,10 @@ namespace {
 Result<std::string> readGlslFile(const std::filesystem::path& path) { return readTextFileAs(path, "GLSL text"); }
 
 gl::LinkOptions withContractAttributes(gl::LinkOptions options) {
-  options.attributeLocations = {{"position", render::kAttribPosition},
-                                {"normal", render::kAttribNormal},
-                                {"uv", render::kAttribUv},
-                                {"tangent", render::kAttribTangent}};
+  options.attributeLocations.clear();
+  for (const auto& a : render::contractAttributes()) {
+    options.attributeLocations.emplace_back(std::string(a.name), a.location);
+  }
   return options;
 }
 
@@ -97,12 +97,14 @@ BuildOutcome build(const Expanded& vertex, const std::string& vertexName, const 
   std::optional<gl::Shader> vs, fs;
   if (vertex) {
     addDependencies(out.dependencies, vertex->dependencies);
+    out.expanded.push_back(*vertex);
     vs = compileStage(GL_VERTEX_SHADER, *vertex, vertexName, out);
   } else {
     out.diagnostics.push_back(includeError(vertex.error(), vertexName));
   }
   if (fragment) {
     addDependencies(out.dependencies, fragment->dependencies);
+    out.expanded.push_back(*fragment);
     fs = compileStage(GL_FRAGMENT_SHADER, *fragment, fragmentName, out);
   } else {
     out.diagnostics.push_back(includeError(fragment.error(), fragmentName));
