@@ -11,6 +11,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   # OpenImageIO's CMake config names Imath's Python module; without it CMake warns
   python3-imath
+  # ... and names OpenImageIO's tools (/usr/bin/iconvert, ...); without them find_package(OpenImageIO) stops
+  openimageio-tools
   # Mesa: llvmpipe for GL without a GPU, through EGL or GLX
   libgl1-mesa-dri libegl-mesa0 libglx-mesa0
   # tests: GoogleTest, a virtual X server and synthetic input for the GUI tests
