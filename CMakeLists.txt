@@ -10,7 +10,8 @@ endif()
 
 include(GNUInstallDirs)
 
-# Every dependency comes from Debian; nothing is vendored except the teapot data.
+# Every dependency comes from Debian except Dear ImGui (third_party/imgui:
+# Debian's 1.86 has no input queue and no docking) and the teapot data.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(GLEW REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
@@ -29,8 +30,6 @@ endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_ps_oiio_existing}")
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 option(PS_BUILD_TESTS "Build the test suite" ON)
 
@@ -67,6 +66,7 @@ endfunction()
 # install prefix (for an installed copy).
 set(PS_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/ProgrammableShading")
 
+add_subdirectory(third_party)
 add_subdirectory(app)
 
 if(PS_BUILD_TESTS)

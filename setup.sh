@@ -7,7 +7,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config
   # the design card's libraries
-  libglfw3-dev libglew-dev libglm-dev libimgui-dev libopenimageio-dev libegl-dev libgl-dev
+  libglfw3-dev libglew-dev libglm-dev libopenimageio-dev libegl-dev libgl-dev
   libcli11-dev nlohmann-json3-dev
   # OpenImageIO's CMake config names Imath's Python module; without it CMake warns
   python3-imath

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ui/imgui_glfw_keys.h"
+#include "ui/dock_layout.h"
 
 namespace ps::ui {
 
@@ -54,7 +54,7 @@ int onEditCallback(ImGuiInputTextCallbackData* data) {
 
 void drawConflictBar(EditorTab& tab) {
   ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0.55f, 0.35f, 0.05f, 1.0f));
-  ImGui::BeginChild("conflict", ImVec2(0, ImGui::GetFrameHeightWithSpacing() * 1.6f), true);
+  ImGui::BeginChild("conflict", ImVec2(0, ImGui::GetFrameHeightWithSpacing() * 1.6f), ImGuiChildFlags_Borders);
   ImGui::TextUnformatted("This file changed on disk while you have unsaved edits.");
   if (ImGui::Button("Reload from disk")) tab.buffer.reloadFromDisk();
   ImGui::SameLine();
@@ -108,7 +108,7 @@ void drawCode(Workspace& ws, EditorTab& tab) {
   const auto markers = markersFor(ws, tab.buffer.path());
   std::string& text = tab.buffer.text();
   const int lines = int(std::count(text.begin(), text.end(), '\n')) + 1;
-  ImGui::BeginChild("code", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
+  ImGui::BeginChild("code", ImVec2(0, 0), ImGuiChildFlags_None, ImGuiWindowFlags_HorizontalScrollbar);
   const float lineH = ImGui::GetTextLineHeight();
   const float gutter = ImGui::CalcTextSize("00000").x + 8.0f;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -145,8 +145,7 @@ void drawTab(Workspace& ws, EditorTab& tab) {
 }  // namespace
 
 void drawEditorPanel(Workspace& ws) {
-  if (ImGui::Begin("Editor", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
-    const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::Begin(panel::kEditor, nullptr, ImGuiWindowFlags_NoCollapse)) {
     if (ws.tabs.empty()) ImGui::TextDisabled("Open a shader from the Shaders panel, or click a message in the Log.");
     if (ImGui::BeginTabBar("files")) {
       for (std::size_t i = 0; i < ws.tabs.size(); ++i) {
@@ -164,7 +163,7 @@ void drawEditorPanel(Workspace& ws) {
       ImGui::EndTabBar();
     }
     const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
-    if (focused && io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false) && ws.activeTab && *ws.activeTab < ws.tabs.size()) {
+    if (focused && ImGui::IsKeyChordPressed(ImGuiMod_Ctrl | ImGuiKey_S) && ws.activeTab && *ws.activeTab < ws.tabs.size()) {
       EditorTab& tab = ws.tabs[*ws.activeTab];
       auto saved = tab.buffer.save();
       tab.message = saved ? "" : saved.error();

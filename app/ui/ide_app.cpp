@@ -9,6 +9,7 @@
 #include "render/window_frame.h"
 #include "ui/editor_panel.h"
 #include "ui/log_panel.h"
+#include "ui/main_menu.h"
 #include "ui/shaders_panel.h"
 #include "ui/status_bar.h"
 #include "ui/uniforms_panel.h"
@@ -35,10 +36,19 @@ bool IdeApp::overViewport(double x, double y) const {
          !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
 }
 
-// A press and its release can land in one frame. ImGui 1.86's backend
-// then shows the button down for that frame, sees the release in the next
-// (where a button acts) and shows what changed (a tab switched, a message)
-// in the one after: so every input event asks for three frames.
+// A press and its release can land in one frame. ImGui's input queue then
+// applies the press in that frame and the release in the next (where a
+// button acts), and what changed (a tab switched, a message) shows in the
+// one after: so every input event asks for three frames, and input the
+// queue still holds after those keeps frames coming (run).
+//
+// The handout's keys and drags over the viewport skip that queue: they are
+// replayed from the window's events after layout. ImGui 1.92 no longer
+// loses a tap shorter than a frame, but its queue hands a frame one press
+// or release per key, so at a few frames per second a burst of arrow keys
+// would turn the camera one step per frame, long after the keys; and a frame
+// sees only the pointer's last position, where the events keep each step of
+// a drag. Replayed, every event acts in the frame after it arrived, in order.
 namespace {
 constexpr int kFramesAfterInput = 3;
 }  // namespace
@@ -82,6 +92,10 @@ void IdeApp::replayInput() {
 void IdeApp::onFramebufferResize(int, int) { framesPending_ = std::max(framesPending_, 2); }
 
 int IdeApp::run() {
+  // Two frames before any input is read: docking puts the panels into their
+  // places in the second frame, and ImGui finds what is under the pointer
+  // from the frame before; a click queued earlier would miss its button.
+  for (int i = 0; i < 2; ++i) frame();
   for (;;) {
     if (window_.shouldClose()) {
       if (!ws_.anyDirty() || quitConfirmed_) break;
@@ -102,6 +116,7 @@ int IdeApp::run() {
     }
     frame();
     if (framesPending_ > 0) --framesPending_;
+    if (imgui_.inputQueued()) framesPending_ = std::max(framesPending_, 1);
   }
   return 0;
 }
@@ -194,18 +209,13 @@ std::string IdeApp::bannerText() const {
 }
 
 void IdeApp::drawPanels() {
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float statusH = ImGui::GetFrameHeight() + 2.0f * ImGui::GetStyle().WindowPadding.y;
-  const float leftW = display.x * 0.58f;
-  const float bodyH = display.y - statusH;
-  const float viewportH = bodyH * 0.66f;
-  const float shadersH = std::min(190.0f, bodyH * 0.4f);
-  auto place = [](float x, float y, float w, float h) {
-    ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
-  };
-
-  place(0, 0, leftW, viewportH);
+  if (drawMainMenu() == MenuAction::ResetLayout) {
+    dock_.requestReset();
+    framesPending_ = std::max(framesPending_, 2);  // the panels move: draw them again
+  }
+  // The panels are docked windows (ui/dock_layout.h): where each one is,
+  // and how big, is ImGui's to say; the viewport reports its size back.
+  dock_.draw();
   ViewportView view;
   view.textureId = sceneTarget_ ? sceneTarget_->colorTexture().id() : 0;
   view.banner = bannerText();
@@ -219,19 +229,10 @@ void IdeApp::drawPanels() {
     viewportHeight_ = vf.pixelHeight;
     framesPending_ = std::max(framesPending_, 2);  // draw again at the new size
   }
-
-  place(0, viewportH, leftW, bodyH - viewportH);
   drawLogPanel(ws_, showRawLog_);
-  place(leftW, 0, display.x - leftW, shadersH);
   drawShadersPanel(ws_);
-  // The Export tab has more rows than the Uniforms panel needs to start
-  // with, so while it is open the editor below gives up some height.
-  const float uniformsH = (bodyH - shadersH) * (exportTabOpen_ ? 0.75f : 0.42f);
-  place(leftW, shadersH, display.x - leftW, uniformsH);
   drawRightColumnTabs();
-  place(leftW, shadersH + uniformsH, display.x - leftW, bodyH - shadersH - uniformsH);
   drawEditorPanel(ws_);
-  place(0, bodyH, display.x, statusH);
   drawStatusBar(stats_, scene_.shaders());
 }
 
@@ -295,9 +296,9 @@ void IdeApp::drawRightColumnTabs() {
   // drawUniformsPanel opens the "Uniforms" window itself; ImGui appends a
   // later Begin of the same name to the same window, so the tab bar goes in
   // first and the chosen tab's contents follow it.
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse;
   bool exportTab = false;
-  if (ImGui::Begin("Uniforms", nullptr, flags) && ImGui::BeginTabBar("##rightColumn")) {
+  if (ImGui::Begin(panel::kUniforms, nullptr, flags) && ImGui::BeginTabBar("##rightColumn")) {
     if (ImGui::BeginTabItem("Uniforms")) ImGui::EndTabItem();
     if (ImGui::BeginTabItem("Export")) {
       exportTab = true;
@@ -306,10 +307,6 @@ void IdeApp::drawRightColumnTabs() {
     ImGui::EndTabBar();
   }
   ImGui::End();
-  if (exportTab != exportTabOpen_) {
-    exportTabOpen_ = exportTab;
-    framesPending_ = std::max(framesPending_, 2);  // lay out again at the new height
-  }
   if (!exportTab) {
     if (drawUniformsPanel(ws_, time_)) framesPending_ = std::max(framesPending_, 2);
     return;
@@ -319,7 +316,7 @@ void IdeApp::drawRightColumnTabs() {
   window_.framebufferSize(view.window.width, view.window.height);
   view.running = sequence_.progress();
   ExportAction action = ExportAction::None;
-  if (ImGui::Begin("Uniforms", nullptr, flags)) action = drawExportControls(exportPanel_, view);
+  if (ImGui::Begin(panel::kUniforms, nullptr, flags)) action = drawExportControls(exportPanel_, view);
   ImGui::End();
   handleExport(action);
 }

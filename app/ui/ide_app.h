@@ -19,6 +19,7 @@
 #include "render/scene_params.h"
 #include "render/scene_renderer.h"
 #include "ui/export_panel.h"
+#include "ui/dock_layout.h"
 #include "ui/export_runner.h"
 #include "ui/frame_stats.h"
 #include "ui/imgui_layer.h"
@@ -46,7 +47,8 @@ class IdeApp final : public platform::InputHandler {
  private:
   bool overViewport(double x, double y) const;
   // Input arrives between frames; it is replayed in order once the frame's
-  // layout is known, so even events before the first frame find the viewport.
+  // layout is known, so even events before the first frame find the viewport
+  // (ide_app.cpp says why this stays with ImGui 1.92's input queue).
   struct InputEvent {
     enum class Kind { Key, Button, Cursor } kind;
     platform::Key key = platform::Key::Unknown;
@@ -59,7 +61,7 @@ class IdeApp final : public platform::InputHandler {
   void syncEditors(const live::ReloadStep& step);
   void drawScene();
   void drawPanels();
-  // The right column's middle window: the Uniforms and Export tabs.
+  // The Uniforms panel's window, with its Uniforms and Export tabs.
   void drawRightColumnTabs();
   void handleExport(ExportAction action);
   void stepSequence();
@@ -76,6 +78,7 @@ class IdeApp final : public platform::InputHandler {
   live::LiveReloader reloader_;
   Workspace ws_;
   ImGuiLayer imgui_;
+  DockLayout dock_;
   int samples_;
   render::OrbitCamera camera_;
   ViewerControls controls_{camera_};
@@ -89,7 +92,6 @@ class IdeApp final : public platform::InputHandler {
   // Export pressed: it runs after the UI is drawn, so With UI reads back
   // a finished window.
   bool exportPending_ = false;
-  bool exportTabOpen_ = false;  // as of the last frame; the layout gives it more height
   bool showRawLog_ = false;
   bool quitConfirmed_ = false;
   bool askToQuit_ = false;

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "ui/dock_layout.h"
+
 namespace ps::ui {
 
 namespace {
@@ -68,7 +70,7 @@ void drawDiagnostics(Workspace& ws) {
 }  // namespace
 
 void drawLogPanel(Workspace& ws, bool& showRaw) {
-  if (ImGui::Begin("Log", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
+  if (ImGui::Begin(panel::kLog, nullptr, ImGuiWindowFlags_NoCollapse)) {
     ImGui::Checkbox("Driver's raw text", &showRaw);
     std::string raw = ws.scene.shaders().lastOutcome().rawLog;
     if (showRaw) {

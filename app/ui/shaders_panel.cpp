@@ -6,6 +6,8 @@
 #include <chrono>
 #include <string>
 
+#include "ui/dock_layout.h"
+
 namespace ps::ui {
 
 namespace {
@@ -69,8 +71,7 @@ void drawLastReload(Workspace& ws) {
 }  // namespace
 
 void drawShadersPanel(Workspace& ws) {
-  if (ImGui::Begin("Shaders", nullptr,
-                   ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
+  if (ImGui::Begin(panel::kShaders, nullptr, ImGuiWindowFlags_NoCollapse)) {
     drawStage(ws, "vertex", true, ws.stageFields[0]);
     drawStage(ws, "fragment", false, ws.stageFields[1]);
     ImGui::Separator();

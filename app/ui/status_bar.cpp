@@ -4,12 +4,15 @@
 
 #include <filesystem>
 
+#include "ui/dock_layout.h"
+
 namespace ps::ui {
 
 void drawStatusBar(const FrameStats& stats, const live::ShaderSession& shaders) {
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar;
-  if (ImGui::Begin("Status", nullptr, flags)) {
+  // Docked into a node without a tab bar (ui/dock_layout.cpp); its settings
+  // are saved, as those of every docked window must be, to stay docked.
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar;
+  if (ImGui::Begin(panel::kStatus, nullptr, flags)) {
     ImGui::Text("%5.1f fps  %6.2f ms/frame", stats.fps(), stats.frameMs());
     const auto& history = shaders.history();
     if (!history.empty()) {

@@ -3,11 +3,11 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include <cstdint>
 #include <string>
 #include <utility>
 
 #include "uniforms/preset.h"
+#include "ui/dock_layout.h"
 #include "ui/time_panel.h"
 #include "ui/uniform_widgets.h"
 
@@ -90,8 +90,7 @@ void drawTextures(Workspace& ws) {
     ImGui::PushID(int(i));
     const auto& textures = ws.scene.textures();
     const unsigned id = slot == live::TextureSlot::NormalMap ? textures.normalMap.id() : textures.lightProbe.id();
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(id)), ImVec2(64, 64), ImVec2(0, 1),
-                 ImVec2(1, 0));
+    ImGui::Image(ImTextureID(id), ImVec2(64, 64), ImVec2(0, 1), ImVec2(1, 0));
     ImGui::SameLine();
     ImGui::BeginGroup();
     ImGui::TextUnformatted(label);
@@ -135,7 +134,7 @@ bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, boo
 
 bool drawUniformsPanel(Workspace& ws, live::TimeControl& time) {
   bool changed = false;
-  if (ImGui::Begin("Uniforms", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
+  if (ImGui::Begin(panel::kUniforms, nullptr, ImGuiWindowFlags_NoCollapse)) {
     auto& shaders = ws.scene.shaders();
     changed |= drawUniformControls(shaders.uniforms(), time, shaders.program().has("time"));
     if (ImGui::CollapsingHeader("Textures")) drawTextures(ws);

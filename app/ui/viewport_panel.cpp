@@ -2,8 +2,7 @@
 
 #include <imgui.h>
 
-#include <cstdint>
-
+#include "ui/dock_layout.h"
 
 namespace ps::ui {
 
@@ -25,9 +24,9 @@ ViewportFrame drawViewportPanel(const ViewportView& view) {
   ViewportFrame out;
   if (view.focusOnFirstFrame) ImGui::SetNextWindowFocus();
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-  const bool open = ImGui::Begin("Viewport", nullptr,
-                                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  const bool open = ImGui::Begin(panel::kViewport, nullptr,
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar |
+                                     ImGuiWindowFlags_NoScrollWithMouse);
   ImGui::PopStyleVar();
   if (open) {
     const ImVec2 size = ImGui::GetContentRegionAvail();
@@ -37,8 +36,7 @@ ViewportFrame drawViewportPanel(const ViewportView& view) {
     out.pixelHeight = int(size.y * scale.y + 0.5f);
     if (size.x > 0 && size.y > 0) {
       // GL keeps row 0 at the bottom; flip v so the picture is upright.
-      ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(view.textureId)), size, ImVec2(0, 1),
-                   ImVec2(1, 0));
+      ImGui::Image(ImTextureID(view.textureId), size, ImVec2(0, 1), ImVec2(1, 0));
       out.minX = origin.x;
       out.minY = origin.y;
       out.maxX = origin.x + size.x;

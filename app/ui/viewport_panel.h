@@ -1,9 +1,8 @@
 #pragma once
 // The scene, shown as an image that fills the panel, and a banner over it
 // when the picture is stale. The handout's mouse and keys do not go through
-// ImGui's per-frame state, which in 1.86 loses a press and release that land
-// in the same frame (synthetic input and fast taps do); IdeApp takes them
-// from the window's own events and asks this panel where it was.
+// ImGui's per-frame state: IdeApp takes them from the window's own events
+// and asks this panel where it was (ide_app.cpp says why).
 #include <string>
 
 namespace ps::ui {

@@ -40,6 +40,7 @@ GuiSession::GuiSession(const std::filesystem::path& workDir, const std::vector<s
   pid_ = fork();
   if (pid_ == 0) {
     if (chdir(dir_.c_str()) != 0) _exit(127);
+    if (setenv("XDG_CONFIG_HOME", configDir().c_str(), 1) != 0) _exit(127);
     const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
@@ -85,6 +86,31 @@ void GuiSession::key(const std::string& keysym) {
   xdotool("key --window " + window_ + " " + keysym);
   // Give the event loop a moment to draw before the next synthetic event.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
+}
+
+void GuiSession::typeBurst(const std::vector<std::string>& parts, int delayMs) {
+  // xdotool's type and key each take the rest of the command line, so every
+  // part is a run of its own, straight after the one before.
+  const std::string delay = " --delay " + std::to_string(delayMs) + " ";
+  for (const std::string& part : parts) {
+    if (!part.empty() && part.front() == '@')
+      xdotool("key --window " + window_ + delay + part.substr(1));
+    else
+      xdotool("type --window " + window_ + delay + "-- '" + part + "'");
+  }
+}
+
+bool GuiSession::waitForExit(std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
 }
 
 void GuiSession::moveMouse(int x, int y) {

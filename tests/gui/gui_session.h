@@ -16,7 +16,9 @@ class GuiSession {
   // Why GUI tests cannot run here (no display, no xdotool), or nullopt.
   static std::optional<std::string> unavailableReason();
 
-  // Starts the program in workDir with args and waits for its window.
+  // Starts the program in workDir with args and waits for its window. Its
+  // XDG_CONFIG_HOME is workDir/config (configDir()), so a user's saved
+  // window layout never reaches a test, and what it saves stays there.
   GuiSession(const std::filesystem::path& workDir, const std::vector<std::string>& args);
   ~GuiSession();
   GuiSession(const GuiSession&) = delete;
@@ -26,9 +28,16 @@ class GuiSession {
   pid_t pid() const { return pid_; }
   void moveMouse(int x, int y);
   const std::filesystem::path& logFile() const { return log_; }
+  std::filesystem::path configDir() const { return dir_ / "config"; }
   std::string log() const;
 
   void key(const std::string& keysym);
+  // One burst of keystrokes, delayMs apart, with no pause between parts: each
+  // part is text to type (a newline types Return; no single quotes) or, after
+  // a leading '@', one key or chord such as @BackSpace or @ctrl+s.
+  void typeBurst(const std::vector<std::string>& parts, int delayMs);
+  // Waits for the program to end by itself; false if it is still running.
+  bool waitForExit(std::chrono::seconds timeout);
   // Presses button (1 left, 3 right) at from, moves to `to` in steps, releases.
   void drag(int button, int fromX, int fromY, int toX, int toY);
 

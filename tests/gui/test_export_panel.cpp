@@ -7,10 +7,10 @@
 // With PS_SCREENSHOT_OUT set, it also takes the README's screenshot of the tab:
 //   PS_SCREENSHOT_OUT=images/ide_export.png xvfb-run -a build/tests/gui/gui_tests --gtest_filter='Export*Twice*'
 //
-// The widgets are found from the fixed layout (app/ui/ide_app.cpp,
-// drawPanels), the tab's grid (app/ui/export_layout.h) and ImGui's default
-// style, which the IDE does not change: 13-pixel font, frames 19 pixels
-// high, 4 pixels between rows, 8 pixels of window padding.
+// The widgets are found from the default dock layout (ide_layout.h), the
+// tab's grid (app/ui/export_layout.h) and ImGui's default style, which the
+// IDE does not change: 13-pixel font, frames 19 pixels high, 4 pixels
+// between rows, 8 pixels of window padding.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,6 +24,7 @@
 
 #include "export/scene_record.h"
 #include "gui_session.h"
+#include "ide_layout.h"
 #include "io/image_io.h"
 #include "ui/export_layout.h"
 
@@ -36,17 +37,16 @@ namespace {
 
 constexpr float kFrameH = 19.0f;     // font 13 + 2 * frame padding 3
 constexpr float kRowPitch = 23.0f;   // a frame and the item spacing below it
-constexpr float kStatusH = 35.0f;    // the status bar: a frame and its window padding
 
 // Where things are in a window of this size.
 struct Layout {
   int width = 0, height = 0;
-  float left = 0, top = 0;  // the right column's tabbed window
+  ps::ui::PanelRects panels;
+  float left = 0, top = 0;  // the Uniforms panel, whose second tab is Export
 
-  explicit Layout(int w, int h) : width(w), height(h) {
-    const float bodyH = float(h) - kStatusH;
-    left = float(w) * 0.58f;
-    top = std::min(190.0f, bodyH * 0.4f);
+  explicit Layout(int w, int h) : width(w), height(h), panels(ps::test::ideLayout(w, h)) {
+    left = panels.uniforms.x;
+    top = panels.uniforms.y;
   }
   // Title bar, window padding, the tab bar and the spacing under it.
   float contentTop() const { return top + kFrameH + 8.0f + kFrameH + 4.0f; }
@@ -69,10 +69,10 @@ struct Layout {
   // The times row: "Start [ ] s, for [ ] s at [ ] fps", fields 64 pixels wide.
   int durationFieldX() const { return int(left + layout::kLabelColumn + 64.0f + 8.0f + 6 * 7 + 8.0f + 32.0f); }
   int timesRowY() const { return int(sequenceHeaderTop() + kRowPitch + kFrameH / 2); }
-  // The viewport's picture: the left 58% under a title bar, 66% of the body.
-  int viewportTop() const { return int(kFrameH); }
-  int viewportWidth() const { return int(float(width) * 0.58f); }
-  int viewportHeight() const { return int((float(height) - kStatusH) * 0.66f - kFrameH); }
+  // The viewport's picture: its panel under the panel's tab.
+  int viewportTop() const { return int(panels.viewport.y + kFrameH); }
+  int viewportWidth() const { return int(panels.viewport.width); }
+  int viewportHeight() const { return int(panels.viewport.height - kFrameH); }
 };
 
 float luma(const float* p) { return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]; }
@@ -171,14 +171,16 @@ class ExportPanel : public ::testing::Test {
     return image ? std::move(*image) : Image{};
   }
 
-  // A press and release without moving. The pointer then stays put: ImGui
-  // 1.86 reads its position once per frame, and on llvmpipe a frame can
-  // take longer than xdotool's click, so a pointer moved away before the
-  // release's frame would take the click with it. Each step below waits
-  // for the click's effect before the next one moves the pointer.
+  // A press and release without moving, after the pointer has rested on
+  // the spot for longer than a frame: a tab (the Export tab) takes a press
+  // only once it was hovered in the frame before (ImGui's rule for items
+  // that allow overlap), and on llvmpipe under load a frame can take most of
+  // a second. ImGui's input queue keeps the move, the press and the release
+  // in order; each step below waits for the click's effect before the next
+  // one moves the pointer, so a failure names the click that did not take.
   void click(GuiSession& app, int x, int y) {
     app.moveMouse(x, y);
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     app.drag(1, x, y, x, y);
   }
 
@@ -283,7 +285,9 @@ TEST_F(ExportPanel, ExportsTheSceneAtTwiceTheViewportWithoutOverwriting) {
 // A sequence runs with a progress bar while the window keeps drawing, and
 // Cancel stops it early with every frame on disk complete.
 TEST_F(ExportPanel, SequenceShowsProgressAndCancels) {
-  GuiSession app(dir_, {"shaders/displacement.vert", "shaders/phong.frag"});
+  // Tall enough that the Export tab's default height shows the sequence's
+  // progress row without scrolling (at 1024x768 the tab scrolls).
+  GuiSession app(dir_, {"shaders/displacement.vert", "shaders/phong.frag", "--window-size", "1280x1000"});
   ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
   Layout l(0, 0);
   ASSERT_TRUE(openExportTab(app, l));

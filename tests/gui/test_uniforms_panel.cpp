@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "gui_session.h"
+#include "ide_layout.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -23,20 +24,16 @@ using ps::test::GuiSession;
 
 namespace {
 
-// The IDE's layout (app/ui/ide_app.cpp, drawPanels): the right column starts
-// at 58% of the width; the Shaders panel takes its top 190 pixels (at the
-// default 1024x768) and the Uniforms panel 42% of the rest of the body,
-// which ends above a status bar about 35 pixels high.
+// The Uniforms panel in the IDE's default layout (ide_layout.h): in the
+// right column, under the Shaders panel.
 struct Region {
   int x0, y0, x1, y1;
 };
 
 Region uniformsBody(const ps::Image& shot) {
-  const float bodyH = float(shot.height) - 35.0f;
-  const float shadersH = std::min(190.0f, bodyH * 0.4f);
-  const float uniformsH = (bodyH - shadersH) * 0.42f;
+  const ps::ui::PanelRect p = ps::test::ideLayout(shot.width, shot.height).uniforms;
   // Inside the panel, below its title bar and clear of its borders.
-  return {int(float(shot.width) * 0.58f) + 8, int(shadersH) + 26, shot.width - 8, int(shadersH + uniformsH) - 6};
+  return {int(p.x) + 8, int(p.y) + 26, int(p.x + p.width) - 8, int(p.y + p.height) - 6};
 }
 
 struct RegionStats {

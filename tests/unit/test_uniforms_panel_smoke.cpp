@@ -5,7 +5,8 @@
 // declared-but-unused, hidden); the tests check that frames build without
 // ImGui asserting (the library is built with its asserts on), that the draw
 // data is not empty, that a @hidden uniform draws nothing, and that clicks
-// fed through io.MousePos / io.MouseDown reach the TimeControl and the table.
+// fed through ImGui's input queue (io.AddMousePosEvent, io.AddMouseButtonEvent)
+// reach the TimeControl and the table.
 #include <gtest/gtest.h>
 
 #include <imgui.h>
@@ -101,8 +102,8 @@ struct FrameResult {
   int idStackAfter = 0;
 };
 
-// An ImGui context with the null backend: a display size, a built font
-// atlas, a frame time. No renderer ever sees the draw data.
+// An ImGui context with the null backend: a display size, fonts, a frame
+// time. No renderer ever sees the draw data.
 class UniformsPanelSmoke : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -112,12 +113,11 @@ class UniformsPanelSmoke : public ::testing::Test {
     io.LogFilename = nullptr;
     io.DisplaySize = ImVec2(kDisplayWidth, kDisplayHeight);
     io.DeltaTime = 1.0f / 60.0f;
-    unsigned char* pixels = nullptr;
-    int width = 0, height = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
-    ASSERT_NE(pixels, nullptr);
-    ASSERT_GT(width, 0);
-    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+    // ImGui 1.92 rasterises glyphs as frames ask for them and hands the
+    // atlas to a renderer that says it takes texture updates; none runs
+    // here, so the updates are left unconsumed and nothing is drawn.
+    io.BackendFlags |= ImGuiBackendFlags_RendererHasTextures;
+    io.AddMousePosEvent(-FLT_MAX, -FLT_MAX);
   }
   void TearDown() override {
     if (context_ != nullptr) ImGui::DestroyContext(context_);
@@ -167,12 +167,12 @@ class UniformsPanelSmoke : public ::testing::Test {
   // the panel happens to lay it out.
   std::optional<ImVec2> findItem(live::UniformTable& table, live::TimeControl& time, ImGuiID id) {
     ImGuiIO& io = ImGui::GetIO();
-    io.MouseDown[0] = false;
+    io.AddMouseButtonEvent(0, false);
     // Steps well under the smallest widget (a SmallButton is one line of
     // text, 13 pixels, high).
     for (float y = 2.0f; y < kDisplayHeight; y += 5.0f) {
       for (float x = 4.0f; x < kDisplayWidth; x += 10.0f) {
-        io.MousePos = ImVec2(x, y);
+        io.AddMousePosEvent(x, y);
         frame(table, time);
         if (GImGui->HoveredId == id) return ImVec2(x, y);
       }
@@ -184,13 +184,13 @@ class UniformsPanelSmoke : public ::testing::Test {
   // rest with the mouse away. Returns whether any frame reported a change.
   bool click(live::UniformTable& table, live::TimeControl& time, ImVec2 p) {
     ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = p;
+    io.AddMousePosEvent(p.x, p.y);
     bool changed = frame(table, time).changed;
-    io.MouseDown[0] = true;
+    io.AddMouseButtonEvent(0, true);
     changed |= frame(table, time).changed;
-    io.MouseDown[0] = false;
+    io.AddMouseButtonEvent(0, false);
     changed |= frame(table, time).changed;
-    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+    io.AddMousePosEvent(-FLT_MAX, -FLT_MAX);
     changed |= frame(table, time).changed;
     return changed;
   }
