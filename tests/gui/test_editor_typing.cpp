@@ -18,11 +18,12 @@
 #include <thread>
 #include <vector>
 
-#include "gui_session.h"
+#include "gui_test.h"
 #include "ide_layout.h"
 
 namespace fs = std::filesystem;
 using ps::test::GuiSession;
+using ps::test::waitFor;
 
 namespace {
 
@@ -33,22 +34,10 @@ std::string readFile(const fs::path& file) {
   return s.str();
 }
 
-bool waitFor(const std::function<bool()>& done, std::chrono::seconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  return true;
-}
-
 class EditorTyping : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (auto why = GuiSession::unavailableReason()) {
-      if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true") FAIL() << "CI has no GUI: " << *why;
-      GTEST_SKIP() << *why;
-    }
+    PS_REQUIRE_GUI();
     dir_ = fs::temp_directory_path() / ("ps-typing-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "shaders");

@@ -23,7 +23,7 @@
 #include <thread>
 
 #include "export/scene_record.h"
-#include "gui_session.h"
+#include "gui_test.h"
 #include "ide_layout.h"
 #include "io/image_io.h"
 #include "ui/export_layout.h"
@@ -32,6 +32,7 @@ namespace fs = std::filesystem;
 namespace layout = ps::ui::export_layout;
 using ps::Image;
 using ps::test::GuiSession;
+using ps::test::waitFor;
 
 namespace {
 
@@ -136,22 +137,10 @@ float litFraction(const Image& image) {
   return float(lit) / float(image.width * image.height);
 }
 
-bool waitFor(const std::function<bool()>& done, std::chrono::seconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  return true;
-}
-
 class ExportPanel : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (auto why = GuiSession::unavailableReason()) {
-      if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true") FAIL() << "CI has no GUI: " << *why;
-      GTEST_SKIP() << *why;
-    }
+    PS_REQUIRE_GUI();
     dir_ = fs::temp_directory_path() / ("ps-export-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "shaders");

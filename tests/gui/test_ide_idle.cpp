@@ -10,7 +10,7 @@
 #include <string>
 #include <thread>
 
-#include "gui_session.h"
+#include "gui_test.h"
 
 namespace fs = std::filesystem;
 using ps::test::GuiSession;
@@ -35,10 +35,7 @@ long cpuTicks(pid_t pid) {
 }
 
 TEST(IdeIdle, NoInputAndNothingAnimatingUsesNoCpu) {
-  if (auto why = GuiSession::unavailableReason()) {
-    if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true") FAIL() << "CI has no GUI: " << *why;
-    GTEST_SKIP() << *why;
-  }
+  PS_REQUIRE_GUI();
   const fs::path dir = fs::temp_directory_path() / ("ps-idle-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   {

@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "gui_session.h"
+#include "gui_test.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -67,10 +67,7 @@ int bannerPixels(const ps::Image& shot) {
 class IdeReload : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (auto why = GuiSession::unavailableReason()) {
-      if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true") FAIL() << "CI has no GUI: " << *why;
-      GTEST_SKIP() << *why;
-    }
+    PS_REQUIRE_GUI();
     dir_ = fs::temp_directory_path() / ("ps-ide-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);

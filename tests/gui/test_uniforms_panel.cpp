@@ -15,7 +15,7 @@
 #include <string>
 #include <thread>
 
-#include "gui_session.h"
+#include "gui_test.h"
 #include "ide_layout.h"
 #include "io/image_io.h"
 
@@ -66,10 +66,7 @@ bool looksLikeThePanel(const RegionStats& s) {
 }
 
 TEST(UniformsPanel, ShowsInTheIdeWithDisplacementAndPhong) {
-  if (auto why = GuiSession::unavailableReason()) {
-    if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true") FAIL() << "CI has no GUI: " << *why;
-    GTEST_SKIP() << *why;
-  }
+  PS_REQUIRE_GUI();
   const fs::path dir = fs::temp_directory_path() / ("ps-uniforms-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   // Copies under shaders/, so the Shaders panel (and the screenshot) shows

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "gui_session.h"
+#include "gui_test.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -70,10 +70,7 @@ void expectDifferentView(const fs::path& shotA, const fs::path& shotB) {
 class ViewerWindow : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (auto why = GuiSession::unavailableReason()) {
-      if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true") FAIL() << "CI has no GUI: " << *why;
-      GTEST_SKIP() << *why;
-    }
+    PS_REQUIRE_GUI();
     dir_ = fs::temp_directory_path() / ("ps-gui-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
