@@ -90,25 +90,27 @@ void link(const gl::Shader& vertex, const gl::Shader& fragment, const std::strin
 
 using Expanded = Result<ExpandedSource>;
 
+// One stage into the outcome: its files as dependencies, its expanded text
+// (what reflection scans), and its compiled shader; an #include that failed
+// is that stage's diagnostic instead.
+std::optional<gl::Shader> addStage(GLenum type, const Expanded& stage, const std::string& name, BuildOutcome& out) {
+  if (!stage) {
+    out.diagnostics.push_back(includeError(stage.error(), name));
+    return std::nullopt;
+  }
+  addDependencies(out.dependencies, stage->dependencies);
+  out.expanded.push_back(*stage);
+  return compileStage(type, *stage, name, out);
+}
+
 BuildOutcome build(const Expanded& vertex, const std::string& vertexName, const Expanded& fragment,
                    const std::string& fragmentName, const gl::LinkOptions& extra) {
   BuildOutcome out;
   const auto start = std::chrono::steady_clock::now();
-  std::optional<gl::Shader> vs, fs;
-  if (vertex) {
-    addDependencies(out.dependencies, vertex->dependencies);
-    out.expanded.push_back(*vertex);
-    vs = compileStage(GL_VERTEX_SHADER, *vertex, vertexName, out);
-  } else {
-    out.diagnostics.push_back(includeError(vertex.error(), vertexName));
-  }
-  if (fragment) {
-    addDependencies(out.dependencies, fragment->dependencies);
-    out.expanded.push_back(*fragment);
-    fs = compileStage(GL_FRAGMENT_SHADER, *fragment, fragmentName, out);
-  } else {
-    out.diagnostics.push_back(includeError(fragment.error(), fragmentName));
-  }
+  // Both stages are tried even when one fails, so one build reports the
+  // errors of both files.
+  const std::optional<gl::Shader> vs = addStage(GL_VERTEX_SHADER, vertex, vertexName, out);
+  const std::optional<gl::Shader> fs = addStage(GL_FRAGMENT_SHADER, fragment, fragmentName, out);
   if (vs && fs) link(*vs, *fs, vertexName + " + " + fragmentName, extra, out);
   out.compileLinkMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
