@@ -8,6 +8,7 @@
 
 #include "base/output_spec.h"
 #include "base/scene_state.h"
+#include "cli/edit_target.h"
 
 namespace ps::cli {
 
@@ -40,6 +41,9 @@ struct WindowOptions {
   int samples = 4;
   int planeQuads = 256;
   std::optional<int> pollMs;  // poll files at this interval instead of inotify
+  // --edit FILE[:LINE[:COL]], in order: opened in the editor at start, the
+  // keyboard at the last one's place.
+  std::vector<TextLocation> edits;
 };
 
 enum class ReadbackChoice { Async, Sync };

@@ -118,6 +118,18 @@ struct Parser {
     app.add_option("--poll-ms", window.pollMs,
                    "watch files by polling every N ms (for file systems where inotify sees nothing)")
         ->check(CLI::Range(1, 60000));
+    app.add_option_function<std::vector<std::string>>(
+           "--edit",
+           [this](const std::vector<std::string>& places) {
+             for (const auto& place : places) {
+               auto parsed = parseTextLocation(place);
+               if (!parsed) throw CLI::ValidationError(parsed.error());
+               window.edits.push_back(*parsed);
+             }
+           },
+           "open FILE[:LINE[:COL]] in the editor at start, with the keyboard there (repeatable)")
+        ->type_name("FILE[:LINE[:COL]]")
+        ->allow_extra_args(false);
 
     renderCmd = app.add_subcommand("render", "render an image or a frame sequence headlessly through EGL (no display needed)");
     addSceneFiles(*renderCmd, render.files);

@@ -1,175 +1,200 @@
 #include "ui/editor_panel.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <imgui_stdlib.h>
 
-#include <algorithm>
-#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "cli/edit_target.h"
+#include "ui/diff_view.h"
 #include "ui/dock_layout.h"
+#include "ui/wrap_row.h"
 
 namespace ps::ui {
 
 namespace {
 
-struct Marker {
-  int line;  // 1-based
-  live::Severity severity;
-  std::string message;
-};
+constexpr const char* kGoToPopup = "Go to line";
+constexpr const char* kClosePopup = "Unsaved file";
 
-std::vector<Marker> markersFor(const Workspace& ws, const std::filesystem::path& file) {
-  std::vector<Marker> out;
+std::vector<LineMarker> markersFor(const Workspace& ws, const std::filesystem::path& file) {
+  std::vector<LineMarker> out;
   std::error_code ec;
   const auto canonical = std::filesystem::weakly_canonical(file, ec);
   for (const auto& d : ws.scene.shaders().lastOutcome().diagnostics) {
     if (d.line <= 0 || d.file.empty()) continue;
     if (std::filesystem::weakly_canonical(d.file, ec) != canonical) continue;
-    out.push_back({d.line, d.severity, d.message});
+    out.push_back({d.line, d.column, d.severity, d.message});
   }
   return out;
 }
 
-int lineOfOffset(const char* text, int offset) { return int(std::count(text, text + offset, '\n')); }
-
-int offsetOfLine(const char* text, int length, int line) {
-  int current = 1, i = 0;
-  for (; i < length && current < line; ++i) {
-    if (text[i] == '\n') ++current;
-  }
-  return i;
-}
-
-int onEditCallback(ImGuiInputTextCallbackData* data) {
-  auto* tab = static_cast<EditorTab*>(data->UserData);
-  if (tab->jumpToLine > 0) {
-    data->CursorPos = data->SelectionStart = data->SelectionEnd = offsetOfLine(data->Buf, data->BufTextLen, tab->jumpToLine);
-    tab->jumpToLine = 0;
-  }
-  tab->cursorLine = lineOfOffset(data->Buf, data->CursorPos);
-  return 0;
+bool button(WrapRow& row, const char* label, bool enabled = true) {
+  row.next(ImGui::CalcTextSize(label, nullptr, true).x);
+  ImGui::BeginDisabled(!enabled);
+  const bool pressed = ImGui::Button(label);
+  ImGui::EndDisabled();
+  return pressed;
 }
 
 void drawConflictBar(EditorTab& tab) {
-  ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0.55f, 0.35f, 0.05f, 1.0f));
-  ImGui::BeginChild("conflict", ImVec2(0, ImGui::GetFrameHeightWithSpacing() * 1.6f), ImGuiChildFlags_Borders);
-  ImGui::TextUnformatted("This file changed on disk while you have unsaved edits.");
-  if (ImGui::Button("Reload from disk")) tab.buffer.reloadFromDisk();
+  ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0.45f, 0.28f, 0.04f, 1.0f));
+  ImGui::BeginChild("conflict", ImVec2(0, 0), ImGuiChildFlags_Borders | ImGuiChildFlags_AutoResizeY);
+  ImGui::TextWrapped("%s changed on disk while you have unsaved edits. Saving waits until you choose:",
+                     tab.buffer.path().filename().string().c_str());
+  WrapRow row;
+  if (button(row, "Overwrite")) {
+    if (auto written = tab.buffer.overwrite(); !written) tab.message = written.error();
+    else tab.message.clear();
+  }
+  if (button(row, "Reload from disk")) {
+    // One edit in the widget's history: Ctrl+Z brings the discarded text back.
+    tab.buffer.reloadFromDisk();
+    tab.editor.follow(tab.buffer);
+    tab.message.clear();
+  }
+  if (button(row, "Show the difference"))
+    tab.diff = std::make_unique<DiffView>(tab.buffer.conflictingDiskText(), tab.buffer.text());
+  ImGui::EndChild();
+  ImGui::PopStyleColor();
+}
+
+void drawGoToPopup(EditorTab& tab, std::string& field, std::string& error) {
+  if (!ImGui::BeginPopup(kGoToPopup)) return;
+  ImGui::TextUnformatted("Line, or line:column");
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  const bool entered = ImGui::InputText("##line", &field, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  if (ImGui::Button("Keep mine")) tab.buffer.keepMine();
-  ImGui::EndChild();
-  ImGui::PopStyleColor();
+  if (entered || ImGui::Button("Go")) {
+    if (auto place = cli::parseLineColumn(field); place && place->line <= tab.editor.lineCount()) {
+      tab.editor.goTo(place->line, place->column);
+      error.clear();
+      field.clear();
+      ImGui::CloseCurrentPopup();
+    } else {
+      error = "a line from 1 to " + std::to_string(tab.editor.lineCount()) + ", or line:column";
+    }
+  }
+  if (!error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", error.c_str());
+  ImGui::EndPopup();
 }
 
-void drawGutterAndMarkers(const EditorTab& tab, const std::vector<Marker>& markers, ImVec2 origin, float gutter,
-                          int lines) {
-  ImDrawList* draw = ImGui::GetWindowDrawList();
-  const float lineH = ImGui::GetTextLineHeight();
-  const float padY = ImGui::GetStyle().FramePadding.y;
-  const float padX = ImGui::GetStyle().FramePadding.x;
-  const float width = ImGui::GetWindowWidth() + ImGui::GetScrollX();
-  for (const auto& m : markers) {
-    const float y = origin.y + padY + float(m.line - 1) * lineH;
-    const ImU32 band = m.severity == live::Severity::Error ? IM_COL32(200, 50, 50, 70) : IM_COL32(200, 160, 40, 60);
-    draw->AddRectFilled(ImVec2(origin.x, y), ImVec2(origin.x + width, y + lineH), band);
-  }
-  char number[16];
-  for (int i = 0; i < lines; ++i) {
-    std::snprintf(number, sizeof number, "%4d", i + 1);
-    draw->AddText(ImVec2(origin.x, origin.y + padY + float(i) * lineH), IM_COL32(130, 130, 140, 255), number);
-  }
-  // Each marked line carries its message after the code, like an IDE's inline hint.
-  const std::string& text = tab.buffer.text();
-  for (const auto& m : markers) {
-    const int start = offsetOfLine(text.data(), int(text.size()), m.line);
-    const auto end = text.find('\n', std::size_t(start));
-    const float codeWidth =
-        ImGui::CalcTextSize(text.data() + start, text.data() + (end == std::string::npos ? text.size() : end)).x;
-    const float y = origin.y + padY + float(m.line - 1) * lineH;
-    const ImU32 colour = m.severity == live::Severity::Error ? IM_COL32(255, 120, 120, 255) : IM_COL32(255, 210, 90, 255);
-    draw->AddText(ImVec2(origin.x + gutter + padX + codeWidth + 24.0f, y), colour, ("<- " + m.message).c_str());
-  }
+void drawToolbar(Workspace& ws, EditorTab& tab) {
+  WrapRow row;
+  if (button(row, "Save")) ws.save(tab);
+  if (button(row, "Undo", tab.editor.canUndo())) tab.editor.undo();
+  if (button(row, "Redo", tab.editor.canRedo())) tab.editor.redo();
+  if (button(row, "Find")) tab.editor.openFind();
+  if (button(row, "Go to line")) ImGui::OpenPopup(kGoToPopup);
+  const TextPlace at = tab.editor.cursor();
+  const std::string where = "Ln " + std::to_string(at.line) + ", Col " + std::to_string(at.column) + "   " +
+                            tab.buffer.path().string() + (tab.buffer.dirty() ? "  (unsaved)" : "");
+  row.next(ImGui::CalcTextSize(where.c_str()).x);
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextDisabled("%s", where.c_str());
 }
 
-void followCursor(EditorTab& tab) {
-  if (tab.cursorLine == tab.followedLine) return;  // leave the user's own scrolling alone
-  tab.followedLine = tab.cursorLine;
-  const float lineH = ImGui::GetTextLineHeight();
-  const float y = ImGui::GetStyle().FramePadding.y + float(tab.cursorLine) * lineH;
-  const float top = ImGui::GetScrollY();
-  const float visible = ImGui::GetWindowHeight() - ImGui::GetStyle().ScrollbarSize;
-  if (y < top) ImGui::SetScrollY(y);
-  if (y + lineH > top + visible) ImGui::SetScrollY(y + lineH - visible);
-}
-
-void drawCode(Workspace& ws, EditorTab& tab) {
-  const auto markers = markersFor(ws, tab.buffer.path());
-  std::string& text = tab.buffer.text();
-  const int lines = int(std::count(text.begin(), text.end(), '\n')) + 1;
-  ImGui::BeginChild("code", ImVec2(0, 0), ImGuiChildFlags_None, ImGuiWindowFlags_HorizontalScrollbar);
-  const float lineH = ImGui::GetTextLineHeight();
-  const float gutter = ImGui::CalcTextSize("00000").x + 8.0f;
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  drawGutterAndMarkers(tab, markers, origin, gutter, lines);
-  if (tab.jumpToLine > 0) {
-    ImGui::SetScrollY(std::max(0.0f, float(tab.jumpToLine - 4) * lineH));
-    ImGui::SetKeyboardFocusHere();
-  }
-  ImGui::SetCursorScreenPos(ImVec2(origin.x + gutter, origin.y));
-  // Tall enough for every line, so the child scrolls and the gutter stays in step.
-  const float height = float(lines + 1) * lineH + 2.0f * ImGui::GetStyle().FramePadding.y;
-  const float width = std::max(ImGui::GetContentRegionAvail().x, 600.0f);
-  ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0, 0, 0, 0));
-  ImGui::InputTextMultiline("##code", &text, ImVec2(width, height),
-                            ImGuiInputTextFlags_AllowTabInput | ImGuiInputTextFlags_CallbackAlways, onEditCallback,
-                            &tab);
-  ImGui::PopStyleColor();
-  if (ImGui::IsItemActive()) followCursor(tab);
-  ImGui::EndChild();
-}
-
-void drawTab(Workspace& ws, EditorTab& tab) {
+void drawTab(Workspace& ws, EditorTab& tab, bool panelFocused) {
   if (tab.buffer.inConflict()) drawConflictBar(tab);
-  if (ImGui::SmallButton("Save")) {
-    auto saved = tab.buffer.save();
-    tab.message = saved ? "" : saved.error();
+  drawToolbar(ws, tab);
+  // Ctrl+G is Go to line here; the widget would take it as "find next",
+  // so the key is claimed before the widget reads it this frame.
+  if (panelFocused && ImGui::IsKeyChordPressed(ImGuiMod_Ctrl | ImGuiKey_G)) {
+    ImGui::OpenPopup(kGoToPopup);
+    ImGui::SetKeyOwner(ImGuiKey_G, ImGui::GetID(kGoToPopup), ImGuiInputFlags_LockThisFrame);
+  }
+  drawGoToPopup(tab, ws.goToField, ws.goToError);
+  if (!tab.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", tab.message.c_str());
+  tab.editor.setMarkers(markersFor(ws, tab.buffer.path()));
+  if (tab.editor.draw("##code", ImGui::GetContentRegionAvail())) tab.buffer.setText(tab.editor.text());
+}
+
+void drawCloseDialog(Workspace& ws) {
+  if (ws.closingTab && !ImGui::IsPopupOpen(kClosePopup)) ImGui::OpenPopup(kClosePopup);
+  if (!ImGui::BeginPopupModal(kClosePopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (!ws.closingTab || *ws.closingTab >= ws.tabs.size()) {
+    ws.closingTab.reset();
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return;
+  }
+  const std::size_t index = *ws.closingTab;
+  EditorTab& tab = ws.tabs[index];
+  ImGui::Text("%s has unsaved edits.", tab.buffer.path().filename().string().c_str());
+  bool done = false;
+  if (ImGui::Button("Save and close")) {
+    done = true;
+    if (ws.save(tab)) ws.close(index);  // a refused save keeps the tab, saying why
   }
   ImGui::SameLine();
-  ImGui::TextDisabled("%s%s", tab.buffer.path().string().c_str(), tab.buffer.dirty() ? "  (unsaved)" : "");
-  if (!tab.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", tab.message.c_str());
-  drawCode(ws, tab);
+  if (ImGui::Button("Close without saving")) {
+    done = true;
+    ws.close(index);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) done = true;
+  if (done) {
+    ws.closingTab.reset();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void drawDiffWindows(Workspace& ws) {
+  for (auto& tab : ws.tabs) {
+    if (!tab.diff) continue;
+    switch (tab.diff->draw(tab.buffer.path().filename().string())) {
+      case DiffView::Answer::None: continue;
+      case DiffView::Answer::Overwrite:
+        if (auto written = tab.buffer.overwrite(); !written) tab.message = written.error();
+        else tab.message.clear();
+        break;
+      case DiffView::Answer::Reload:
+        tab.buffer.reloadFromDisk();
+        tab.editor.follow(tab.buffer);
+        break;
+      case DiffView::Answer::Close: break;
+    }
+    tab.diff.reset();
+  }
 }
 
 }  // namespace
 
 void drawEditorPanel(Workspace& ws) {
   if (ImGui::Begin(panel::kEditor, nullptr, ImGuiWindowFlags_NoCollapse)) {
+    const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
     if (ws.tabs.empty()) ImGui::TextDisabled("Open a shader from the Shaders panel, or click a message in the Log.");
-    if (ImGui::BeginTabBar("files")) {
+    std::optional<std::size_t> closeNow;
+    if (ImGui::BeginTabBar("files", ImGuiTabBarFlags_Reorderable | ImGuiTabBarFlags_FittingPolicyScroll)) {
       for (std::size_t i = 0; i < ws.tabs.size(); ++i) {
         EditorTab& tab = ws.tabs[i];
-        const std::string label = tab.buffer.path().filename().string() + (tab.buffer.dirty() ? " *" : "") + "###" +
-                                  tab.buffer.path().string();
-        const ImGuiTabItemFlags flags = ws.selectTab == i ? ImGuiTabItemFlags_SetSelected : 0;
-        if (ImGui::BeginTabItem(label.c_str(), nullptr, flags)) {
+        const std::string label = tab.buffer.path().filename().string() + "###" + tab.buffer.path().string();
+        ImGuiTabItemFlags flags = tab.buffer.dirty() ? ImGuiTabItemFlags_UnsavedDocument : 0;
+        if (ws.selectTab == i) flags |= ImGuiTabItemFlags_SetSelected;
+        bool open = true;
+        if (ImGui::BeginTabItem(label.c_str(), &open, flags)) {
           ws.activeTab = i;
-          drawTab(ws, tab);
+          drawTab(ws, tab, focused);
           ImGui::EndTabItem();
+        }
+        if (!open) {
+          if (tab.buffer.dirty()) ws.closingTab = i;
+          else closeNow = i;
         }
       }
       ws.selectTab.reset();
       ImGui::EndTabBar();
     }
-    const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
-    if (focused && ImGui::IsKeyChordPressed(ImGuiMod_Ctrl | ImGuiKey_S) && ws.activeTab && *ws.activeTab < ws.tabs.size()) {
-      EditorTab& tab = ws.tabs[*ws.activeTab];
-      auto saved = tab.buffer.save();
-      tab.message = saved ? "" : saved.error();
-    }
+    if (closeNow) ws.close(*closeNow);
+    if (focused && ImGui::IsKeyChordPressed(ImGuiMod_Ctrl | ImGuiKey_S) && ws.activeTab && *ws.activeTab < ws.tabs.size())
+      ws.save(ws.tabs[*ws.activeTab]);
   }
   ImGui::End();
+  drawCloseDialog(ws);
+  drawDiffWindows(ws);
 }
 
 }  // namespace ps::ui

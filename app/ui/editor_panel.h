@@ -3,10 +3,14 @@
 
 namespace ps::ui {
 
-// The in-app editor: a tab per open file, line numbers, every error line
-// marked with its message, Ctrl+S to save (atomically, through the same
-// watcher path as an outside edit), and a conflict bar when the file changed
-// on disk under unsaved edits.
+// The in-app editor: a tab per open file (close button, a dot while it has
+// unsaved edits), the code editor (GLSL highlighting, line numbers, marks on
+// the lines the build complained about, undo and redo, find and replace,
+// auto-indent, bracket matching), Ctrl+S to save (atomically, through the
+// same watcher path as an outside edit), Ctrl+G to go to a line, and the
+// conflict bar when the file changed on disk under unsaved edits: Overwrite,
+// Reload from disk or Show the difference. No save writes over a change on
+// disk without one of those answers.
 void drawEditorPanel(Workspace& ws);
 
 }  // namespace ps::ui

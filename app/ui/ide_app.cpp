@@ -31,6 +31,13 @@ IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::Fi
 
 IdeApp::~IdeApp() { window_.setInputHandler(nullptr); }
 
+Status IdeApp::edit(const std::filesystem::path& file, int line, int column) {
+  std::string why;
+  EditorTab* tab = ws_.openAt(file, std::max(line, 1), column, &why);
+  if (tab == nullptr) return fail(why);
+  return {};
+}
+
 bool IdeApp::overViewport(double x, double y) const {
   return x >= viewport_.minX && x < viewport_.maxX && y >= viewport_.minY && y < viewport_.maxY &&
          !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
@@ -136,7 +143,7 @@ void IdeApp::frame() {
   const auto start = std::chrono::steady_clock::now();
   const live::ReloadStep step = reloader_.poll();
   if (!step.changedFiles.empty()) {
-    syncEditors(step);
+    ws_.onFilesChanged(step.changedFiles);
     framesPending_ = std::max(framesPending_, 2);
   }
   for (const auto& e : step.textureErrors) ws_.imageErrors.push_back(e);
@@ -159,23 +166,6 @@ void IdeApp::frame() {
   if (step.shadersRebuilt) scene_.shaders().markPresented();
   firstFrame_ = false;
   stats_.frameDone(start, std::chrono::steady_clock::now());
-}
-
-void IdeApp::syncEditors(const live::ReloadStep& step) {
-  for (auto& tab : ws_.tabs) {
-    for (const auto& changed : step.changedFiles) {
-      std::error_code ec;
-      if (std::filesystem::weakly_canonical(changed, ec) != std::filesystem::weakly_canonical(tab.buffer.path(), ec))
-        continue;
-      auto text = live::readTextFile(tab.buffer.path());
-      if (!text) {
-        tab.message = "deleted on disk; Save writes it again";
-        continue;
-      }
-      tab.buffer.onDiskChanged(*text);
-      tab.message.clear();
-    }
-  }
 }
 
 void IdeApp::drawScene() {

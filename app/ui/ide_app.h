@@ -37,6 +37,9 @@ class IdeApp final : public platform::InputHandler {
   IdeApp& operator=(const IdeApp&) = delete;
 
   ~IdeApp() override;
+  // Opens a file in the editor with the keyboard at line:column (1-based;
+  // 0: the start), as --edit asks.
+  Status edit(const std::filesystem::path& file, int line, int column);
   int run();
 
   // The window's raw events, ahead of ImGui's per-frame view of them.
@@ -61,7 +64,6 @@ class IdeApp final : public platform::InputHandler {
   // The left button and the cursor as the shader's `mouse` sees them.
   void feedShaderMouse(const InputEvent& e);
   void frame();
-  void syncEditors(const live::ReloadStep& step);
   void drawScene();
   void drawPanels();
   // The Uniforms panel's window, with its Uniforms and Export tabs.

@@ -43,7 +43,8 @@ void drawDiagnostics(Workspace& ws) {
     ImGui::PushID(int(i));
     // A row-wide selectable makes the whole row the click target.
     if (ImGui::Selectable("##row", false, ImGuiSelectableFlags_SpanAllColumns) && !d.file.empty()) {
-      if (EditorTab* tab = ws.open(d.file)) tab->jumpToLine = d.line;
+      std::string why;
+      if (ws.openAt(d.file, d.line, d.column, &why) == nullptr) ws.imageErrors.push_back(why);
     }
     ImGui::SameLine();
     ImGui::TextColored(severityColour(d.severity), "%s", live::severityName(d.severity));

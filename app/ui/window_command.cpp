@@ -42,6 +42,10 @@ int runWindow(const cli::WindowOptions& options) {
     std::cerr << "ProgrammableShading: " << problem << "\n";
   }
   IdeApp app(*window, *session, watcher, options.samples);
+  for (const auto& place : options.edits) {
+    if (auto opened = app.edit(place.file, place.line, place.column); !opened)
+      std::cerr << "ProgrammableShading: --edit: " << opened.error() << "\n";
+  }
   return app.run();
 }
 

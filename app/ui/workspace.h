@@ -4,22 +4,31 @@
 // compiler diagnostics (image reloads, saves).
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "watch/editor_buffer.h"
 #include "live/live_reloader.h"
 #include "live/scene_session.h"
+#include "ui/code_editor.h"
+#include "watch/editor_buffer.h"
 
 namespace ps::ui {
 
+class DiffView;
+
 struct EditorTab {
+  explicit EditorTab(live::EditorBuffer b);
+  ~EditorTab();
+  EditorTab(EditorTab&&) noexcept;
+  EditorTab& operator=(EditorTab&&) noexcept;
+
   live::EditorBuffer buffer;
+  CodeEditor editor;
   std::string message;  // the last save's error, or a note such as "deleted on disk"
-  int jumpToLine = 0;   // 1-based; the editor scrolls there and places the cursor
-  int cursorLine = 0;   // 0-based line of the text cursor, as of the last frame
-  int followedLine = -1;  // the cursor line the scroll position last followed
+  bool deletedOnDisk = false;
+  std::unique_ptr<DiffView> diff;  // set while "Show the difference" is open
 };
 
 // A text field whose contents outlive the frame, with what went wrong last.
@@ -37,15 +46,29 @@ struct Workspace {
   std::vector<EditorTab> tabs;
   std::optional<std::size_t> selectTab;  // the tab bar switches to it next frame
   std::optional<std::size_t> activeTab;  // the tab the editor shows
+  std::optional<std::size_t> closingTab;  // asked to close with unsaved edits: the panel asks first
   std::vector<std::string> imageErrors;
   std::string watcherMode;
   std::array<PathField, 2> stageFields;  // the Shaders panel's vertex and fragment paths
   PathField presetField;                 // the Uniforms panel's preset file
   std::array<PathField, 2> textureFields;  // normal map, light probe
+  std::string goToField;                   // the editor's Go to line box
+  std::string goToError;
 
   // Finds the tab for a file or opens one, and selects it; nullptr, with the
   // reason in *error, when the file cannot be read.
   EditorTab* open(const std::filesystem::path& file, std::string* error = nullptr);
+  // open, then the cursor to line:column (1-based; 0 leaves it) with the
+  // keyboard in the editor.
+  EditorTab* openAt(const std::filesystem::path& file, int line, int column, std::string* error = nullptr);
+  // Closes a tab whatever it holds (the panel asks about unsaved edits first).
+  void close(std::size_t index);
+  // The watcher saw these files change: each open tab follows its file or
+  // raises its conflict (EditorBuffer's rules).
+  void onFilesChanged(const std::vector<std::filesystem::path>& changed);
+  // Saves one tab (EditorBuffer::save: never over a change on disk); false
+  // when it did not, with the reason in the tab's message.
+  bool save(EditorTab& tab);
   bool anyDirty() const;
   // Saves every dirty tab; false when one failed (its tab says why).
   bool saveAll();

@@ -3,7 +3,8 @@
 // complete new inode, a clear message when it cannot save) and EditorBuffer's
 // states (a clean buffer follows the disk, our own save comes back as Ours,
 // an outside change to a dirty buffer is a Conflict that keeps both texts
-// until the user picks one).
+// until the user picks one; a save that finds the disk changed writes
+// nothing).
 #include <gtest/gtest.h>
 
 #include "temp_dir.h"
@@ -150,9 +151,9 @@ TEST(EditorBuffer, OpensTheFileClean) {
   EXPECT_EQ(buffer->text(), "void main() {}\n");
   EXPECT_FALSE(buffer->dirty());
   EXPECT_FALSE(buffer->inConflict());
-  buffer->text() += "// edit\n";
+  buffer->setText(buffer->text() + "// edit\n");
   EXPECT_TRUE(buffer->dirty());
-  buffer->text() = "void main() {}\n";
+  buffer->setText("void main() {}\n");
   EXPECT_FALSE(buffer->dirty()) << "typing back the disk's text makes the buffer clean again";
 }
 
@@ -164,7 +165,7 @@ TEST(EditorBuffer, MissingFileOpensEmptyAndSaveCreatesIt) {
   EXPECT_EQ(buffer->text(), "");
   EXPECT_FALSE(buffer->dirty());
   EXPECT_FALSE(fs::exists(file)) << "opening must not create the file";
-  buffer->text() = "#version 330 core\n";
+  buffer->setText("#version 330 core\n");
   EXPECT_TRUE(buffer->dirty());
   ASSERT_TRUE(buffer->save().ok());
   EXPECT_FALSE(buffer->dirty());
@@ -180,7 +181,7 @@ TEST(EditorBuffer, SaveWritesAtomicallyAndKeepsTheMode) {
   auto buffer = EditorBuffer::open(file);
   ASSERT_TRUE(buffer.ok());
   std::ifstream holder(file);  // so the new inode cannot reuse the number
-  buffer->text() = "new\n";
+  buffer->setText("new\n");
   ASSERT_TRUE(buffer->save().ok());
   EXPECT_EQ(readFile(file), "new\n");
   EXPECT_NE(statOf(file).st_ino, before);
@@ -207,14 +208,14 @@ TEST(EditorBuffer, OwnSaveComesBackAsOurs) {
   writeFile(file, "one\n");
   auto buffer = EditorBuffer::open(file);
   ASSERT_TRUE(buffer.ok());
-  buffer->text() = "mine\n";
+  buffer->setText("mine\n");
   ASSERT_TRUE(buffer->save().ok());
   // The watcher reports the save it just saw.
   EXPECT_EQ(buffer->onDiskChanged(readFile(file)), DiskChange::Ours);
   EXPECT_EQ(buffer->text(), "mine\n");
   EXPECT_FALSE(buffer->dirty());
   // Still Ours while the user types on after saving: the disk has not moved.
-  buffer->text() += "more\n";
+  buffer->setText(buffer->text() + "more\n");
   EXPECT_EQ(buffer->onDiskChanged("mine\n"), DiskChange::Ours);
   EXPECT_EQ(buffer->text(), "mine\nmore\n");
   EXPECT_TRUE(buffer->dirty());
@@ -226,7 +227,7 @@ TEST(EditorBuffer, DirtyBufferAndOutsideChangeIsAConflictThatKeepsBoth) {
   writeFile(file, "base\n");
   auto buffer = EditorBuffer::open(file);
   ASSERT_TRUE(buffer.ok());
-  buffer->text() = "mine\n";
+  buffer->setText("mine\n");
   writeFile(file, "theirs\n");
   EXPECT_EQ(buffer->onDiskChanged("theirs\n"), DiskChange::Conflict);
   EXPECT_TRUE(buffer->inConflict());
@@ -242,7 +243,7 @@ TEST(EditorBuffer, OutsideChangeToOurTextIsUnchanged) {
   writeFile(file, "base\n");
   auto buffer = EditorBuffer::open(file);
   ASSERT_TRUE(buffer.ok());
-  buffer->text() = "same\n";
+  buffer->setText("same\n");
   EXPECT_EQ(buffer->onDiskChanged("same\n"), DiskChange::Unchanged);
   EXPECT_FALSE(buffer->inConflict());
   EXPECT_FALSE(buffer->dirty());
@@ -255,7 +256,7 @@ TEST(EditorBuffer, ReloadFromDiskTakesTheirText) {
   writeFile(file, "base\n");
   auto buffer = EditorBuffer::open(file);
   ASSERT_TRUE(buffer.ok());
-  buffer->text() = "mine\n";
+  buffer->setText("mine\n");
   ASSERT_EQ(buffer->onDiskChanged("theirs\n"), DiskChange::Conflict);
   buffer->reloadFromDisk();
   EXPECT_FALSE(buffer->inConflict());
@@ -265,58 +266,151 @@ TEST(EditorBuffer, ReloadFromDiskTakesTheirText) {
   EXPECT_EQ(buffer->onDiskChanged("theirs\n"), DiskChange::Ours);
 }
 
-TEST(EditorBuffer, KeepMineStaysDirtyAndTheNextSaveOverwrites) {
+TEST(EditorBuffer, OverwriteWritesOursOverTheirs) {
   TempDir dir;
   const auto file = dir / "a.frag";
   writeFile(file, "base\n");
   auto buffer = EditorBuffer::open(file);
   ASSERT_TRUE(buffer.ok());
-  buffer->text() = "mine\n";
+  buffer->setText("mine\n");
   writeFile(file, "theirs\n");
   ASSERT_EQ(buffer->onDiskChanged("theirs\n"), DiskChange::Conflict);
-  buffer->keepMine();
+  ASSERT_TRUE(buffer->overwrite().ok());
   EXPECT_FALSE(buffer->inConflict());
-  EXPECT_EQ(buffer->text(), "mine\n");
-  EXPECT_TRUE(buffer->dirty()) << "differs from what disk has, so it must still be saved";
-  EXPECT_EQ(readFile(file), "theirs\n") << "keepMine does not write by itself";
-  // The same outside text again is not a new conflict.
-  EXPECT_EQ(buffer->onDiskChanged("theirs\n"), DiskChange::Ours);
-  EXPECT_FALSE(buffer->inConflict());
-  ASSERT_TRUE(buffer->save().ok());
-  EXPECT_EQ(readFile(file), "mine\n");
   EXPECT_FALSE(buffer->dirty());
+  EXPECT_EQ(readFile(file), "mine\n");
+  // Our write comes back from the watcher as ours.
+  EXPECT_EQ(buffer->onDiskChanged("mine\n"), DiskChange::Ours);
   // A third version from outside while dirty again is a new conflict.
-  buffer->text() = "mine 2\n";
+  buffer->setText("mine 2\n");
   EXPECT_EQ(buffer->onDiskChanged("theirs 2\n"), DiskChange::Conflict);
 }
 
-TEST(EditorBuffer, AnswersWithoutAConflictChangeNothing) {
+TEST(EditorBuffer, ReloadWithoutAConflictChangesNothing) {
   TempDir dir;
   const auto file = dir / "a.frag";
   writeFile(file, "base\n");
   auto buffer = EditorBuffer::open(file);
   ASSERT_TRUE(buffer.ok());
-  buffer->text() = "mine\n";
+  buffer->setText("mine\n");
+  const auto revision = buffer->diskRevision();
   buffer->reloadFromDisk();
   EXPECT_EQ(buffer->text(), "mine\n");
   EXPECT_TRUE(buffer->dirty());
-  buffer->keepMine();
+  EXPECT_EQ(buffer->diskRevision(), revision);
+}
+
+TEST(EditorBuffer, SaveDuringAConflictWritesNothing) {
+  TempDir dir;
+  const auto file = dir / "a.frag";
+  writeFile(file, "base\n");
+  auto buffer = EditorBuffer::open(file);
+  ASSERT_TRUE(buffer.ok());
+  buffer->setText("mine\n");
+  writeFile(file, "theirs\n");
+  ASSERT_EQ(buffer->onDiskChanged("theirs\n"), DiskChange::Conflict);
+  EXPECT_FALSE(buffer->save().ok());
+  EXPECT_EQ(readFile(file), "theirs\n");
+  EXPECT_TRUE(buffer->inConflict());
+  EXPECT_TRUE(buffer->dirty());
+}
+
+TEST(EditorBuffer, SaveRefusesToWriteOverAChangeTheWatcherHasNotReported) {
+  TempDir dir;
+  const auto file = dir / "a.frag";
+  writeFile(file, "base\n");
+  auto buffer = EditorBuffer::open(file);
+  ASSERT_TRUE(buffer.ok());
+  buffer->setText("mine\n");
+  writeFile(file, "theirs\n");  // no onDiskChanged: the save comes first
+  const auto saved = buffer->save();
+  ASSERT_FALSE(saved.ok());
+  EXPECT_NE(saved.error().find("changed on disk"), std::string::npos) << saved.error();
+  EXPECT_NE(saved.error().find("Overwrite"), std::string::npos) << saved.error();
+  EXPECT_EQ(readFile(file), "theirs\n") << "the other writer's file must stay";
+  EXPECT_TRUE(buffer->inConflict());
+  EXPECT_EQ(buffer->conflictingDiskText(), "theirs\n");
+  EXPECT_EQ(buffer->text(), "mine\n");
+  // The watcher's late report is the same conflict, and Save still refuses.
+  EXPECT_EQ(buffer->onDiskChanged("theirs\n"), DiskChange::Conflict);
+  EXPECT_FALSE(buffer->save().ok());
+  EXPECT_EQ(readFile(file), "theirs\n");
+  ASSERT_TRUE(buffer->overwrite().ok());
+  EXPECT_EQ(readFile(file), "mine\n");
+}
+
+TEST(EditorBuffer, SaveOfACleanBufferFollowsAnUnreportedChange) {
+  TempDir dir;
+  const auto file = dir / "a.frag";
+  writeFile(file, "base\n");
+  auto buffer = EditorBuffer::open(file);
+  ASSERT_TRUE(buffer.ok());
+  writeFile(file, "theirs\n");
+  const auto revision = buffer->diskRevision();
+  ASSERT_TRUE(buffer->save().ok());
+  EXPECT_EQ(readFile(file), "theirs\n");
+  EXPECT_EQ(buffer->text(), "theirs\n");
+  EXPECT_FALSE(buffer->inConflict());
+  EXPECT_GT(buffer->diskRevision(), revision) << "the widget must be told to take the new text";
+}
+
+TEST(EditorBuffer, SaveAfterTheFileWasDeletedWritesItAgain) {
+  TempDir dir;
+  const auto file = dir / "a.frag";
+  writeFile(file, "base\n");
+  auto buffer = EditorBuffer::open(file);
+  ASSERT_TRUE(buffer.ok());
+  buffer->setText("mine\n");
+  fs::remove(file);
+  ASSERT_TRUE(buffer->save().ok());
+  EXPECT_EQ(readFile(file), "mine\n");
+}
+
+TEST(EditorBuffer, SaveRefusesWhenTheFileBecameBinary) {
+  TempDir dir;
+  const auto file = dir / "a.frag";
+  writeFile(file, "base\n");
+  auto buffer = EditorBuffer::open(file);
+  ASSERT_TRUE(buffer.ok());
+  buffer->setText("mine\n");
+  writeFile(file, std::string("\x89PNG\0\0", 6));
+  const auto saved = buffer->save();
+  ASSERT_FALSE(saved.ok());
+  EXPECT_NE(saved.error().find("NUL"), std::string::npos) << saved.error();
+  EXPECT_EQ(readFile(file).size(), 6u);
+}
+
+TEST(EditorBuffer, DiskBackAtTheBaseEndsTheConflict) {
+  TempDir dir;
+  const auto file = dir / "a.frag";
+  writeFile(file, "base\n");
+  auto buffer = EditorBuffer::open(file);
+  ASSERT_TRUE(buffer.ok());
+  buffer->setText("mine\n");
+  ASSERT_EQ(buffer->onDiskChanged("theirs\n"), DiskChange::Conflict);
+  EXPECT_EQ(buffer->onDiskChanged("base\n"), DiskChange::Ours);
+  EXPECT_FALSE(buffer->inConflict());
   EXPECT_EQ(buffer->text(), "mine\n");
   EXPECT_TRUE(buffer->dirty());
 }
 
-TEST(EditorBuffer, SavingDuringAConflictResolvesItWithOurText) {
+TEST(EditorBuffer, ReloadsCountAsDiskRevisions) {
   TempDir dir;
   const auto file = dir / "a.frag";
-  writeFile(file, "base\n");
+  writeFile(file, "one\n");
   auto buffer = EditorBuffer::open(file);
   ASSERT_TRUE(buffer.ok());
-  buffer->text() = "mine\n";
-  ASSERT_EQ(buffer->onDiskChanged("theirs\n"), DiskChange::Conflict);
-  ASSERT_TRUE(buffer->save().ok());
-  EXPECT_FALSE(buffer->inConflict());
-  EXPECT_FALSE(buffer->dirty());
-  EXPECT_EQ(readFile(file), "mine\n");
+  const auto r0 = buffer->diskRevision();
+  ASSERT_EQ(buffer->onDiskChanged("two\n"), DiskChange::Reloaded);
+  const auto r1 = buffer->diskRevision();
+  EXPECT_GT(r1, r0);
+  buffer->setText("mine\n");
+  EXPECT_EQ(buffer->diskRevision(), r1) << "the user's own edits are not disk revisions";
+  ASSERT_EQ(buffer->onDiskChanged("three\n"), DiskChange::Conflict);
+  EXPECT_EQ(buffer->diskRevision(), r1);
+  buffer->reloadFromDisk();
+  EXPECT_GT(buffer->diskRevision(), r1);
+  EXPECT_EQ(buffer->text(), "three\n");
 }
 
 TEST(EditorBuffer, FailedSaveKeepsTheEditsAndSaysWhy) {
@@ -327,7 +421,7 @@ TEST(EditorBuffer, FailedSaveKeepsTheEditsAndSaysWhy) {
   writeFile(file, "base\n");
   auto buffer = EditorBuffer::open(file);
   ASSERT_TRUE(buffer.ok());
-  buffer->text() = "mine\n";
+  buffer->setText("mine\n");
   fs::remove_all(sub);
   const auto saved = buffer->save();
   ASSERT_FALSE(saved.ok());

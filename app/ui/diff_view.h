@@ -1,0 +1,27 @@
+#pragma once
+// "Show the difference": what the disk holds beside what the editor holds,
+// side by side, with the changed lines coloured (ImGuiColorTextEdit's
+// TextDiff). It shows the two texts as they were when it opened, so it does
+// not jump while the user reads it; reopening takes the current ones.
+#include <memory>
+#include <string>
+
+namespace ps::ui {
+
+class DiffView {
+ public:
+  DiffView(const std::string& disk, const std::string& mine);
+  ~DiffView();
+  DiffView(const DiffView&) = delete;
+  DiffView& operator=(const DiffView&) = delete;
+
+  enum class Answer { None, Overwrite, Reload, Close };
+  // Draws the window; the user's answer, if any, this frame.
+  Answer draw(const std::string& fileName);
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace ps::ui
