@@ -23,6 +23,7 @@ IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::Fi
       reloader_(scene, watcher),
       ws_(scene, reloader_, watcher.modeDescription()),
       imgui_(window.native()),
+      itemMap_(ItemMap::fromEnvironment()),
       samples_(samples) {
   // Start with the fragment shader open: that is what people edit first.
   ws_.open(scene.shaders().sources().fragment);
@@ -33,8 +34,10 @@ IdeApp::~IdeApp() { window_.setInputHandler(nullptr); }
 
 Status IdeApp::edit(const std::filesystem::path& file, int line, int column) {
   std::string why;
-  EditorTab* tab = ws_.openAt(file, std::max(line, 1), column, &why);
-  if (tab == nullptr) return fail(why);
+  if (ws_.open(file, &why) == nullptr) return fail(why);
+  // The cursor and the keyboard go there once the panels have their places
+  // (run): a focus asked for before docking settles goes to the wrong window.
+  startPlaces_.push_back({file, std::max(line, 1), column});
   return {};
 }
 
@@ -113,6 +116,8 @@ int IdeApp::run() {
   // places in the second frame, and ImGui finds what is under the pointer
   // from the frame before; a click queued earlier would miss its button.
   for (int i = 0; i < 2; ++i) frame();
+  for (const auto& place : startPlaces_) ws_.openAt(place.file, place.line, place.column);
+  startPlaces_.clear();
   for (;;) {
     if (window_.shouldClose()) {
       if (!ws_.anyDirty() || quitConfirmed_) break;
@@ -159,6 +164,7 @@ void IdeApp::frame() {
   window_.framebufferSize(width, height);
   render::clearWindowFramebuffer(width, height);
   imgui_.endFrame();
+  if (itemMap_) itemMap_->endFrame();
   if (exportPending_) runPendingExport();
   if (screenshotPending_) saveScreenshot();
   if (step.shadersRebuilt) render::finishGpuWork();  // the latency ends when the frame exists

@@ -24,6 +24,7 @@
 #include "ui/export_runner.h"
 #include "ui/frame_stats.h"
 #include "ui/imgui_layer.h"
+#include "ui/item_map.h"
 #include "ui/viewer_controls.h"
 #include "ui/viewport_panel.h"
 #include "ui/workspace.h"
@@ -83,6 +84,7 @@ class IdeApp final : public platform::InputHandler {
   live::LiveReloader reloader_;
   Workspace ws_;
   ImGuiLayer imgui_;
+  std::unique_ptr<ItemMap> itemMap_;  // after imgui_: it leaves the context first
   DockLayout dock_;
   int samples_;
   render::OrbitCamera camera_;
@@ -105,6 +107,11 @@ class IdeApp final : public platform::InputHandler {
   int framesPending_ = 2;
   ViewportFrame viewport_;  // where the viewport is this frame, and its focus
   std::vector<InputEvent> input_;
+  struct Place {
+    std::filesystem::path file;
+    int line = 1, column = 0;
+  };
+  std::vector<Place> startPlaces_;  // --edit's places, applied once the layout exists
   FrameStats stats_;
   live::TimeControl time_;
   ExportPanelState exportPanel_;

@@ -41,6 +41,7 @@ GuiSession::GuiSession(const std::filesystem::path& workDir, const std::vector<s
   if (pid_ == 0) {
     if (chdir(dir_.c_str()) != 0) _exit(127);
     if (setenv("XDG_CONFIG_HOME", configDir().c_str(), 1) != 0) _exit(127);
+    if (setenv("PS_UI_MAP", itemMapFile().c_str(), 1) != 0) _exit(127);
     const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
@@ -129,6 +130,66 @@ void GuiSession::drag(int button, int fromX, int fromY, int toX, int toY) {
   }
   xdotool("mouseup " + b);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
+}
+
+namespace {
+
+struct MapLine {
+  std::string kind, name, window;
+  ScreenRect rect;
+};
+
+std::vector<MapLine> readItemMap(const std::filesystem::path& file) {
+  std::vector<MapLine> lines;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    MapLine m;
+    std::string numbers;
+    if (!std::getline(fields, m.kind, '\t') || !std::getline(fields, m.name, '\t') ||
+        !std::getline(fields, numbers, '\t'))
+      continue;
+    std::getline(fields, m.window);
+    std::stringstream n(numbers);
+    n >> m.rect.x0 >> m.rect.y0 >> m.rect.x1 >> m.rect.y1;
+    lines.push_back(m);
+  }
+  return lines;
+}
+
+bool labelMatches(const std::string& name, const std::string& label) {
+  return name == label || name.rfind(label + "##", 0) == 0;
+}
+
+}  // namespace
+
+std::optional<ScreenRect> GuiSession::findItem(const std::string& label, const std::string& window) const {
+  for (const MapLine& m : readItemMap(itemMapFile())) {
+    if (m.kind == "item" && labelMatches(m.name, label) && m.window.rfind(window, 0) == 0 && m.rect.x1 > m.rect.x0)
+      return m.rect;
+  }
+  return std::nullopt;
+}
+
+std::optional<ScreenRect> GuiSession::findWindow(const std::string& name) const {
+  for (const MapLine& m : readItemMap(itemMapFile())) {
+    if (m.kind == "window" && m.name.rfind(name, 0) == 0) return m.rect;
+  }
+  return std::nullopt;
+}
+
+bool GuiSession::clickItem(const std::string& label, const std::string& window, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::optional<ScreenRect> r;
+  while (!(r = findItem(label, window))) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  moveMouse(r->centreX(), r->centreY());
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // ImGui finds the hovered item a frame later
+  drag(1, r->centreX(), r->centreY(), r->centreX(), r->centreY());
+  return true;
 }
 
 bool GuiSession::capture(const std::filesystem::path& png) {

@@ -11,6 +11,13 @@
 
 namespace ps::test {
 
+// A rectangle in the window's pixels, as the program's item map gives it.
+struct ScreenRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int centreX() const { return int((x0 + x1) / 2); }
+  int centreY() const { return int((y0 + y1) / 2); }
+};
+
 class GuiSession {
  public:
   // Why GUI tests cannot run here (no display, no xdotool), or nullopt.
@@ -40,6 +47,17 @@ class GuiSession {
   bool waitForExit(std::chrono::seconds timeout);
   // Presses button (1 left, 3 right) at from, moves to `to` in steps, releases.
   void drag(int button, int fromX, int fromY, int toX, int toY);
+
+  // From the program's item map (PS_UI_MAP, app/ui/item_map.h), as of its
+  // last frame: the item whose label is `label` (or starts with label + "##"
+  // or "###") in a window whose name starts with `window`, or a window whose
+  // name starts with `name`.
+  std::optional<ScreenRect> findItem(const std::string& label, const std::string& window = "") const;
+  std::optional<ScreenRect> findWindow(const std::string& name) const;
+  // Waits up to timeout for the item to appear, then left-clicks its centre.
+  bool clickItem(const std::string& label, const std::string& window = "",
+                 std::chrono::seconds timeout = std::chrono::seconds(20));
+  std::filesystem::path itemMapFile() const { return dir_ / "ui_map.txt"; }
 
   // Grabs what the window shows right now (UI included) as PNG.
   bool capture(const std::filesystem::path& png);

@@ -1,0 +1,35 @@
+#pragma once
+// Where every labelled item and every window is on the screen, written to
+// the file that PS_UI_MAP names after each frame that moved or changed one.
+// GUI tests read it to click a button by its label ("Overwrite") or a panel
+// by its name, so they keep working when a font, a style or the layout
+// changes; nothing is recorded when the variable is unset.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <ps_item_hook.h>
+
+namespace ps::ui {
+
+class ItemMap final : public PsItemHook {
+ public:
+  // The map PS_UI_MAP asks for, attached to the current ImGui context; null
+  // when the variable is unset or empty.
+  static std::unique_ptr<ItemMap> fromEnvironment();
+  explicit ItemMap(std::filesystem::path file);
+  ~ItemMap() override;
+  ItemMap(const ItemMap&) = delete;
+  ItemMap& operator=(const ItemMap&) = delete;
+
+  void onItem(ImGuiID id, const char* label, const ImRect& rect, const ImGuiWindow* window) override;
+  // After ImGui::Render: adds the windows and writes the file if it changed.
+  void endFrame();
+
+ private:
+  std::filesystem::path file_;
+  std::string frame_;    // this frame's lines so far
+  std::string written_;  // what the file holds
+};
+
+}  // namespace ps::ui
