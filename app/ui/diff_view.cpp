@@ -16,6 +16,7 @@ DiffView::DiffView(const std::string& disk, const std::string& mine) : s_(std::m
   s_->diff.SetLanguage(TextEditor::Language::Glsl());
   s_->diff.SetPalette(TextEditor::GetDarkPalette());
   s_->diff.SetSideBySideMode(true);
+  s_->diff.SetShowWhitespacesEnabled(false);
   s_->diff.SetText(disk, mine);
 }
 

@@ -180,15 +180,21 @@ std::optional<ScreenRect> GuiSession::findWindow(const std::string& name) const 
 }
 
 bool GuiSession::clickItem(const std::string& label, const std::string& window, std::chrono::seconds timeout) {
+  // A window that has just appeared is laid out over its first frames (its
+  // size is measured, then it moves into place): click only once the item
+  // has stayed put for two looks at the map.
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::optional<ScreenRect> r;
-  while (!(r = findItem(label, window))) {
+  std::optional<ScreenRect> last;
+  for (;;) {
     if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    const auto r = findItem(label, window);
+    if (r && last && r->x0 == last->x0 && r->y0 == last->y0 && r->x1 == last->x1 && r->y1 == last->y1) break;
+    last = r;
   }
-  moveMouse(r->centreX(), r->centreY());
+  moveMouse(last->centreX(), last->centreY());
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // ImGui finds the hovered item a frame later
-  drag(1, r->centreX(), r->centreY(), r->centreX(), r->centreY());
+  drag(1, last->centreX(), last->centreY(), last->centreX(), last->centreY());
   return true;
 }
 

@@ -161,7 +161,10 @@ void EditorDisk::dirtyBufferConflicts(bool focused) {
     ASSERT_TRUE(waitFor([&] { return app->findWindow("Difference").has_value(); }, std::chrono::seconds(20)));
     if (const char* out = std::getenv("PS_SCREENSHOT_OUT")) app->capture(out);
     ASSERT_TRUE(app->clickItem("Overwrite with mine", "Difference"));
-    EXPECT_TRUE(savedAs("// mine\n" + original_)) << readFile(frag_).substr(0, 200);
+    const bool overwritten = savedAs("// mine\n" + original_);
+    if (!overwritten) app->capture(dir_ / "not-overwritten.png");
+    EXPECT_TRUE(overwritten) << "see " << (dir_ / "not-overwritten.png") << "; the file holds:\n"
+                             << readFile(frag_).substr(0, 200);
     EXPECT_TRUE(waitFor([&] { return !app->findWindow("Difference").has_value(); }, std::chrono::seconds(10)));
     EXPECT_FALSE(app->findItem("Overwrite", "Editor").has_value()) << "the conflict bar stayed after Overwrite";
   } else {

@@ -1,7 +1,7 @@
 // Typing into the editor faster than the IDE draws: in a large window (1600x
 // 1000) with an animated, multisampled scene, llvmpipe takes longer per frame
-// than xdotool between keys, so several keys (and a press and release of the
-// same key) land within one frame. ImGui's input queue must hand every one of
+// than xdotool between keys (200 of them, 12 ms apart), so several keys (and
+// a press and release of the same key) land within one frame. ImGui's input queue must hand every one of
 // them to the editor, in order: characters, Return, BackSpace and, at the
 // end of the burst, Ctrl+S. The file on disk must then hold exactly the text
 // typed. Quitting afterwards writes the window layout under XDG_CONFIG_HOME.
@@ -71,18 +71,25 @@ TEST_F(EditorTyping, BurstFasterThanTheFrameRateArrivesWhole) {
   app.drag(1, x, y, x, y);
   app.key("ctrl+End");
 
-  // 107 keystrokes, 12 ms apart, all inside comments so the shader still
-  // builds. Return goes as a key of its own: xdotool types a newline in text
-  // as Linefeed, a key GLFW does not know.
+  // 200 keystrokes and more, 12 ms apart, all inside comments so the shader
+  // still builds. Return goes as a key of its own: xdotool types a newline
+  // in text as Linefeed, a key GLFW does not know.
   const std::vector<std::string> burst = {
       "@Return", "// burst one the quick brown fox", "@BackSpace", "@BackSpace", "@BackSpace", "cat jumps",
       "@Return", "// line two 0123456789",           "@BackSpace", "@Return", "// three abcdefghijklmnopqrstuvwxyz",
+      "@Return", "// four: over the lazy dog, again and again", "@BackSpace", "@BackSpace", "@BackSpace",
+      "@BackSpace", "@BackSpace", "and once more", "@Return", "// five ABCDEFGHIJKLMNOPQRSTUVWXYZ 9876543210",
       "@Return", "@ctrl+s"};
+  int keys = 0;
+  for (const auto& part : burst) keys += part.front() == '@' ? 1 : int(part.size());
+  ASSERT_GE(keys, 200);
   app.typeBurst(burst, 12);
   const std::string typed =
       "\n// burst one the quick brown cat jumps"
       "\n// line two 012345678"
-      "\n// three abcdefghijklmnopqrstuvwxyz\n";
+      "\n// three abcdefghijklmnopqrstuvwxyz"
+      "\n// four: over the lazy dog, again and and once more"
+      "\n// five ABCDEFGHIJKLMNOPQRSTUVWXYZ 9876543210\n";
   const bool saved = waitFor([&] { return readFile(frag) != original; }, std::chrono::seconds(60));
   ASSERT_TRUE(saved) << "Ctrl+S at the end of the burst saved nothing; program log:\n" << app.log();
   // The save is one write of the whole buffer; give a slow frame time to finish it.
