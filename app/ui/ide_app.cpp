@@ -164,7 +164,16 @@ void IdeApp::frame() {
   window_.framebufferSize(width, height);
   render::clearWindowFramebuffer(width, height);
   imgui_.endFrame();
-  if (itemMap_) itemMap_->endFrame();
+  if (itemMap_) {
+    for (const auto& tab : ws_.tabs) {
+      itemMap_->state("tab " + tab.buffer.path().filename().string(),
+                      "dirty=" + std::to_string(tab.buffer.dirty()) + " conflict=" +
+                          std::to_string(tab.buffer.inConflict()) + " revision=" + std::to_string(tab.buffer.diskRevision()) +
+                          " line=" + std::to_string(tab.editor.cursor().line) +
+                          " column=" + std::to_string(tab.editor.cursor().column));
+    }
+    itemMap_->endFrame();
+  }
   if (exportPending_) runPendingExport();
   if (screenshotPending_) saveScreenshot();
   if (step.shadersRebuilt) render::finishGpuWork();  // the latency ends when the frame exists

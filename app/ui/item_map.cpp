@@ -49,6 +49,10 @@ void ItemMap::onItem(ImGuiID, const char* label, const ImRect& rect, const ImGui
   appendLine(frame_, "item", label, rect, window != nullptr ? window->Name : "");
 }
 
+void ItemMap::state(const std::string& key, const std::string& value) {
+  frame_ += "state\t" + key + "\t" + value + "\n";
+}
+
 void ItemMap::endFrame() {
   for (const ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
     if (!w->WasActive || w->Hidden) continue;

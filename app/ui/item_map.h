@@ -3,7 +3,9 @@
 // the file that PS_UI_MAP names after each frame that moved or changed one.
 // GUI tests read it to click a button by its label ("Overwrite") or a panel
 // by its name, so they keep working when a font, a style or the layout
-// changes; nothing is recorded when the variable is unset.
+// changes; nothing is recorded when the variable is unset. A few facts that
+// no label shows (an editor tab's state) go in too, so a test can wait for
+// exactly what it needs instead of sleeping.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -23,6 +25,9 @@ class ItemMap final : public PsItemHook {
   ItemMap& operator=(const ItemMap&) = delete;
 
   void onItem(ImGuiID id, const char* label, const ImRect& rect, const ImGuiWindow* window) override;
+  // A fact about the program's state this frame that no widget shows as a
+  // label (an editor tab's dirty and conflict flags), as "state KEY VALUE".
+  void state(const std::string& key, const std::string& value);
   // After ImGui::Render: adds the windows and writes the file if it changed.
   void endFrame();
 

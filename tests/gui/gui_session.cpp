@@ -179,6 +179,16 @@ std::optional<ScreenRect> GuiSession::findWindow(const std::string& name) const 
   return std::nullopt;
 }
 
+std::optional<std::string> GuiSession::state(const std::string& key) const {
+  std::ifstream in(itemMapFile());
+  std::string line;
+  const std::string prefix = "state\t" + key + "\t";
+  while (std::getline(in, line)) {
+    if (line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
+  }
+  return std::nullopt;
+}
+
 bool GuiSession::clickItem(const std::string& label, const std::string& window, std::chrono::seconds timeout) {
   // A window that has just appeared is laid out over its first frames (its
   // size is measured, then it moves into place): click only once the item

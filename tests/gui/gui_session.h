@@ -54,6 +54,8 @@ class GuiSession {
   // name starts with `name`.
   std::optional<ScreenRect> findItem(const std::string& label, const std::string& window = "") const;
   std::optional<ScreenRect> findWindow(const std::string& name) const;
+  // A "state" line of the map (ItemMap::state), e.g. "tab phong.frag".
+  std::optional<std::string> state(const std::string& key) const;
   // Waits up to timeout for the item to appear, then left-clicks its centre.
   bool clickItem(const std::string& label, const std::string& window = "",
                  std::chrono::seconds timeout = std::chrono::seconds(20));

@@ -40,8 +40,21 @@ void writeFile(const fs::path& file, const std::string& text) {
   out << text;
 }
 
-// Long enough for the watcher, a rebuild and a frame or two at 1600x1000.
+// For what leaves no trace to wait on (a save that must not happen).
 void settle() { std::this_thread::sleep_for(std::chrono::milliseconds(2500)); }
+
+// One field ("dirty", "conflict", "revision", "line", "column") of the
+// editor tab's state in the item map, or -1.
+int tabField(const GuiSession& app, const std::string& field) {
+  const auto state = app.state("tab phong.frag");
+  if (!state) return -1;
+  const auto at = state->find(field + "=");
+  return at == std::string::npos ? -1 : std::atoi(state->c_str() + at + field.size() + 1);
+}
+
+bool waitForTab(const GuiSession& app, const std::string& field, int value) {
+  return waitFor([&] { return tabField(app, field) == value; }, std::chrono::seconds(30));
+}
 
 // Line n (1-based) of text, without its newline.
 std::string lineOf(const std::string& text, int n) {
@@ -126,8 +139,12 @@ void EditorDisk::cleanBufferFollows(bool focused) {
   ASSERT_TRUE(app->hasWindow()) << app->log();
   clickCode(*app);
   if (!focused) clickAway(*app);
+  const int revision = tabField(*app, "revision");
   outsideEdit();
-  settle();
+  ASSERT_TRUE(waitFor([&] { return tabField(*app, "revision") > revision; }, std::chrono::seconds(30)))
+      << "the tab never took the outside edit; log:\n" << app->log();
+  EXPECT_EQ(tabField(*app, "dirty"), 0);
+  EXPECT_EQ(tabField(*app, "conflict"), 0);
   if (!focused) clickCode(*app);
   typeAtTop(*app, "// after the outside edit");
   app->key("ctrl+s");
@@ -146,10 +163,10 @@ void EditorDisk::dirtyBufferConflicts(bool focused) {
   typeAtTop(*app, "// mine");
   // Until the keys are in the buffer it is clean, and a clean buffer
   // rightly follows the disk: the outside edit must come after them.
-  settle();
+  ASSERT_TRUE(waitForTab(*app, "dirty", 1)) << app->log();
   if (!focused) clickAway(*app);
   outsideEdit();
-  settle();
+  ASSERT_TRUE(waitForTab(*app, "conflict", 1)) << "no conflict; log:\n" << app->log();
   ASSERT_TRUE(waitFor([&] { return app->findItem("Overwrite", "Editor").has_value(); }, std::chrono::seconds(20)))
       << "no conflict bar; log:\n" << app->log();
   if (focused) {
@@ -170,7 +187,8 @@ void EditorDisk::dirtyBufferConflicts(bool focused) {
   } else {
     EXPECT_EQ(readFile(frag_), outside_);
     ASSERT_TRUE(app->clickItem("Reload from disk", "Editor"));
-    settle();
+    ASSERT_TRUE(waitForTab(*app, "conflict", 0));
+    EXPECT_EQ(tabField(*app, "dirty"), 0);
     EXPECT_EQ(readFile(frag_), outside_) << "Reload from disk must not write";
     clickCode(*app);
     typeAtTop(*app, "// after reload");
@@ -201,7 +219,8 @@ TEST_F(EditorDisk, LogRowPutsTheCursorOnTheLine) {
   ASSERT_GT(column, 0) << log;
 
   ASSERT_TRUE(app->clickItem("##row", "Log")) << "no Log row; log:\n" << app->log();
-  settle();
+  ASSERT_TRUE(waitForTab(*app, "line", line)) << "the cursor never went to line " << line;
+  EXPECT_EQ(tabField(*app, "column"), column);
   app->typeBurst({"Q"}, 20);
   app->key("ctrl+s");
   ASSERT_TRUE(waitFor([&] { return readFile(frag_) != broken; }, std::chrono::seconds(20))) << app->log();
@@ -214,7 +233,8 @@ TEST_F(EditorDisk, LogRowPutsTheCursorOnTheLine) {
 TEST_F(EditorDisk, EditFlagOpensAtLineAndColumn) {
   auto app = start({"--edit", "shaders/phong.frag:3:4"});
   ASSERT_TRUE(app->hasWindow()) << app->log();
-  settle();
+  ASSERT_TRUE(waitForTab(*app, "line", 3)) << app->log();
+  EXPECT_EQ(tabField(*app, "column"), 4);
   app->typeBurst({"Q"}, 20);
   app->key("ctrl+s");
   ASSERT_TRUE(waitFor([&] { return readFile(frag_) != original_; }, std::chrono::seconds(20))) << app->log();

@@ -1,0 +1,172 @@
+// The editor widget and the buffer, in step (ui::CodeEditor), under ImGui's
+// null backend: a disk change to a clean buffer replaces only the lines that
+// differ, as one undoable edit, with the cursor kept on its line; typing
+// reaches the buffer through draw(); marks go on the lines named; goTo
+// clamps to the text. Typing is fed through ImGui's input queue.
+#include <gtest/gtest.h>
+
+#include <imgui.h>
+
+#include <cfloat>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "temp_dir.h"
+#include "ui/code_editor.h"
+#include "watch/editor_buffer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ps::live::EditorBuffer;
+using ps::ui::CodeEditor;
+
+class CodeEditorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    context_ = ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.LogFilename = nullptr;
+    io.DisplaySize = ImVec2(800, 600);
+    io.DeltaTime = 1.0f / 60.0f;
+    io.BackendFlags |= ImGuiBackendFlags_RendererHasTextures;
+    io.AddMousePosEvent(-FLT_MAX, -FLT_MAX);
+  }
+  void TearDown() override { ImGui::DestroyContext(context_); }
+
+  // One frame with the editor filling a window; true when it reported an edit.
+  bool frame(CodeEditor& editor) {
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImGui::GetIO().DisplaySize);
+    ImGui::Begin("test", nullptr, ImGuiWindowFlags_NoSavedSettings);
+    const bool changed = editor.draw("##code", ImGui::GetContentRegionAvail());
+    ImGui::End();
+    ImGui::Render();
+    return changed;
+  }
+
+  EditorBuffer bufferWith(const std::string& text) {
+    const fs::path file = dir_ / "a.frag";
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
+    auto b = EditorBuffer::open(file);
+    EXPECT_TRUE(b.ok());
+    return std::move(*b);
+  }
+
+  ImGuiContext* context_ = nullptr;
+  ps::test::TempDir dir_{"ps_code_editor"};
+};
+
+TEST_F(CodeEditorTest, TakesTheBufferText) {
+  auto buffer = bufferWith("one\ntwo\nthree\n");
+  CodeEditor editor;
+  editor.follow(buffer);
+  frame(editor);
+  EXPECT_EQ(editor.text(), "one\ntwo\nthree\n");
+  EXPECT_EQ(editor.lineCount(), 4);
+}
+
+TEST_F(CodeEditorTest, DiskChangeReplacesOnlyTheChangedLinesAndKeepsTheCursorLine) {
+  auto buffer = bufferWith("a\nb\nc\nd\ne\n");
+  CodeEditor editor;
+  editor.follow(buffer);
+  frame(editor);
+  editor.goTo(5, 1);  // on "e"
+  frame(editor);
+  ASSERT_EQ(editor.cursor().line, 5);
+  // Two lines inserted after "a", "c" changed.
+  ASSERT_EQ(buffer.onDiskChanged("a\nx\ny\nb\nC\nd\ne\n"), EditorBuffer::DiskChange::Reloaded);
+  editor.follow(buffer);
+  frame(editor);
+  EXPECT_EQ(editor.text(), "a\nx\ny\nb\nC\nd\ne\n");
+  EXPECT_EQ(editor.cursor().line, 7) << "the cursor stays on its line (\"e\"), two lines further down";
+  // One edit in the history: undo brings the text the editor had back.
+  ASSERT_TRUE(editor.canUndo());
+  editor.undo();
+  EXPECT_EQ(editor.text(), "a\nb\nc\nd\ne\n");
+}
+
+TEST_F(CodeEditorTest, DiskChangeThatCutsTheEndOrEverything) {
+  auto buffer = bufferWith("keep\ncut one\ncut two");
+  CodeEditor editor;
+  editor.follow(buffer);
+  frame(editor);
+  ASSERT_EQ(buffer.onDiskChanged("keep"), EditorBuffer::DiskChange::Reloaded);
+  editor.follow(buffer);
+  EXPECT_EQ(editor.text(), "keep");
+  ASSERT_EQ(buffer.onDiskChanged(""), EditorBuffer::DiskChange::Reloaded);
+  editor.follow(buffer);
+  EXPECT_EQ(editor.text(), "");
+  ASSERT_EQ(buffer.onDiskChanged("new\nlines\n"), EditorBuffer::DiskChange::Reloaded);
+  editor.follow(buffer);
+  EXPECT_EQ(editor.text(), "new\nlines\n");
+  ASSERT_EQ(buffer.onDiskChanged("new\nlines\nat the end\n"), EditorBuffer::DiskChange::Reloaded);
+  editor.follow(buffer);
+  EXPECT_EQ(editor.text(), "new\nlines\nat the end\n");
+  ASSERT_EQ(buffer.onDiskChanged("first\nnew\nlines\nat the end\n"), EditorBuffer::DiskChange::Reloaded);
+  editor.follow(buffer);
+  EXPECT_EQ(editor.text(), "first\nnew\nlines\nat the end\n");
+}
+
+TEST_F(CodeEditorTest, MultiByteCharactersCountAsOneGlyph) {
+  auto buffer = bufferWith("// \xc3\xa9t\xc3\xa9\n// fin");
+  CodeEditor editor;
+  editor.follow(buffer);
+  frame(editor);
+  ASSERT_EQ(buffer.onDiskChanged("// \xc3\xa9t\xc3\xa9"), EditorBuffer::DiskChange::Reloaded);
+  editor.follow(buffer);
+  EXPECT_EQ(editor.text(), "// \xc3\xa9t\xc3\xa9");
+}
+
+TEST_F(CodeEditorTest, TypingReachesTheCallerAndFollowDoesNotUndoIt) {
+  auto buffer = bufferWith("void main() {}\n");
+  CodeEditor editor;
+  editor.follow(buffer);
+  editor.goTo(1, 1);
+  frame(editor);  // takes the focus
+  frame(editor);
+  ImGui::GetIO().AddInputCharactersUTF8("// hi ");
+  bool changed = false;
+  for (int i = 0; i < 3; ++i) changed = frame(editor) || changed;
+  ASSERT_TRUE(changed) << "typed text was not reported";
+  buffer.setText(editor.text());
+  EXPECT_EQ(buffer.text(), "// hi void main() {}\n");
+  EXPECT_TRUE(buffer.dirty());
+  // No disk revision: follow leaves the typed text alone.
+  editor.follow(buffer);
+  EXPECT_EQ(editor.text(), "// hi void main() {}\n");
+}
+
+TEST_F(CodeEditorTest, GoToClampsToTheText) {
+  auto buffer = bufferWith("ab\ncdef\n");
+  CodeEditor editor;
+  editor.follow(buffer);
+  editor.goTo(2, 3);
+  frame(editor);
+  EXPECT_EQ(editor.cursor().line, 2);
+  EXPECT_EQ(editor.cursor().column, 3);
+  editor.goTo(99, 99);
+  frame(editor);
+  EXPECT_EQ(editor.cursor().line, 3);
+  EXPECT_EQ(editor.cursor().column, 1);
+  editor.goTo(2, 99);
+  frame(editor);
+  EXPECT_EQ(editor.cursor().column, 5);
+}
+
+TEST_F(CodeEditorTest, MarkersOnLinesThatExistAndNotBeyond) {
+  auto buffer = bufferWith("a\nb\n");
+  CodeEditor editor;
+  editor.follow(buffer);
+  editor.setMarkers({{2, 1, ps::live::Severity::Error, "bad"},
+                     {2, 3, ps::live::Severity::Warning, "also"},
+                     {40, 1, ps::live::Severity::Error, "past the end"}});
+  // Drawing the marks (and their hover) must not trip an ImGui assert.
+  for (int i = 0; i < 3; ++i) frame(editor);
+  EXPECT_EQ(editor.text(), "a\nb\n");
+}
+
+}  // namespace
