@@ -10,6 +10,11 @@ namespace ps {
 // names which, and what each keeps.
 enum class ImageFormat { Png, Jpeg, Exr, Tiff, Hdr };
 
+// How much of the scene record (export/scene_record.h) an image carries:
+// every path as it is on this machine, the paths relative to the image (or
+// to the home folder, as ~), or no record at all.
+enum class RecordLevel { Full, Relative, None };
+
 struct OutputSpec {
   int width = 0;
   int height = 0;
@@ -19,6 +24,7 @@ struct OutputSpec {
   ImageFormat format = ImageFormat::Png;
   int bits = 0;              // bits per channel; 0: the format's default (io::WriteOptions)
   int jpegQuality = 95;      // 1..100
+  RecordLevel record = RecordLevel::Relative;  // what the image's metadata tells of the files
 };
 
 }  // namespace ps

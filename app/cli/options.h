@@ -68,6 +68,10 @@ struct RenderOptions {
   double fps = 30.0;
   ReadbackChoice readback = ReadbackChoice::Async;
   std::string fromImage;       // render again from this image's metadata
+  // --from-image: read files the record names outside the image's folder
+  // tree and the current folder's (a record is a stranger's input).
+  bool allowOutsidePaths = false;
+  RecordLevel record = RecordLevel::Relative;  // what the written image's record tells of its files
   bool quiet = false;          // no "wrote ..." line and no progress line on success
 };
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "base/image.h"
+#include "base/value_limits.h"
 #include "cli/option_checks.h"
 #include "cli/options.h"
 #include "cli/window_help.h"
@@ -64,10 +65,10 @@ void addUniformOverrides(CLI::App& app, UniformOverrides& u) {
 
 void addRenderQuality(CLI::App& app, int& samples, int& planeQuads) {
   app.add_option("--samples", samples, "multisample antialiasing: 0 or 1 (off), 2, 4, 8 or 16")
-      ->check(oneOf({0, 1, 2, 4, 8, 16}))
+      ->check(oneOf(kSampleChoices))
       ->capture_default_str();
   app.add_option("--plane-quads", planeQuads, "plane tessellation, quads per side")
-      ->check(CLI::Range(1, 2048))
+      ->check(CLI::Range(1, kMaxPlaneQuads))
       ->capture_default_str();
 }
 
@@ -75,7 +76,7 @@ void addRenderQuality(CLI::App& app, int& samples, int& planeQuads) {
 // image's metadata and so excludes every option that would describe it.
 void addExportOptions(CLI::App& cmd, RenderOptions& r) {
   cmd.add_option("--supersample", r.supersample, "draw at N times the size and filter down: 1, 2 or 4")
-      ->check(oneOf({1, 2, 4}))
+      ->check(oneOf(kSupersampleChoices))
       ->capture_default_str();
   cmd.add_flag("--transparent", r.transparent, "transparent background (PNG, EXR, TIFF and raw output)");
   cmd.add_option("--bits", r.bits, "bits per channel: PNG 8|16, EXR 16 (half)|32 (float), TIFF 8|16|32")
@@ -89,11 +90,19 @@ void addExportOptions(CLI::App& cmd, RenderOptions& r) {
   addNamedChoice(cmd, "--readback", r.readback, {{"async", ReadbackChoice::Async}, {"sync", ReadbackChoice::Sync}},
                  "readback", "how sequence frames come back: async (pixel buffers) or sync");
   cmd.add_flag("--quiet", r.quiet, "say nothing on success (errors and warnings are still said)");
+  addNamedChoice(cmd, "--record", r.record,
+                 {{"relative", RecordLevel::Relative}, {"full", RecordLevel::Full}, {"none", RecordLevel::None}},
+                 "record level",
+                 "what the image's metadata tells of its files: relative (default: paths relative to the image, or "
+                 "~/...), full (absolute paths) or none (no record)");
+  cmd.add_flag("--allow-outside-paths", r.allowOutsidePaths,
+               "with --from-image: read files the record names outside the image's folder and the current folder");
   CLI::Option* from =
       cmd.add_option("--from-image", r.fromImage, "render again from the metadata of an image this program wrote");
   for (const char* name : {"VERT", "FRAG", "LIGHTPROBE", "NORMALMAP", "--mesh", "--size", "--time", "--samples",
                            "--plane-quads", "--preset", "--set", "--supersample", "--transparent"})
     from->excludes(cmd.get_option(name));
+  cmd.get_option("--allow-outside-paths")->needs(from);
 }
 
 struct Parser {

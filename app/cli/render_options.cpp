@@ -19,6 +19,7 @@ OutputSpec outputOf(const RenderOptions& options) {
   output.transparent = options.transparent;
   output.bits = options.bits;
   output.jpegQuality = options.quality;
+  output.record = options.record;
   return output;
 }
 

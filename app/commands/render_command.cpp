@@ -46,6 +46,35 @@ int renderStill(const cli::RenderOptions& options, const exporting::ExportSource
   return cli::kExitOk;
 }
 
+// The driver's messages quote the source (`name' undeclared, unexpected
+// 'token'): for a stranger's files the quotes are left out, so nothing the
+// files hold reaches the terminal.
+std::string withoutQuotes(const std::string& message) {
+  std::string out;
+  for (std::size_t i = 0; i < message.size(); ++i) {
+    const char c = message[i];
+    const char close = c == '`' ? '\'' : (c == '\'' || c == '"') ? c : '\0';
+    const std::size_t end = close != '\0' ? message.find(close, i + 1) : std::string::npos;
+    if (end == std::string::npos) {
+      out += c;
+      continue;
+    }
+    out += "(text left out)";
+    i = end;
+  }
+  return out;
+}
+
+std::string buildReport(const live::BuildOutcome& outcome, bool untrusted) {
+  if (!untrusted) return outcome.report();
+  std::string out;
+  for (live::Diagnostic d : outcome.diagnostics) {
+    d.message = withoutQuotes(d.message);
+    out += live::formatDiagnostic(d) + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 int runRender(const cli::RenderOptions& options) {
@@ -55,18 +84,20 @@ int runRender(const cli::RenderOptions& options) {
     return cli::kExitInput;
   }
   for (const auto& warning : job->warnings) say("warning: " + warning);
+  if (!options.quiet)
+    for (const auto& note : job->notes) say("using the " + note);
   auto context = platform::EglContext::create();
   if (!context) {
     say(context.error());
     return cli::kExitEnvironment;
   }
-  auto session = live::SceneSession::load({job->files, job->scene.planeQuads}, io::loadImage);
+  auto session = live::SceneSession::load({job->files, job->scene.planeQuads, job->shaderReader}, io::loadImage);
   if (!session) {
     say(session.error());
     return cli::kExitInput;
   }
   auto& shaders = session->shaders();
-  std::cerr << shaders.lastOutcome().report();
+  std::cerr << buildReport(shaders.lastOutcome(), job->untrustedSources);
   if (!shaders.history().back().ok) {
     say("the shaders do not build; no image written");
     return cli::kExitInput;

@@ -1,7 +1,12 @@
 #include "commands/render_job.h"
 
+#include <cstdlib>
+
 #include "commands/scene_files.h"
+#include "export/record_paths.h"
 #include "export/scene_record.h"
+#include "shader/glsl_sniff.h"
+#include "watch/text_file.h"
 #include "io/image_io.h"
 
 namespace ps::commands {
@@ -33,36 +38,82 @@ Result<exporting::SceneRecord> readRecord(const std::string& image) {
 
 }  // namespace
 
+namespace {
+
+std::filesystem::path homeFolder() {
+  const char* home = std::getenv("HOME");
+  return home != nullptr ? std::filesystem::path(home) : std::filesystem::path();
+}
+
+std::filesystem::path absoluteFolderOf(const std::string& image) {
+  std::error_code ec;
+  return std::filesystem::absolute(image, ec).parent_path().lexically_normal();
+}
+
+// The shader reader for a record's files: inside the allowed folders (or
+// anywhere with --allow-outside-paths), text, and GLSL by its look. Its
+// messages name the file and never quote it.
+live::FileReader recordShaderReader(std::filesystem::path imageDir, std::filesystem::path currentDir, bool allowOutside) {
+  return [imageDir, currentDir, allowOutside](const std::filesystem::path& file) -> Result<std::string> {
+    if (!allowOutside && !exporting::isWithin(file, imageDir) && !exporting::isWithin(file, currentDir))
+      return fail(file.string() + " is outside the image's folder and the current folder; not read (the record "
+                                  "is the image maker's choice: --allow-outside-paths reads it)");
+    auto text = live::readTextFileAs(file, "GLSL text");
+    if (!text) return text;
+    if (!live::looksLikeGlsl(*text)) return fail(file.string() + " does not look like GLSL source; not compiled");
+    return text;
+  };
+}
+
+}  // namespace
+
 Result<RenderJob> jobFromImage(const cli::RenderOptions& options) {
   const std::string& image = options.fromImage;
   auto record = readRecord(image);
   if (!record) return fail(record.error());
+  const std::filesystem::path imageDir = absoluteFolderOf(image);
+  std::error_code ec;
+  const std::filesystem::path currentDir = std::filesystem::current_path(ec);
+  const std::filesystem::path home = homeFolder();
   RenderJob job;
-  std::string missing;
+  std::string missing, outside;
+  const auto add = [](std::string& list, const std::string& line) { list += (list.empty() ? "" : "\n") + line; };
+  // Every recorded file, found and checked before anything is read: the
+  // record's own paths become the ones found, for the hash check after.
+  for (exporting::FileRecord& f : record->files) {
+    const exporting::FoundFile found = exporting::findRecordedFile(f.path, imageDir, currentDir, home);
+    if (found.path.empty()) {
+      add(missing, "the " + f.role + " " + f.path + " is gone");
+      continue;
+    }
+    if (found.outside && !options.allowOutsidePaths) add(outside, "  " + f.role + " " + found.path.string());
+    job.notes.push_back(f.role + " " + found.path.string() + " (" + found.how + ")");
+    f.path = found.path.string();
+  }
   auto file = [&](const char* role, std::filesystem::path& out) {
     const exporting::FileRecord* f = record->find(role);
-    if (f == nullptr) {
-      missing += std::string(missing.empty() ? "" : "\n") + image + ": the record names no " + role;
-      return;
-    }
-    std::error_code ec;
-    if (!std::filesystem::exists(f->path, ec))
-      missing += std::string(missing.empty() ? "" : "\n") + "the " + role + " " + f->path + " is gone";
-    out = f->path;
+    if (f == nullptr) add(missing, image + ": the record names no " + role);
+    else out = f->path;
   };
   file("vertex shader", job.files.vertex);
   file("fragment shader", job.files.fragment);
   file("light probe", job.files.lightProbe);
   file("normal map", job.files.normalMap);
   if (!missing.empty()) return fail(missing);
+  if (!outside.empty())
+    return fail(image + " names files outside its own folder and the current folder; none was read:\n" + outside +
+                "\nA record is the image maker's choice. If you trust it, run again with --allow-outside-paths.");
   for (const auto& changed : exporting::changedSources(*record)) job.warnings.push_back(changed);
 
   job.scene = record->scene;
   job.output = record->output;
   job.output.bits = options.bits;
   job.output.jpegQuality = options.quality;
+  job.output.record = options.record;
   job.uniforms = std::move(record->uniforms);
   job.uniformsWhere = image + " (metadata)";
+  job.shaderReader = recordShaderReader(imageDir, currentDir, options.allowOutsidePaths);
+  job.untrustedSources = true;
   return job;
 }
 

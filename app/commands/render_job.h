@@ -26,13 +26,24 @@ struct RenderJob {
   cli::UniformOverrides overrides;
   // Sources that differ from what the image was made from: said, not fatal.
   std::vector<std::string> warnings;
+  // From an image: where each file was found ("fragment shader
+  // shaders/phong.frag, next to the image"), said unless --quiet.
+  std::vector<std::string> notes;
+  // From an image: reads each shader file only if it is inside the folders
+  // a record may name (or --allow-outside-paths) and looks like GLSL.
+  live::FileReader shaderReader;
+  // From an image: the compiler's messages are printed without the text
+  // they quote, since the files are a stranger's choice.
+  bool untrustedSources = false;
 };
 
 Result<RenderJob> jobFromOptions(const cli::RenderOptions& options);
 
 // Reads the record from the --from-image image's metadata; fails in words
-// when there is none, when it cannot be read, or when a file it names is
-// gone. The encoding (--bits, --quality) is still the command line's.
+// when there is none, when it cannot be read, when a file it names is gone,
+// or when one lies outside the image's folder tree and the current folder's
+// without --allow-outside-paths (export/record_paths.h). The encoding
+// (--bits, --quality) and --record are still the command line's.
 Result<RenderJob> jobFromImage(const cli::RenderOptions& options);
 
 }  // namespace ps::commands

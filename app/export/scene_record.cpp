@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/value_limits.h"
 #include "watch/content_hash.h"
 #include "uniforms/preset.h"
 
@@ -21,7 +22,9 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-constexpr int kFormat = 1;
+// 2: paths may be relative to the image or to the home folder (~/...);
+// format 1 stored every path absolute, and reads the same way.
+constexpr int kFormat = 2;
 
 // The whole file, or nothing when it cannot be read.
 std::optional<std::string> readBytes(const fs::path& file) {
@@ -217,6 +220,39 @@ std::optional<std::string> formatProblem(const json& j) {
   return std::nullopt;
 }
 
+bool oneOf(int v, const std::vector<int>& allowed) { return std::find(allowed.begin(), allowed.end(), v) != allowed.end(); }
+
+std::string choices(const std::vector<int>& allowed) {
+  std::string out;
+  for (std::size_t i = 0; i < allowed.size(); ++i) out += (i == 0 ? "" : i + 1 == allowed.size() ? " or " : ", ") + std::to_string(allowed[i]);
+  return out;
+}
+
+// A record is a stranger's input: its numbers get the command line's limits
+// (base/value_limits.h) and more, since no option parser saw them.
+std::optional<std::string> valueProblem(const SceneRecord& r) {
+  const std::string of = "the scene record's ";
+  const OutputSpec& o = r.output;
+  const auto side = [](int v) { return v >= 1 && v <= kMaxImageSide; };
+  if (!side(o.width) || !side(o.height))
+    return of + "size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is not within 1 to " +
+           std::to_string(kMaxImageSide) + " on each side";
+  if (!oneOf(o.samples, kSampleChoices))
+    return of + "samples " + std::to_string(o.samples) + " is not " + choices(kSampleChoices);
+  if (!oneOf(o.supersample, kSupersampleChoices))
+    return of + "supersample " + std::to_string(o.supersample) + " is not " + choices(kSupersampleChoices);
+  if (r.scene.planeQuads < 1 || r.scene.planeQuads > kMaxPlaneQuads)
+    return of + "planeQuads " + std::to_string(r.scene.planeQuads) + " is not within 1 to " + std::to_string(kMaxPlaneQuads);
+  const CameraPose& c = r.scene.camera;
+  const Lens& l = r.scene.lens;
+  for (float v : {r.scene.time, c.target.x, c.target.y, c.target.z, c.distance, c.yaw, c.pitch, l.fovY, l.nearPlane, l.farPlane})
+    if (!std::isfinite(v)) return of + "camera or time holds a number that is not finite";
+  if (!(c.distance > 0.0f)) return of + "camera distance " + std::to_string(c.distance) + " is not above 0";
+  if (!(l.fovY > 0.0f && l.fovY < 3.14159f)) return of + "field of view " + std::to_string(l.fovY) + " is not between 0 and pi";
+  if (!(l.nearPlane > 0.0f && l.farPlane > l.nearPlane)) return of + "near and far planes are not 0 < near < far";
+  return std::nullopt;
+}
+
 }  // namespace
 
 const FileRecord* SceneRecord::find(std::string_view role) const {
@@ -280,7 +316,7 @@ std::string toJson(const SceneRecord& record) {
                  {"fovY", floatForJson(record.scene.lens.fovY)},
                  {"near", floatForJson(record.scene.lens.nearPlane)},
                  {"far", floatForJson(record.scene.lens.farPlane)}};
-  json out = {{"format", record.format},
+  json out = {{"format", kFormat},
               {"program", record.program},
               {"files", std::move(files)},
               {"uniforms", uniformsJson(record.uniforms)},
@@ -319,6 +355,7 @@ Result<SceneRecord> sceneRecordFromJson(std::string_view text) {
   top.read("supersample", record.output.supersample);
   top.read("transparent", record.output.transparent);
   if (!problem.empty()) return fail(problem);
+  if (auto bad = valueProblem(record)) return fail(*bad);
   return record;
 }
 

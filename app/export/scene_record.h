@@ -5,8 +5,9 @@
 // image's metadata (a PNG text chunk, an EXR string attribute) under
 // kSceneRecordKey, and `render --from-image` reads it back.
 //
-// Paths are stored absolute, so a render from another directory finds the
-// same files; the hash says whether they still hold what they held.
+// In memory the paths are absolute; an image stores them as its record
+// level asks (record_paths.h: relative to the image by default), and the
+// hash says whether a file still holds what it held.
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -23,12 +24,12 @@ inline constexpr const char* kSceneRecordKey = "ProgrammableShading:scene";
 
 struct FileRecord {
   std::string role;  // "vertex shader", "fragment shader", "include", "light probe", "normal map"
-  std::string path;  // absolute
+  std::string path;  // absolute, or as stored in an image (record_paths.h)
   std::string hash;  // "fnv1a64:" + 16 lowercase hex digits of live::contentHash; empty if unreadable
 };
 
 struct SceneRecord {
-  int format = 1;           // the record's own version; a newer one is refused in words
+  int format = 2;           // the version read; toJson writes the one this program writes
   std::string program;      // cli::versionString(), e.g. "ProgrammableShading 0.1.0"
   std::vector<FileRecord> files;  // vertex, fragment, their includes, light probe, normal map
   std::string uniforms;     // a preset's JSON object text (live/preset.h): every value the user can set
@@ -55,7 +56,8 @@ SceneRecord captureScene(const live::SceneSession& session, std::string program,
 
 std::string toJson(const SceneRecord& record);
 // Fails in words on text that is not a record: bad JSON, a missing field,
-// a format newer than this program knows.
+// a format newer than this program knows, a number outside what the command
+// line would take (a negative sample count, a size of 0, a camera at NaN).
 Result<SceneRecord> sceneRecordFromJson(std::string_view text);
 
 // One line per file whose content differs from its hash now, or that is

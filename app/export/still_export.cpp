@@ -1,6 +1,9 @@
 #include "export/still_export.h"
 
+#include <cstdlib>
+
 #include "export/output_names.h"
+#include "export/record_paths.h"
 
 namespace ps::exporting {
 
@@ -38,8 +41,14 @@ void prepareAlpha(ps::Image& image, ImageFormat format) {
   if (format != ImageFormat::Exr) unpremultiply(image);
 }
 
-io::Metadata metadataFor(const SceneRecord& record) {
-  return {{kSceneRecordKey, toJson(record)}, {"Software", record.program}};
+io::Metadata metadataFor(const SceneRecord& record, const fs::path& imageDir) {
+  const RecordLevel level = record.output.record;
+  if (level == RecordLevel::None) return {{"Software", record.program}};
+  const char* home = std::getenv("HOME");
+  std::error_code ec;
+  const fs::path dir = fs::absolute(imageDir, ec).lexically_normal();
+  const SceneRecord stored = recordForImage(record, dir, level, home != nullptr ? fs::path(home) : fs::path());
+  return {{kSceneRecordKey, toJson(stored)}, {"Software", record.program}};
 }
 
 io::WriteOptions writeOptionsFor(const OutputSpec& output) {
@@ -52,7 +61,7 @@ io::WriteOptions writeOptionsFor(const OutputSpec& output) {
 Result<fs::path> writeExport(ps::Image image, const fs::path& out, bool overwrite, const SceneRecord& record) {
   prepareAlpha(image, record.output.format);
   io::WriteOptions write = writeOptionsFor(record.output);
-  for (auto& entry : metadataFor(record)) write.metadata.push_back(std::move(entry));
+  for (auto& entry : metadataFor(record, out.parent_path())) write.metadata.push_back(std::move(entry));
   return writeNamed(image, out, overwrite, std::move(write));
 }
 

@@ -21,9 +21,11 @@ void unpremultiply(ps::Image& image);
 // Opaque images are left alone.
 void prepareAlpha(ps::Image& image, ImageFormat format);
 
-// The metadata entries for a record: kSceneRecordKey with its JSON, and
-// "Software" with the program's version.
-io::Metadata metadataFor(const SceneRecord& record);
+// The metadata entries for a record in an image in imageDir: kSceneRecordKey
+// with its JSON, its paths stored at record.output.record's level
+// (record_paths.h), and "Software" with the program's version; only the
+// latter at RecordLevel::None.
+io::Metadata metadataFor(const SceneRecord& record, const std::filesystem::path& imageDir);
 
 // The output spec's depth and JPEG quality as io's write options.
 io::WriteOptions writeOptionsFor(const OutputSpec& output);

@@ -18,11 +18,13 @@ GLenum wrapFor(TextureSlot slot) { return slot == TextureSlot::NormalMap ? GL_RE
 
 }  // namespace
 
-SceneSession::SceneSession(SceneFiles files, ImageLoader loadImage)
-    : files_(std::move(files)), loadImage_(std::move(loadImage)), shaders_({files_.vertex, files_.fragment}) {}
+SceneSession::SceneSession(SceneFiles files, ImageLoader loadImage, FileReader shaderReader)
+    : files_(std::move(files)),
+      loadImage_(std::move(loadImage)),
+      shaders_({files_.vertex, files_.fragment, std::move(shaderReader)}) {}
 
 Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader loadImage) {
-  SceneSession s(config.files, std::move(loadImage));
+  SceneSession s(config.files, std::move(loadImage), config.shaderReader);
   for (TextureSlot slot : {TextureSlot::NormalMap, TextureSlot::LightProbe}) {
     if (auto loaded = s.reloadTexture(slot); !loaded) return Error{loaded.error()};
   }

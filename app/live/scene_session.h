@@ -32,6 +32,7 @@ struct SceneFiles {
 struct SceneConfig {
   SceneFiles files;
   int planeQuads = 256;
+  FileReader shaderReader = {};  // empty: the usual one (ProgramSources::read)
 };
 
 class SceneSession {
@@ -56,7 +57,7 @@ class SceneSession {
   Status setTextureFile(TextureSlot slot, const std::filesystem::path& file);
 
  private:
-  SceneSession(SceneFiles files, ImageLoader loadImage);
+  SceneSession(SceneFiles files, ImageLoader loadImage, FileReader shaderReader);
   SceneFiles files_;
   ImageLoader loadImage_;
   ShaderSession shaders_;

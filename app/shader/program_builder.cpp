@@ -132,8 +132,9 @@ BuildOutcome buildProgramFromText(const std::string& vertexText, const std::stri
 }
 
 BuildOutcome buildProgram(const ProgramSources& sources, const gl::LinkOptions& extra) {
-  auto out = build(expandIncludes(sources.vertex, readGlslFile), sources.vertex.string(),
-                   expandIncludes(sources.fragment, readGlslFile), sources.fragment.string(), extra);
+  const FileReader read = sources.read ? sources.read : FileReader(readGlslFile);
+  auto out = build(expandIncludes(sources.vertex, read), sources.vertex.string(),
+                   expandIncludes(sources.fragment, read), sources.fragment.string(), extra);
   // Watch the shader files even when they could not be read, so that
   // creating or fixing them triggers a build.
   std::vector<std::filesystem::path> deps = {sources.vertex, sources.fragment};

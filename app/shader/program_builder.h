@@ -16,6 +16,10 @@ namespace ps::live {
 struct ProgramSources {
   std::filesystem::path vertex;
   std::filesystem::path fragment;
+  // Reads every shader file, root or included; empty: readTextFileAs(path,
+  // "GLSL text"). A render from a stranger's image record passes one that
+  // refuses files outside the folders it may read.
+  FileReader read = {};
 };
 
 struct BuildOutcome {

@@ -13,8 +13,9 @@ inline constexpr int kRowSize = 3;         // Viewport | 2x viewport | Custom
 inline constexpr int kRowCustomSize = 4;
 inline constexpr int kRowSupersample = 5;  // 1x | 2x | 4x
 inline constexpr int kRowSource = 6;       // Scene only | With UI, Transparent
-inline constexpr int kRowExport = 7;       // the Export button, Overwrite
-inline constexpr int kRowOutcome = 8;      // what the last export did
+inline constexpr int kRowRecord = 7;       // Relative | Full paths | None: what the image's record tells
+inline constexpr int kRowExport = 8;       // the Export button, Overwrite
+inline constexpr int kRowOutcome = 9;      // what the last export did
 
 // The controls of a row start after its label, at kLabelColumn pixels from
 // the window's left edge; choices sit kSlotWidth apart from there.

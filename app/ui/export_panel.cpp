@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "export/output_names.h"
+#include "export/record_paths.h"
 #include "io/image_format.h"
 #include "render/still_render.h"
 #include "ui/export_layout.h"
@@ -65,6 +66,7 @@ OutputSpec outputSpecFor(const ExportSettings& settings, ImageFormat format, Pix
   out.transparent = wantsTransparency(settings, format);
   out.format = format;
   out.jpegQuality = settings.jpegQuality;
+  out.record = settings.record;
   switch (format) {
     case ImageFormat::Png: out.bits = settings.pngBits; break;
     case ImageFormat::Exr: out.bits = settings.exrFloat ? 32 : 16; break;
@@ -183,6 +185,18 @@ void drawSourceRow(ExportSettings& s, const Result<ImageFormat>& format) {
   ImGui::EndDisabled();
 }
 
+// What the picture tells whoever it is shared with (export/record_paths.h);
+// the hover says it in full.
+void drawRecordRow(ExportSettings& s) {
+  rowLabel("Record");
+  radioAt(0, "Relative", s.record, RecordLevel::Relative);
+  radioAt(1, "Full paths", s.record, RecordLevel::Full);
+  radioAt(2, "None", s.record, RecordLevel::None);
+  ImGui::SameLine();
+  ImGui::TextDisabled("(?)");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", exporting::recordLevelNote(s.record).c_str());
+}
+
 void outcomeLine(const ExportOutcome& outcome) {
   if (outcome.text.empty()) return;
   if (outcome.failed) ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
@@ -202,6 +216,7 @@ void drawNotes(const ExportPanelState& state, const Result<ImageFormat>& format,
                        view.window.width, view.window.height);
   else if (s.transparent && format && !io::keepsAlpha(*format))
     ImGui::TextWrapped("Only PNG, EXR and TIFF keep a transparent background; this file will be opaque.");
+  if (s.record != RecordLevel::Relative) ImGui::TextWrapped("%s", exporting::recordLevelNote(s.record).c_str());
 }
 
 // A progress bar with Cancel beside it, and the rate below; true on Cancel.
@@ -282,6 +297,7 @@ ExportAction drawExportControls(ExportPanelState& state, const ExportPanelView& 
   drawFormatRows(s, format);
   drawSizeRows(s, view);
   drawSourceRow(s, format);
+  drawRecordRow(s);
   if (const std::string note = clampSettings(s); !note.empty()) state.clampNote = note;
 
   ExportAction action = ExportAction::None;

@@ -40,6 +40,7 @@ struct ExportSettings {
   SourceChoice source = SourceChoice::Scene;
   bool transparent = false;
   bool overwrite = false;  // false: a counter name when the file exists
+  RecordLevel record = RecordLevel::Relative;  // what the image's scene record tells of its files
 
   double startTime = 0.0;  // seconds
   double duration = 2.0;   // seconds

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <bit>
 #include <cfloat>
 #include <cmath>
@@ -56,7 +58,7 @@ SceneRecord sampleRecord() {
   r.output.width = 1920;
   r.output.height = 1080;
   r.output.samples = 8;
-  r.output.supersample = 3;
+  r.output.supersample = 4;
   r.output.transparent = true;
   return r;
 }
@@ -104,6 +106,8 @@ TEST(SceneRecord, AwkwardFloatsComeBackBitForBit) {
                           1.0f / 3, 16777217.0f, std::nextafter(1.0f, 2.0f), 0.3f, yawAfterManyOrbits()};
   for (float v : values) {
     SceneRecord r;
+    r.output.width = 64;
+    r.output.height = 64;
     r.scene.time = v;
     r.scene.camera.yaw = -v;
     auto back = sceneRecordFromJson(toJson(r));
@@ -182,10 +186,10 @@ TEST(SceneRecord, NotJsonOrNotAnObject) {
 
 TEST(SceneRecord, NewerFormatIsRefusedBeforeItsFields) {
   json j = sampleJson();
-  j["format"] = 2;
+  j["format"] = 3;
   j.erase("camera");  // a newer record may be laid out differently
   EXPECT_EQ(errorFor(j),
-            "the scene record was made by a newer ProgrammableShading (record format 2); this program reads format 1");
+            "the scene record was made by a newer ProgrammableShading (record format 3); this program reads format 2");
   j["format"] = 0;
   EXPECT_NE(errorFor(j).find("format 0"), std::string::npos) << errorFor(j);
 }
@@ -286,15 +290,39 @@ TEST(SceneRecord, AFormatOneRecordFromBeforeReadsIntoSceneAndOutput) {
   EXPECT_NE(r->uniforms.find("shininess"), std::string::npos);
 }
 
-TEST(SceneRecord, TheJsonKeepsTheFormatOneLayout) {
+TEST(SceneRecord, TheJsonKeepsTheFormatOneLayoutAsFormatTwo) {
   std::vector<std::string> top, camera;
   const json j = sampleJson();
   for (const auto& item : j.items()) top.push_back(item.key());
   for (const auto& item : j["camera"].items()) camera.push_back(item.key());
-  EXPECT_EQ(j["format"], 1);
+  EXPECT_EQ(j["format"], 2) << "written as the format this program writes, whatever the record read said";
   EXPECT_EQ(top, (std::vector<std::string>{"format", "program", "files", "uniforms", "camera", "mesh", "planeQuads",
                                            "time", "width", "height", "samples", "supersample", "transparent"}));
   EXPECT_EQ(camera, (std::vector<std::string>{"target", "distance", "yaw", "pitch", "fovY", "near", "far"}));
 }
 
+TEST(SceneRecord, HostileNumbersAreRefusedInWords) {
+  const std::vector<std::pair<std::function<void(json&)>, std::string>> cases = {
+      {[](json& j) { j["samples"] = -3; }, "samples -3"},
+      {[](json& j) { j["samples"] = 3; }, "samples 3"},
+      {[](json& j) { j["width"] = 0; }, "size 0x"},
+      {[](json& j) { j["height"] = 100000; }, "x100000"},
+      {[](json& j) { j["supersample"] = 8; }, "supersample 8"},
+      {[](json& j) { j["planeQuads"] = 0; }, "planeQuads 0"},
+      {[](json& j) { j["planeQuads"] = 1000000; }, "planeQuads 1000000"},
+      {[](json& j) { j["camera"]["distance"] = -1.0; }, "distance"},
+      {[](json& j) { j["camera"]["fovY"] = 4.0; }, "field of view"},
+      {[](json& j) { j["camera"]["near"] = 0.0; }, "near"},
+      {[](json& j) { j["camera"]["yaw"] = 1e300; }, "not finite"},
+      {[](json& j) { j["mesh"] = "spaceship"; }, "spaceship"},
+  };
+  for (const auto& [edit, words] : cases) {
+    json j = sampleJson();
+    edit(j);
+    EXPECT_NE(errorFor(j).find(words), std::string::npos) << words << ": " << errorFor(j);
+  }
+  EXPECT_EQ(errorFor(sampleJson()), "(accepted)");
+}
+
 }  // namespace
+
