@@ -1,5 +1,8 @@
 #include "uniforms/preset.h"
 
+#include <cmath>
+#include <limits>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -59,7 +62,15 @@ Result<std::vector<double>> numbersOf(const std::string& name, const json& j) {
   };
   std::vector<double> out;
   const std::string expected = name + ": expected a number, true/false or an array of them, got ";
-  if (scalar(j, out)) return out;
+  // A uniform is a float or an int: a number beyond float's range (1e999
+  // reads as infinity) would turn into inf or NaN on the GPU.
+  const auto inRange = [&](std::vector<double> values) -> Result<std::vector<double>> {
+    for (double v : values)
+      if (!std::isfinite(v) || std::abs(v) > double(std::numeric_limits<float>::max()))
+        return fail(name + ": " + std::to_string(v) + " is not a finite number a float can hold");
+    return values;
+  };
+  if (scalar(j, out)) return inRange(std::move(out));
   if (!j.is_array()) return fail(expected + jsonTypeName(j));
   for (const auto& element : j) {
     if (scalar(element, out)) continue;
@@ -68,7 +79,7 @@ Result<std::vector<double>> numbersOf(const std::string& name, const json& j) {
       if (!scalar(v, out)) return fail(expected + "an array holding " + jsonTypeName(v));
     }
   }
-  return out;
+  return inRange(std::move(out));
 }
 
 std::string_view trim(std::string_view s) {
@@ -144,6 +155,11 @@ PresetLoad applyPresetJson(std::string_view text, std::string_view where, Unifor
   } catch (const json::parse_error& e) {
     load.problems.push_back(prefix + ":" + parseErrorPosition(text, e.byte) + ": not valid JSON: " +
                             parseErrorDetail(e.what()));
+    return load;
+  } catch (const json::exception& e) {
+    // The parser throws more than parse errors: a number too large for a
+    // double ("1e999") is out_of_range, and must not end the program.
+    load.problems.push_back(prefix + ": not usable JSON: " + parseErrorDetail(e.what()));
     return load;
   }
   if (!j.is_object()) {

@@ -168,6 +168,24 @@ TEST_F(PresetTest, EachProblemIsReportedAndTheOtherValuesApply) {
   EXPECT_EQ(t.find("materialDiffuse")->value, t.find("materialDiffuse")->defaultValue);
 }
 
+TEST_F(PresetTest, NumbersAFloatCannotHoldAreRefused) {
+  auto t = sampleTable();
+  const double before = t.find("shininess")->value.at(0);
+  // 1e300 is a double, not a float: refused by name, the rest applies.
+  auto load = applyPresetJson("{\"shininess\": 1e300, \"materialDiffuse\": [1, -1e39, 0], \"flag\": false}", "rec", t);
+  ASSERT_EQ(load.problems.size(), 2u) << problems(load);
+  EXPECT_NE(load.problems[0].find("shininess: "), std::string::npos) << load.problems[0];
+  EXPECT_NE(load.problems[0].find("is not a finite number a float can hold"), std::string::npos) << load.problems[0];
+  EXPECT_NE(load.problems[1].find("materialDiffuse"), std::string::npos) << load.problems[1];
+  EXPECT_EQ(t.find("shininess")->value.at(0), before);
+  EXPECT_EQ(load.applied, std::vector<std::string>{"flag"});
+  // 1e999 is not even a double: the JSON parser throws out_of_range, which
+  // is a message too, not the end of the program.
+  load = applyPresetJson("{\"shininess\": 1e999}", "rec", t);
+  ASSERT_EQ(load.problems.size(), 1u) << problems(load);
+  EXPECT_NE(load.problems[0].find("1e999"), std::string::npos) << load.problems[0];
+}
+
 TEST_F(PresetTest, AtomicWriteLeavesNoTemporaryFile) {
   auto t = sampleTable();
   const auto path = dir_ / "a.preset.json";
