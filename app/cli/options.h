@@ -33,6 +33,10 @@ struct UniformOverrides {
   std::vector<std::string> sets;  // "name=v[,v...]"
 };
 
+// When the window draws its scene: only when what it shows changed, or on
+// every UI frame (the old loop, kept to measure the difference).
+enum class RedrawChoice { OnChange, Always };
+
 struct WindowOptions {
   SceneFiles files;
   UniformOverrides uniforms;
@@ -40,6 +44,8 @@ struct WindowOptions {
   int samples = 4;
   int planeQuads = 256;
   std::optional<int> pollMs;  // poll files at this interval instead of inotify
+  RedrawChoice redrawScene = RedrawChoice::OnChange;
+  std::string frameLog;  // empty: none; else one line per UI frame (ui/frame_log.h)
 };
 
 enum class ReadbackChoice { Async, Sync };

@@ -118,6 +118,11 @@ struct Parser {
     app.add_option("--poll-ms", window.pollMs,
                    "watch files by polling every N ms (for file systems where inotify sees nothing)")
         ->check(CLI::Range(1, 60000));
+    addNamedChoice(app, "--redraw-scene", window.redrawScene,
+                   {{"on-change", RedrawChoice::OnChange}, {"always", RedrawChoice::Always}}, "redraw policy",
+                   "draw the scene only when it changes (on-change, the default) or every UI frame (always)");
+    app.add_option("--frame-log", window.frameLog,
+                   "write one line per UI frame to FILE: its wall time and whether it drew the scene");
 
     renderCmd = app.add_subcommand("render", "render an image or a frame sequence headlessly through EGL (no display needed)");
     addSceneFiles(*renderCmd, render.files);

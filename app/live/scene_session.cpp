@@ -39,6 +39,7 @@ Status SceneSession::reloadTexture(TextureSlot slot) {
   auto texture = loadTexture(loadImage_, texturePath(slot), wrapFor(slot));
   if (!texture) return Error{texture.error()};
   (slot == TextureSlot::NormalMap ? textures_.normalMap : textures_.lightProbe) = std::move(*texture);
+  ++texturesRevision_;
   return {};
 }
 

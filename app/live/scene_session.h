@@ -2,6 +2,7 @@
 // Everything a frame needs that comes from files or is built once: the two
 // meshes, the two textures and the shader session. The window and the
 // headless renderer both load their scene through here.
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -54,6 +55,9 @@ class SceneSession {
   const std::filesystem::path& texturePath(TextureSlot slot) const;
   // Loads another file into a slot; on failure the old file and texture stay.
   Status setTextureFile(TextureSlot slot, const std::filesystem::path& file);
+  // Grows with every image loaded into a slot: the window compares it with
+  // the one it last drew (live/scene_redraw.h).
+  std::uint64_t texturesRevision() const { return texturesRevision_; }
 
  private:
   SceneSession(SceneFiles files, ImageLoader loadImage);
@@ -64,6 +68,7 @@ class SceneSession {
   render::GpuMesh teapot_;
   render::SceneTextures textures_;
   int planeQuads_ = 0;
+  std::uint64_t texturesRevision_ = 0;
 };
 
 }  // namespace ps::live

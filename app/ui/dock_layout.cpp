@@ -77,6 +77,10 @@ void buildDefault(ImGuiID dockspace, const ImRect& work) {
 
 }  // namespace
 
+void DockLayout::keepAlive() {
+  ImGui::DockSpace(ImGui::GetID("ProgrammableShading dockspace"), ImVec2(0.0f, 0.0f), ImGuiDockNodeFlags_KeepAliveOnly);
+}
+
 void DockLayout::draw() {
   auto* viewport = static_cast<ImGuiViewportP*>(ImGui::GetMainViewport());
   const ImGuiID dockspace = ImGui::GetID("ProgrammableShading dockspace");

@@ -48,6 +48,9 @@ class DockLayout {
   // Submits the dockspace over the main viewport's work area, first building
   // the default arrangement when there is none yet or a reset was asked for.
   void draw();
+  // Keeps the arrangement while the viewport shows alone (F11) and the
+  // panels are not drawn: ImGui would otherwise undock them.
+  void keepAlive();
   void requestReset() { resetRequested_ = true; }
 
  private:

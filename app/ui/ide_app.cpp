@@ -17,13 +17,16 @@
 
 namespace ps::ui {
 
-IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples)
+IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples,
+               FrameOptions frames)
     : window_(window),
       scene_(scene),
       reloader_(scene, watcher),
       ws_(scene, reloader_, watcher.modeDescription()),
       imgui_(window.native()),
-      samples_(samples) {
+      samples_(samples),
+      sceneView_(frames.redraw),
+      frameLog_(std::move(frames.log)) {
   // Start with the fragment shader open: that is what people edit first.
   ws_.open(scene.shaders().sources().fragment);
   window_.setInputHandler(this);
@@ -143,7 +146,7 @@ void IdeApp::frame() {
   if (!step.texturesReloaded.empty() && step.textureErrors.empty()) ws_.imageErrors.clear();
 
   stepSequence();
-  drawScene();
+  const bool sceneDrawn = drawScene();
   imgui_.beginFrame();
   drawPanels();
   replayInput();
@@ -157,8 +160,11 @@ void IdeApp::frame() {
   if (step.shadersRebuilt) render::finishGpuWork();  // the latency ends when the frame exists
   window_.swapBuffers();
   if (step.shadersRebuilt) scene_.shaders().markPresented();
-  firstFrame_ = false;
-  stats_.frameDone(start, std::chrono::steady_clock::now());
+  const auto end = std::chrono::steady_clock::now();
+  stats_.frameDone(start, end);
+  if (frameLog_)
+    frameLog_->write({std::chrono::duration<double, std::milli>(end - start).count(), sceneDrawn,
+                      sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs()});
 }
 
 void IdeApp::syncEditors(const live::ReloadStep& step) {
@@ -178,21 +184,35 @@ void IdeApp::syncEditors(const live::ReloadStep& step) {
   }
 }
 
-void IdeApp::drawScene() {
-  const int w = std::max(1, viewportWidth_), h = std::max(1, viewportHeight_);
-  if (!sceneTarget_ || sceneTarget_->width() != w || sceneTarget_->height() != h) {
-    auto created = render::RenderTarget::create(w, h, samples_);
-    if (!created) {
-      std::cerr << "ProgrammableShading: " << created.error() << "\n";
-      return;
-    }
-    sceneTarget_ = std::move(*created);
-  }
+bool IdeApp::drawScene() {
   params_.time = float(time_.advance(std::chrono::steady_clock::now()));
+  const live::SceneInputs inputs = sceneInputs();
+  // Typing, scrolling and clicking change none of the inputs: the Viewport
+  // shows the last image again, and the UI frame costs only the UI.
+  const live::ScenePlan plan = sceneView_.plan(inputs, controls_.dragging() || uniformDrag_);
+  if (!plan.draw) return false;
   render::FrameInputs in{scene_.shaders().program(), scene_.mesh(mesh_), camera_, params_, scene_.textures()};
   in.frame = scene_.shaders().nextFrame();
   in.mouse = shaderMouse_.value();
-  render::drawFrame(in, *sceneTarget_, userUniforms());
+  return sceneView_.draw(in, userUniforms(), inputs, plan);
+}
+
+live::SceneInputs IdeApp::sceneInputs() const {
+  const auto& shaders = scene_.shaders();
+  const bool readsTime = shaders.program().has("time");
+  live::SceneInputs in;
+  in.camera = camera_.pose();
+  in.mesh = mesh_;
+  in.uniformsRevision = shaders.uniforms().revision();
+  in.programBuilds = shaders.history().size();
+  in.texturesRevision = scene_.texturesRevision();
+  in.width = std::max(1, viewportWidth_);
+  in.height = std::max(1, viewportHeight_);
+  in.samples = samples_;
+  in.mouse = shaderMouse_.value();
+  in.time = readsTime ? params_.time : 0.0f;
+  in.animated = time_.playing() && (readsTime || shaders.program().has("frame"));
+  return in;
 }
 
 render::UniformHook IdeApp::userUniforms() const {
@@ -221,19 +241,38 @@ std::string IdeApp::bannerText() const {
   return {};
 }
 
+void IdeApp::toggleViewportOnly() {
+  viewportOnly_ = !viewportOnly_;
+  focusViewport_ = true;  // its keys apply at once, without a click first
+  framesPending_ = std::max(framesPending_, 2);
+}
+
 void IdeApp::drawPanels() {
-  if (drawMainMenu() == MenuAction::ResetLayout) {
-    dock_.requestReset();
-    framesPending_ = std::max(framesPending_, 2);  // the panels move: draw them again
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) uniformDrag_ = false;
+  // ImGui sees every key, whichever widget has focus; Escape quits (the
+  // handout's key), so F11 is the way back too.
+  if (ImGui::IsKeyPressed(ImGuiKey_F11, false)) toggleViewportOnly();
+  if (!viewportOnly_) {
+    const MenuAction action = drawMainMenu();
+    if (action == MenuAction::ResetLayout) {
+      dock_.requestReset();
+      framesPending_ = std::max(framesPending_, 2);  // the panels move: draw them again
+    }
+    if (action == MenuAction::ViewportOnly) toggleViewportOnly();
   }
   // The panels are docked windows (ui/dock_layout.h): where each one is,
   // and how big, is ImGui's to say; the viewport reports its size back.
-  dock_.draw();
+  if (viewportOnly_)
+    dock_.keepAlive();
+  else
+    dock_.draw();
   ViewportView view;
-  view.textureId = sceneTarget_ ? sceneTarget_->colorTexture().id() : 0;
+  view.textureId = sceneView_.textureId();
   view.banner = bannerText();
   view.bannerIsError = scene_.shaders().state() != live::ProgramState::Good;
-  view.focusOnFirstFrame = firstFrame_;
+  view.focusOnFirstFrame = focusViewport_;
+  view.alone = viewportOnly_;
+  focusViewport_ = false;
   const ViewportFrame vf = drawViewportPanel(view);
   viewport_ = vf;
   if (vf.pixelWidth > 0 && vf.pixelHeight > 0 &&
@@ -242,11 +281,13 @@ void IdeApp::drawPanels() {
     viewportHeight_ = vf.pixelHeight;
     framesPending_ = std::max(framesPending_, 2);  // draw again at the new size
   }
+  if (viewportOnly_) return;
   drawLogPanel(ws_, showRawLog_);
   drawShadersPanel(ws_);
   drawRightColumnTabs();
   drawEditorPanel(ws_);
-  drawStatusBar(stats_, scene_.shaders());
+  drawStatusBar(stats_, {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs()},
+                scene_.shaders());
 }
 
 void IdeApp::drawQuitDialog() {
@@ -321,7 +362,10 @@ void IdeApp::drawRightColumnTabs() {
   }
   ImGui::End();
   if (!exportTab) {
-    if (drawUniformsPanel(ws_, time_)) framesPending_ = std::max(framesPending_, 2);
+    if (drawUniformsPanel(ws_, time_)) {
+      framesPending_ = std::max(framesPending_, 2);
+      if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) uniformDrag_ = true;  // a slider, not a typed value
+    }
     return;
   }
   ExportPanelView view;

@@ -1,8 +1,9 @@
 #pragma once
 // The IDE's frame loop. Each frame: take the watcher's changes (rebuilding
 // and reloading as needed), draw the scene into an offscreen target at the
-// viewport's size, lay out the panels, and present. When nothing changes and
-// no shader animates, it sleeps until an event or a file change wakes it.
+// viewport's size when one of its inputs changed (ui/scene_view.h), lay out
+// the panels, and present. When nothing changes and no shader animates, it
+// sleeps until an event or a file change wakes it.
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -22,17 +23,26 @@
 #include "ui/export_panel.h"
 #include "ui/dock_layout.h"
 #include "ui/export_runner.h"
+#include "ui/frame_log.h"
 #include "ui/frame_stats.h"
 #include "ui/imgui_layer.h"
+#include "ui/scene_view.h"
 #include "ui/viewer_controls.h"
 #include "ui/viewport_panel.h"
 #include "ui/workspace.h"
 
 namespace ps::ui {
 
+// How the loop treats its scene, and what it reports of its frames.
+struct FrameOptions {
+  RedrawPolicy redraw = RedrawPolicy::OnChange;
+  std::optional<FrameLog> log;
+};
+
 class IdeApp final : public platform::InputHandler {
  public:
-  IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples);
+  IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples,
+         FrameOptions frames = {});
   IdeApp(const IdeApp&) = delete;
   IdeApp& operator=(const IdeApp&) = delete;
 
@@ -62,8 +72,12 @@ class IdeApp final : public platform::InputHandler {
   void feedShaderMouse(const InputEvent& e);
   void frame();
   void syncEditors(const live::ReloadStep& step);
-  void drawScene();
+  // Draws the scene when its inputs changed; true when it drew.
+  bool drawScene();
+  live::SceneInputs sceneInputs() const;
   void drawPanels();
+  // F11 and View > Viewport only: the viewport alone, or every panel again.
+  void toggleViewportOnly();
   // The Uniforms panel's window, with its Uniforms and Export tabs.
   void drawRightColumnTabs();
   void handleExport(ExportAction action);
@@ -89,10 +103,14 @@ class IdeApp final : public platform::InputHandler {
   // The contract's mouse: the left button over the viewport.
   render::ShaderMouse shaderMouse_;
   live::MeshKind mesh_ = live::MeshKind::Plane;
-  std::optional<render::RenderTarget> sceneTarget_;
+  SceneView sceneView_;
+  std::optional<FrameLog> frameLog_;
+  // A uniform's widget changed with the left button held: a drag, until release.
+  bool uniformDrag_ = false;
+  bool viewportOnly_ = false;
+  bool focusViewport_ = true;  // the Viewport takes focus this frame
   int viewportWidth_ = 640;  // pixels, as laid out last frame
   int viewportHeight_ = 480;
-  bool firstFrame_ = true;
   bool screenshotPending_ = false;
   // Export pressed: it runs after the UI is drawn, so With UI reads back
   // a finished window.

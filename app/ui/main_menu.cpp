@@ -9,6 +9,7 @@ MenuAction drawMainMenu() {
   if (!ImGui::BeginMainMenuBar()) return action;
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Reset layout")) action = MenuAction::ResetLayout;
+    if (ImGui::MenuItem("Viewport only", "F11")) action = MenuAction::ViewportOnly;
     // Where the arrangement is kept, so a user can copy or delete it.
     const char* ini = ImGui::GetIO().IniFilename;
     ImGui::TextDisabled("Layout file: %s", ini != nullptr ? ini : "none (not kept)");

@@ -3,7 +3,7 @@
 
 namespace ps::ui {
 
-enum class MenuAction { None, ResetLayout };
+enum class MenuAction { None, ResetLayout, ViewportOnly };
 
 // Draws the bar; call before the dockspace, which fills the space below it.
 MenuAction drawMainMenu();

@@ -3,17 +3,33 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <string>
 
 #include "ui/dock_layout.h"
 
 namespace ps::ui {
 
-void drawStatusBar(const FrameStats& stats, const live::ShaderSession& shaders) {
+std::string previewNote(int divisor) {
+  if (divisor <= 1) return {};
+  return "preview at 1/" + std::to_string(divisor) + " resolution while dragging";
+}
+
+void drawStatusBar(const FrameStats& stats, const SceneStatus& scene, const live::ShaderSession& shaders) {
   // Docked into a node without a tab bar (ui/dock_layout.cpp); its settings
   // are saved, as those of every docked window must be, to stay docked.
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar;
   if (ImGui::Begin(panel::kStatus, nullptr, flags)) {
     ImGui::Text("%5.1f fps  %6.2f ms/frame", stats.fps(), stats.frameMs());
+    ImGui::SameLine(0.0f, 24.0f);
+    ImGui::Text("scene frames: %llu", static_cast<unsigned long long>(scene.framesDrawn));
+    if (scene.lastFullMs) {
+      ImGui::SameLine(0.0f, 0.0f);
+      ImGui::Text(" (full size %.0f ms)", *scene.lastFullMs);
+    }
+    if (const std::string note = previewNote(scene.divisor); !note.empty()) {
+      ImGui::SameLine(0.0f, 24.0f);
+      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s", note.c_str());
+    }
     const auto& history = shaders.history();
     if (!history.empty()) {
       const auto& last = history.back();

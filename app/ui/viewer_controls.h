@@ -20,6 +20,8 @@ class ViewerControls {
   ViewerAction key(platform::Key key, bool pressed);
   ViewerAction mouseButton(platform::MouseButton button, bool pressed, double x, double y);
   ViewerAction cursor(double x, double y);
+  // A button is held from a press on the picture: the camera follows the pointer.
+  bool dragging() const { return rotating_ || zooming_; }
 
  private:
   render::OrbitCamera& camera_;

@@ -10,6 +10,9 @@ namespace ps::ui {
 
 namespace {
 
+// Not saved, not dockable: the docked Viewport keeps its place meanwhile.
+constexpr const char* kViewportAlone = "Viewport alone";
+
 void drawBanner(const ViewportView& view, ImVec2 origin, float width) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImVec2 pad(8.0f, 6.0f);
@@ -31,11 +34,21 @@ glm::vec2 targetPixel(const ViewportFrame& f, double x, double y) {
 ViewportFrame drawViewportPanel(const ViewportView& view) {
   ViewportFrame out;
   if (view.focusOnFirstFrame) ImGui::SetNextWindowFocus();
+  ImGuiWindowFlags flags =
+      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
+  if (view.alone) {
+    const ImGuiViewport* main = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(main->Pos);
+    ImGui::SetNextWindowSize(main->Size);
+    ImGui::SetNextWindowViewport(main->ID);
+    flags |= ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+             ImGuiWindowFlags_NoDocking | ImGuiWindowFlags_NoSavedSettings;
+  }
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-  const bool open = ImGui::Begin(panel::kViewport, nullptr,
-                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar |
-                                     ImGuiWindowFlags_NoScrollWithMouse);
-  ImGui::PopStyleVar();
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, view.alone ? 0.0f : ImGui::GetStyle().WindowBorderSize);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, view.alone ? 0.0f : ImGui::GetStyle().WindowRounding);
+  const bool open = ImGui::Begin(view.alone ? kViewportAlone : panel::kViewport, nullptr, flags);
+  ImGui::PopStyleVar(3);
   if (open) {
     const ImVec2 size = ImGui::GetContentRegionAvail();
     const ImVec2 origin = ImGui::GetCursorScreenPos();

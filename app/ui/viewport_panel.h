@@ -1,6 +1,7 @@
 #pragma once
 // The scene, shown as an image that fills the panel, and a banner over it
-// when the picture is stale. The handout's mouse and keys do not go through
+// when the picture is stale. A preview drawn smaller while dragging
+// (ui/scene_view.h) is stretched over the same area. The handout's mouse and keys do not go through
 // ImGui's per-frame state: IdeApp takes them from the window's own events
 // and asks this panel where it was (ide_app.cpp says why).
 #include <string>
@@ -14,6 +15,9 @@ struct ViewportView {
   std::string banner;      // empty: none
   bool bannerIsError = true;
   bool focusOnFirstFrame = true;
+  // The viewport alone (F11): a window of its own over the whole of the
+  // main window, without a title, instead of the docked panel.
+  bool alone = false;
 };
 
 struct ViewportFrame {

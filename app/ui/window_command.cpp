@@ -41,7 +41,17 @@ int runWindow(const cli::WindowOptions& options) {
   for (const auto& problem : commands::applyUniformOverrides(options.uniforms, session->shaders())) {
     std::cerr << "ProgrammableShading: " << problem << "\n";
   }
-  IdeApp app(*window, *session, watcher, options.samples);
+  FrameOptions frames;
+  frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
+  if (!options.frameLog.empty()) {
+    auto log = FrameLog::open(options.frameLog);
+    if (!log) {
+      std::cerr << "ProgrammableShading: " << log.error() << "\n";
+      return cli::kExitInput;
+    }
+    frames.log = std::move(*log);
+  }
+  IdeApp app(*window, *session, watcher, options.samples, std::move(frames));
   return app.run();
 }
 

@@ -75,6 +75,18 @@ TEST(CliWindow, FourPositionalsInOrder) {
   EXPECT_EQ(w.files.normalMap, "normals.png");
 }
 
+TEST(CliWindow, RedrawPolicyAndFrameLog) {
+  const auto plain = commandAs<WindowOptions>(parse({}));
+  EXPECT_EQ(plain.redrawScene, ps::cli::RedrawChoice::OnChange);
+  EXPECT_TRUE(plain.frameLog.empty());
+  const auto measured = commandAs<WindowOptions>(parse({"--redraw-scene", "always", "--frame-log", "f.txt"}));
+  EXPECT_EQ(measured.redrawScene, ps::cli::RedrawChoice::Always);
+  EXPECT_EQ(measured.frameLog, "f.txt");
+  const auto bad = parse({"--redraw-scene", "sometimes"});
+  EXPECT_FALSE(bad.command);
+  EXPECT_NE(bad.error.find("on-change"), std::string::npos) << bad.error;
+}
+
 TEST(CliWindow, FewerPositionalsKeepTheRestAtDefaults) {
   const auto one = commandAs<WindowOptions>(parse({"mine.vert"}));
   EXPECT_EQ(one.files.vertex, "mine.vert");

@@ -1,0 +1,37 @@
+#pragma once
+// One line per UI frame, for measuring the window from outside (the
+// --frame-log option; tools/bench-typing reads it, as does a GUI test):
+//   <frame> <ui_ms> <scene_drawn 0|1> <scene_frames> <divisor> <last_full_scene_ms>
+// ui_ms is the frame's wall time, from the start of its work to the end of
+// its buffer swap; scene_frames counts scene draws so far, previews included;
+// divisor is 1 for a full-size image on screen, else the preview's; the last
+// column is -1 until a full frame has been timed. Each line is flushed, so a
+// reader sees it while the window runs.
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include "base/result.h"
+
+namespace ps::ui {
+
+struct FrameRecord {
+  double uiMs = 0.0;
+  bool sceneDrawn = false;
+  std::uint64_t sceneFrames = 0;
+  int divisor = 1;
+  std::optional<double> lastFullSceneMs;
+};
+
+class FrameLog {
+ public:
+  static Result<FrameLog> open(const std::filesystem::path& file);
+  void write(const FrameRecord& record);
+
+ private:
+  std::ofstream out_;
+  std::uint64_t frames_ = 0;
+};
+
+}  // namespace ps::ui

@@ -1,0 +1,49 @@
+#pragma once
+// The window's scene image: drawn again only when live::SceneRedraw says so
+// (live/scene_redraw.h), into a full-size target or, while a slow scene is
+// dragged, a smaller preview target that the Viewport scales up. The export
+// and screenshot paths render their own frames and never read these.
+#include <cstdint>
+#include <optional>
+
+#include "live/scene_redraw.h"
+#include "render/render_target.h"
+#include "render/scene_renderer.h"
+
+namespace ps::ui {
+
+enum class RedrawPolicy {
+  OnChange,  // the default: only when an input of the scene changed
+  Always,    // every UI frame, full size, as before; for measuring the difference
+};
+
+class SceneView {
+ public:
+  explicit SceneView(RedrawPolicy policy = RedrawPolicy::OnChange) : policy_(policy) {}
+
+  // What this frame should do, given the scene's inputs now.
+  live::ScenePlan plan(const live::SceneInputs& inputs, bool dragging) const;
+  // Draws as planned (plan.draw must be true); in.frame and in.mouse are
+  // for the full size, and scaled here for a preview. Returns false, with
+  // the reason on stderr, when a target cannot be made.
+  bool draw(const render::FrameInputs& in, const render::UniformHook& userUniforms, const live::SceneInputs& inputs,
+            const live::ScenePlan& plan);
+
+  // The texture of the last image drawn (0 before any).
+  unsigned textureId() const;
+  // 1 when the image on screen is full size; else the preview's divisor.
+  int shownDivisor() const { return redraw_.shownDivisor(); }
+  std::uint64_t framesDrawn() const { return redraw_.framesDrawn(); }
+  std::optional<double> lastFullMs() const { return redraw_.lastFullMs(); }
+
+ private:
+  bool ensureTarget(std::optional<render::RenderTarget>& target, int width, int height, int samples);
+
+  RedrawPolicy policy_;
+  live::SceneRedraw redraw_;
+  std::optional<render::RenderTarget> full_;
+  std::optional<render::RenderTarget> preview_;
+  bool showingPreview_ = false;
+};
+
+}  // namespace ps::ui
