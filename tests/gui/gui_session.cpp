@@ -131,6 +131,10 @@ void GuiSession::drag(int button, int fromX, int fromY, int toX, int toY) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
 }
 
+void GuiSession::mouseDown(int button) { xdotool("mousedown " + std::to_string(button)); }
+
+void GuiSession::mouseUp(int button) { xdotool("mouseup " + std::to_string(button)); }
+
 bool GuiSession::capture(const std::filesystem::path& png) {
   const std::string cmd = "import -window " + window_ + " '" + png.string() + "' 2>/dev/null";
   return std::system(cmd.c_str()) == 0;

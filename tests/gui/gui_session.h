@@ -40,6 +40,9 @@ class GuiSession {
   bool waitForExit(std::chrono::seconds timeout);
   // Presses button (1 left, 3 right) at from, moves to `to` in steps, releases.
   void drag(int button, int fromX, int fromY, int toX, int toY);
+  // A drag in parts, for looking at the window while the button is held.
+  void mouseDown(int button);
+  void mouseUp(int button);
 
   // Grabs what the window shows right now (UI included) as PNG.
   bool capture(const std::filesystem::path& png);

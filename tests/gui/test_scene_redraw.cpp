@@ -1,0 +1,207 @@
+// The UI never waits for the scene: the window draws its scene only when
+// something it shows changed. The program's --frame-log (ui/frame_log.h)
+// says, for every UI frame, whether it drew the scene and how many scene
+// frames it has drawn, so these tests count scene draws from outside:
+// typing into the editor draws none, a camera drag and a saved edit do, and
+// a drag over a slow scene draws previews at a reduced resolution and the
+// full picture again once the button is released.
+//
+// With PS_CAPTURE_DIR set, the captures of the preview and of the refined
+// picture are copied there, to look at.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "gui_test.h"
+#include "ide_layout.h"
+
+namespace fs = std::filesystem;
+using ps::test::GuiSession;
+using ps::test::waitFor;
+
+namespace {
+
+struct LoggedFrame {
+  double uiMs = 0.0;
+  bool sceneDrawn = false;
+  long sceneFrames = 0;
+  int divisor = 1;
+  double lastFullMs = -1.0;
+};
+
+std::vector<LoggedFrame> readFrameLog(const fs::path& file) {
+  std::vector<LoggedFrame> frames;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    long index = 0;
+    int drawn = 0;
+    LoggedFrame f;
+    if (fields >> index >> f.uiMs >> drawn >> f.sceneFrames >> f.divisor >> f.lastFullMs) {
+      f.sceneDrawn = drawn != 0;
+      frames.push_back(f);
+    }
+  }
+  return frames;
+}
+
+class SceneRedraw : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    PS_REQUIRE_GUI();
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = fs::temp_directory_path() / ("ps-redraw-" + test + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "shaders");
+    const fs::path src(PS_SOURCE_DIR);
+    // Neither reads time: nothing but input changes the picture.
+    fs::copy_file(src / "shaders/default.vert", dir_ / "shaders/default.vert");
+    fs::copy_file(src / "shaders/phong.frag", dir_ / "shaders/phong.frag");
+    fs::copy_file(src / "bench/shaders/slow.frag", dir_ / "shaders/slow.frag");
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!HasFailure()) fs::remove_all(dir_, ec);
+  }
+  fs::path log() const { return dir_ / "frames.txt"; }
+  std::vector<LoggedFrame> frames() const { return readFrameLog(log()); }
+  long sceneFrames() const {
+    const auto f = frames();
+    return f.empty() ? 0 : f.back().sceneFrames;
+  }
+  // Until no frame has been drawn for 1.5 seconds: start-up and its shader
+  // builds, or the frames after some input, are over.
+  bool settle() const {
+    std::size_t count = 0;
+    auto changed = std::chrono::steady_clock::now();
+    return waitFor(
+        [&] {
+          const std::size_t now = frames().size();
+          const auto t = std::chrono::steady_clock::now();
+          if (now != count) {
+            count = now;
+            changed = t;
+          }
+          return now > 0 && t - changed >= std::chrono::milliseconds(1500);
+        },
+        std::chrono::seconds(60));
+  }
+  void keepCapture(const fs::path& png, const std::string& name) const {
+    const char* out = std::getenv("PS_CAPTURE_DIR");
+    if (out == nullptr || *out == '\0') return;
+    std::error_code ec;
+    fs::copy_file(png, fs::path(out) / name, fs::copy_options::overwrite_existing, ec);
+  }
+  fs::path dir_;
+};
+
+TEST_F(SceneRedraw, TypingRedrawsOnlyTheUi) {
+  const fs::path frag = dir_ / "shaders/phong.frag";
+  GuiSession app(dir_, {"--window-size", "1600x1000", "--frame-log", log().string(), "shaders/default.vert",
+                        "shaders/phong.frag"});
+  ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
+  ASSERT_TRUE(settle()) << "the window never went idle; program log:\n" << app.log();
+  ASSERT_GT(sceneFrames(), 0) << "the frame log shows no scene drawn at all";
+
+  // Into the editor (it opens on the fragment shader), to the end of the text.
+  const ps::ui::PanelRect editor = ps::test::ideLayout(1600, 1000).editor;
+  const int x = int(editor.x + editor.width / 2), y = int(editor.y + editor.height * 0.6f);
+  app.moveMouse(x, y);
+  app.drag(1, x, y, x, y);
+  app.key("ctrl+End");
+  ASSERT_TRUE(settle());
+  app.capture(dir_ / "before-typing.png");
+  const std::size_t framesBefore = frames().size();
+  const long scenesBefore = sceneFrames();
+
+  // 50 characters, in a comment so that the shader still builds once saved.
+  app.typeBurst({"@Return", "// fifty characters typed, none draws the scene.."}, 20);
+  ASSERT_TRUE(settle());
+  app.capture(dir_ / "after-typing.png");
+  const std::size_t uiFrames = frames().size() - framesBefore;
+  const long scenes = sceneFrames() - scenesBefore;
+  std::cout << "typing 50 characters: " << uiFrames << " UI frames, " << scenes << " scene frames\n";
+  EXPECT_GE(uiFrames, 5u) << "typing drew (almost) no UI frames, so the count below proves nothing";
+  EXPECT_LT(scenes, 5) << "typing 50 characters drew the scene " << scenes << " times in " << uiFrames
+                       << " UI frames";
+
+  // The keys did reach the editor: the saved file holds them. Saving
+  // rebuilds the program, which the scene shows, so it is drawn again.
+  // Ctrl+S sent to a window that has gone idle is often lost before the
+  // editor sees it (on main too, where every frame draws the scene), so the
+  // editor's Save button is clicked instead: under the tab bar, at its left.
+  const std::string typed = "// fifty characters typed, none draws the scene..";
+  auto fileHasIt = [&] {
+    std::ifstream in(frag);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return text.find(typed) != std::string::npos;
+  };
+  const long scenesBeforeSave = sceneFrames();
+  bool saved = false;
+  const int saveX = int(editor.x + 22), saveY = int(editor.y + 56);
+  for (int attempt = 0; attempt < 3 && !saved; ++attempt) {
+    app.moveMouse(saveX, saveY);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    app.drag(1, saveX, saveY, saveX, saveY);
+    saved = waitFor(fileHasIt, std::chrono::seconds(5));
+  }
+  ASSERT_TRUE(saved) << "the typed text never reached the file; program log:\n" << app.log();
+  EXPECT_TRUE(waitFor([&] { return sceneFrames() > scenesBeforeSave; }, std::chrono::seconds(30)))
+      << "the rebuild after saving drew no scene frame; program log:\n"
+      << app.log();
+}
+
+TEST_F(SceneRedraw, ACameraDragRedrawsAndASlowSceneIsPreviewedWhileDragging) {
+  GuiSession app(dir_, {"--window-size", "1600x1000", "--samples", "4", "--frame-log", log().string(),
+                        "shaders/default.vert", "shaders/slow.frag"});
+  ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
+  ASSERT_TRUE(settle()) << "the window never went idle; program log:\n" << app.log();
+  const auto start = frames();
+  ASSERT_FALSE(start.empty());
+  ASSERT_GT(start.back().lastFullMs, 30.0) << "slow.frag is not slow here: nothing to preview";
+  const long scenesBefore = start.back().sceneFrames;
+
+  // Hold the left button over the viewport and move in steps, slower than
+  // the preview's frames; look at the window while the button is still down.
+  const ps::ui::PanelRect viewport = ps::test::ideLayout(1600, 1000).viewport;
+  const int cx = int(viewport.x + viewport.width / 2), cy = int(viewport.y + viewport.height / 2);
+  app.moveMouse(cx, cy);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  app.mouseDown(1);
+  for (int i = 1; i <= 8; ++i) {
+    app.moveMouse(cx + 15 * i, cy + 4 * i);
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  const fs::path during = dir_ / "during-drag.png";
+  ASSERT_TRUE(app.capture(during));
+  keepCapture(during, "scene-redraw-preview.png");
+  const auto held = frames();
+  app.mouseUp(1);
+  ASSERT_TRUE(settle());
+  const auto after = frames();
+
+  ASSERT_FALSE(held.empty());
+  EXPECT_GT(held.back().sceneFrames, scenesBefore) << "the camera drag drew no scene frame";
+  EXPECT_GT(held.back().divisor, 1) << "while dragging a scene of " << start.back().lastFullMs
+                                    << " ms the image on screen was full size";
+  bool previewed = false;
+  for (std::size_t i = start.size(); i < held.size(); ++i) previewed |= held[i].sceneDrawn && held[i].divisor > 1;
+  EXPECT_TRUE(previewed) << "no preview frame was drawn during the drag";
+  EXPECT_GT(after.back().sceneFrames, held.back().sceneFrames) << "the release did not draw the full picture";
+  EXPECT_EQ(after.back().divisor, 1) << "the picture stayed a preview after the drag";
+  const fs::path refined = dir_ / "after-drag.png";
+  ASSERT_TRUE(app.capture(refined));
+  keepCapture(refined, "scene-redraw-refined.png");
+}
+
+}  // namespace
