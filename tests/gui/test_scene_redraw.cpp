@@ -22,6 +22,7 @@
 
 #include "gui_test.h"
 #include "ide_layout.h"
+#include "io/image_io.h"
 
 namespace fs = std::filesystem;
 using ps::test::GuiSession;
@@ -53,6 +54,21 @@ std::vector<LoggedFrame> readFrameLog(const fs::path& file) {
     }
   }
   return frames;
+}
+
+// Near-white pixels (ImGui's text) in a rectangle of a capture; -1 when it
+// cannot be read. slow.frag's colours never have all three channels high.
+int whitePixels(const fs::path& png, const ps::ui::PanelRect& r) {
+  auto image = ps::io::loadImage(png);
+  if (!image) return -1;
+  int count = 0;
+  for (int y = int(r.y); y < std::min(int(r.y + r.height), image->height); ++y) {
+    for (int x = int(r.x); x < std::min(int(r.x + r.width), image->width); ++x) {
+      const float* p = image->at(x, y);
+      count += p[0] > 0.8f && p[1] > 0.8f && p[2] > 0.8f;
+    }
+  }
+  return count;
 }
 
 class SceneRedraw : public ::testing::Test {
@@ -202,6 +218,70 @@ TEST_F(SceneRedraw, ACameraDragRedrawsAndASlowSceneIsPreviewedWhileDragging) {
   const fs::path refined = dir_ / "after-drag.png";
   ASSERT_TRUE(app.capture(refined));
   keepCapture(refined, "scene-redraw-refined.png");
+}
+
+TEST_F(SceneRedraw, AUniformSliderDragPreviewsAndTheReleaseRefines) {
+  GuiSession app(dir_, {"--window-size", "1600x1000", "--frame-log", log().string(), "shaders/default.vert",
+                        "shaders/slow.frag"});
+  ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
+  ASSERT_TRUE(settle()) << "the window never went idle; program log:\n" << app.log();
+  const auto start = frames();
+  ASSERT_GT(start.back().lastFullMs, 30.0) << "slow.frag is not slow here: nothing to preview";
+
+  // slow.frag's uniforms are loops and hue, in that order, under "Other" at
+  // the top of the Uniforms tab: hue's slider is the second row.
+  const ps::ui::PanelRect uniforms = ps::test::ideLayout(1600, 1000).uniforms;
+  const int y = int(uniforms.y + 96), x0 = int(uniforms.x + 40);
+  app.moveMouse(x0, y);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  app.mouseDown(1);
+  for (int i = 1; i <= 8; ++i) {
+    app.moveMouse(x0 + 30 * i, y);
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  const auto held = frames();
+  app.mouseUp(1);
+  ASSERT_TRUE(settle());
+  const auto after = frames();
+
+  bool previewed = false;
+  for (std::size_t i = start.size(); i < held.size(); ++i) previewed |= held[i].sceneDrawn && held[i].divisor > 1;
+  EXPECT_TRUE(previewed) << "dragging hue's slider drew no preview frame";
+  EXPECT_GT(held.back().divisor, 1) << "the image on screen was full size while the slider was held";
+  EXPECT_GT(after.back().sceneFrames, held.back().sceneFrames) << "the release did not draw the full picture";
+  EXPECT_EQ(after.back().divisor, 1) << "the picture stayed a preview after the drag";
+}
+
+TEST_F(SceneRedraw, F11ShowsTheViewportAloneAndItsMouseStillWorks) {
+  GuiSession app(dir_, {"--window-size", "1600x1000", "--frame-log", log().string(), "shaders/default.vert",
+                        "shaders/slow.frag"});
+  ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
+  ASSERT_TRUE(settle()) << "the window never went idle; program log:\n" << app.log();
+  const ps::ui::PanelRects layout = ps::test::ideLayout(1600, 1000);
+  const fs::path docked = dir_ / "docked.png", alone = dir_ / "alone.png", back = dir_ / "back.png";
+  ASSERT_TRUE(app.capture(docked));
+  const int editorText = whitePixels(docked, layout.editor);
+  ASSERT_GT(editorText, 200) << "the editor's text does not show in " << docked;
+
+  const ps::ui::PanelRect viewport = layout.viewport;
+  app.moveMouse(int(viewport.x + viewport.width / 2), int(viewport.y + viewport.height / 2));
+  app.key("F11");
+  ASSERT_TRUE(settle());
+  ASSERT_TRUE(app.capture(alone));
+  keepCapture(alone, "viewport-alone.png");
+  const long scenesAlone = sceneFrames();
+  EXPECT_LT(whitePixels(alone, layout.editor), editorText / 20) << "the editor still shows after F11: " << alone;
+  EXPECT_LT(whitePixels(alone, {0, 0, 1600, 19}), 20) << "the menu bar still shows after F11: " << alone;
+
+  // The picture now fills the window, and a drag anywhere on it turns the camera.
+  app.drag(1, 1300, 700, 1100, 650);
+  ASSERT_TRUE(settle());
+  EXPECT_GT(sceneFrames(), scenesAlone) << "a drag over the viewport alone drew no scene frame";
+
+  app.key("F11");
+  ASSERT_TRUE(settle());
+  ASSERT_TRUE(app.capture(back));
+  EXPECT_GT(whitePixels(back, layout.editor), editorText / 2) << "F11 again did not bring the panels back: " << back;
 }
 
 }  // namespace
