@@ -10,7 +10,9 @@ std::string windowControlsHelp() {
          "  r            reset the camera\n"
          "  t            switch between the plane and the teapot\n"
          "  s            save screenshot.jpg in the current directory\n"
-         "  Esc          quit\n";
+         "  Esc          quit\n"
+         "Anywhere in the window:\n"
+         "  F11          the 3D view alone over the whole window, and back\n";
 }
 
 }  // namespace ps::cli
