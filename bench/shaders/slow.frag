@@ -7,7 +7,7 @@
 
 in vec2 vUv;
 
-uniform int loops;  // @range(1, 1000) @default(50)
+uniform int loops;  // @range(1, 1000) @default(10)
 uniform float hue;  // @range(0, 1) @default(0.3)
 
 out vec4 fragColor;
