@@ -34,6 +34,10 @@ struct UniformOverrides {
   std::vector<std::string> sets;  // "name=v[,v...]"
 };
 
+// When the window draws its scene: only when what it shows changed, or on
+// every UI frame (the old loop, kept to measure the difference).
+enum class RedrawChoice { OnChange, Always };
+
 struct WindowOptions {
   SceneFiles files;
   UniformOverrides uniforms;
@@ -44,6 +48,8 @@ struct WindowOptions {
   // --edit FILE[:LINE[:COL]], in order: opened in the editor at start, the
   // keyboard at the last one's place.
   std::vector<TextLocation> edits;
+  RedrawChoice redrawScene = RedrawChoice::OnChange;
+  std::string frameLog;  // empty: none; else one line per UI frame (ui/frame_log.h)
 };
 
 enum class ReadbackChoice { Async, Sync };

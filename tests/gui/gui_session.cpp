@@ -207,6 +207,9 @@ bool GuiSession::clickItem(const std::string& label, const std::string& window, 
   drag(1, last->centreX(), last->centreY(), last->centreX(), last->centreY());
   return true;
 }
+void GuiSession::mouseDown(int button) { xdotool("mousedown " + std::to_string(button)); }
+
+void GuiSession::mouseUp(int button) { xdotool("mouseup " + std::to_string(button)); }
 
 bool GuiSession::capture(const std::filesystem::path& png) {
   const std::string cmd = "import -window " + window_ + " '" + png.string() + "' 2>/dev/null";

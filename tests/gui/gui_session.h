@@ -47,6 +47,9 @@ class GuiSession {
   bool waitForExit(std::chrono::seconds timeout);
   // Presses button (1 left, 3 right) at from, moves to `to` in steps, releases.
   void drag(int button, int fromX, int fromY, int toX, int toY);
+  // A drag in parts, for looking at the window while the button is held.
+  void mouseDown(int button);
+  void mouseUp(int button);
 
   // From the program's item map (PS_UI_MAP, app/ui/item_map.h), as of its
   // last frame: the item whose label is `label` (or starts with label + "##"
