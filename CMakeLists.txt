@@ -76,3 +76,7 @@ if(PS_BUILD_TESTS)
 endif()
 
 install(DIRECTORY shaders images DESTINATION ${PS_INSTALL_DATADIR})
+# The IDE's fonts (ui/font_files.h finds them in fonts/ of the data folder),
+# from the vendored ImGui; third_party/README.md names their licences.
+install(FILES third_party/imgui/misc/fonts/Roboto-Medium.ttf third_party/imgui/misc/fonts/Cousine-Regular.ttf
+  DESTINATION ${PS_INSTALL_DATADIR}/fonts)

@@ -3,6 +3,9 @@
 #include "gl/gl.h"  // before GLFW, which would otherwise pull in <GL/gl.h>
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
+#include <vector>
+
 namespace ps::platform {
 
 struct GlfwWindow::State {
@@ -80,6 +83,18 @@ void installCallbacks(GLFWwindow* w) {
   glfwSetFramebufferSizeCallback(w, [](GLFWwindow* win, int width, int height) {
     if (auto* h = handlerOf(win)) h->onFramebufferResize(width, height);
   });
+  glfwSetDropCallback(w, [](GLFWwindow* win, int count, const char** paths) {
+    auto* h = handlerOf(win);
+    if (!h) return;
+    // GLFW frees the strings when the callback returns.
+    const std::vector<std::string> copies(paths, paths + count);
+    double x = 0, y = 0;
+    glfwGetCursorPos(win, &x, &y);
+    h->onDrop(copies, x, y);
+  });
+  glfwSetWindowContentScaleCallback(w, [](GLFWwindow* win, float x, float y) {
+    if (auto* h = handlerOf(win)) h->onContentScale(x, y);
+  });
 }
 
 }  // namespace
@@ -135,5 +150,10 @@ void GlfwWindow::framebufferSize(int& width, int& height) const {
   glfwGetFramebufferSize(state_->window, &width, &height);
 }
 GLFWwindow* GlfwWindow::native() const { return state_->window; }
+float GlfwWindow::contentScale() const {
+  float x = 1.0f, y = 1.0f;
+  glfwGetWindowContentScale(state_->window, &x, &y);
+  return std::max(x, y);
+}
 
 }  // namespace ps::platform

@@ -45,6 +45,9 @@ class GlfwWindow {
   // The framebuffer is what GL draws into; on HiDPI screens it is larger than
   // the window, whose size is in screen coordinates.
   void framebufferSize(int& width, int& height) const;
+  // How much the desktop magnifies this window's screen (1 on a plain
+  // screen, 2 on a HiDPI one); onContentScale tells when it changes.
+  float contentScale() const;
   const gl::ContextInfo& info() const { return info_; }
   GLFWwindow* native() const;
 

@@ -10,6 +10,7 @@
 #include "ui/editor_panel.h"
 #include "ui/log_panel.h"
 #include "ui/main_menu.h"
+#include "ui/menu_dispatch.h"
 #include "ui/shaders_panel.h"
 #include "ui/status_bar.h"
 #include "ui/uniforms_panel.h"
@@ -100,6 +101,16 @@ void IdeApp::feedShaderMouse(const InputEvent& e) {
 }
 
 void IdeApp::onFramebufferResize(int, int) { framesPending_ = std::max(framesPending_, 2); }
+
+void IdeApp::onDrop(const std::vector<std::string>& paths, double x, double y) {
+  files_.queueDrop({paths.begin(), paths.end()}, float(x), float(y));
+  framesPending_ = std::max(framesPending_, kFramesAfterInput);
+}
+
+void IdeApp::onContentScale(float x, float y) {
+  imgui_.setContentScale(std::max(x, y));
+  framesPending_ = std::max(framesPending_, kFramesAfterInput);
+}
 
 int IdeApp::run() {
   // Two frames before any input is read: docking puts the panels into their
@@ -222,10 +233,10 @@ std::string IdeApp::bannerText() const {
 }
 
 void IdeApp::drawPanels() {
-  if (drawMainMenu() == MenuAction::ResetLayout) {
-    dock_.requestReset();
-    framesPending_ = std::max(framesPending_, 2);  // the panels move: draw them again
-  }
+  MenuContext menu{ws_, files_, imgui_, dock_};
+  if (dispatchMenu(drawMainMenu(menuView(menu)), menu))
+    framesPending_ = std::max(framesPending_, 2);  // the panels move or change: draw them again
+  dropTargets_ = {};
   // The panels are docked windows (ui/dock_layout.h): where each one is,
   // and how big, is ImGui's to say; the viewport reports its size back.
   dock_.draw();
@@ -247,6 +258,8 @@ void IdeApp::drawPanels() {
   drawRightColumnTabs();
   drawEditorPanel(ws_);
   drawStatusBar(stats_, scene_.shaders());
+  if (files_.dropsQueued()) files_.handleDrops(ws_, dropTargets_);
+  files_.draw(ws_);
 }
 
 void IdeApp::drawQuitDialog() {
@@ -321,7 +334,7 @@ void IdeApp::drawRightColumnTabs() {
   }
   ImGui::End();
   if (!exportTab) {
-    if (drawUniformsPanel(ws_, time_)) framesPending_ = std::max(framesPending_, 2);
+    if (drawUniformsPanel(ws_, time_, &dropTargets_)) framesPending_ = std::max(framesPending_, 2);
     return;
   }
   ExportPanelView view;

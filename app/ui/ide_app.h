@@ -22,6 +22,7 @@
 #include "ui/export_panel.h"
 #include "ui/dock_layout.h"
 #include "ui/export_runner.h"
+#include "ui/file_commands.h"
 #include "ui/frame_stats.h"
 #include "ui/imgui_layer.h"
 #include "ui/viewer_controls.h"
@@ -44,6 +45,8 @@ class IdeApp final : public platform::InputHandler {
   void onMouseButton(platform::MouseButton button, bool pressed, double x, double y) override;
   void onCursor(double x, double y) override;
   void onFramebufferResize(int width, int height) override;
+  void onDrop(const std::vector<std::string>& paths, double x, double y) override;
+  void onContentScale(float x, float y) override;
 
  private:
   bool overViewport(double x, double y) const;
@@ -107,6 +110,8 @@ class IdeApp final : public platform::InputHandler {
   live::TimeControl time_;
   ExportPanelState exportPanel_;
   SequenceRunner sequence_;
+  FileCommands files_;      // the File menu, its dialog and dropped files
+  DropTargets dropTargets_;  // where this frame's panels take dropped files
 };
 
 }  // namespace ps::ui

@@ -1,13 +1,19 @@
 #include "ui/imgui_layer.h"
 
-#include <imgui.h>
 #include <imgui_internal.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <cstdlib>
 #include <iostream>
+#include <utility>
 
+#include "cli/data_paths.h"
+#include "ui/config_files.h"
+#include "ui/font_files.h"
 #include "ui/layout_file.h"
+#include "ui/layout_report.h"
+#include "watch/atomic_write.h"
 
 namespace ps::ui {
 
@@ -27,9 +33,24 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window) {
     std::cerr << "ProgrammableShading: " << file.error() << "\n";
   }
   ImGui::StyleColorsDark();
+  loadFonts();
+  baseStyle_ = ImGui::GetStyle();
+
+  if (auto file = configFile("ui_scale.json")) {
+    scaleFile_ = file->string();
+    std::string why;
+    choice_ = loadUiScale(*file, &why);
+    if (!why.empty()) messages_.push_back(why);
+  }
+  auto forced = forcedContentScale(std::getenv("PS_CONTENT_SCALE"));
+  if (!forced) messages_.push_back(forced.error());
+  contentScaleForced_ = forced && forced->has_value();
+  contentScale_ = contentScaleForced_ ? **forced : ImGui_ImplGlfw_GetContentScaleForWindow(window);
   // true: the backend chains to the callbacks GlfwWindow installed first.
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
+  if (const char* report = std::getenv("PS_LAYOUT_REPORT")) reportFile_ = report;
+  for (const auto& m : messages_) std::cerr << "ProgrammableShading: " << m << "\n";
 }
 
 ImGuiLayer::~ImGuiLayer() {
@@ -38,7 +59,56 @@ ImGuiLayer::~ImGuiLayer() {
   ImGui::DestroyContext();  // writes the layout to imgui.ini
 }
 
+void ImGuiLayer::loadFonts() {
+  // PS_FONT=builtin keeps ImGui's own 13-pixel font, whose fixed metrics the
+  // GUI tests that click by pixel coordinates were measured with.
+  const char* choice = std::getenv("PS_FONT");
+  if (choice != nullptr && std::string(choice) == "builtin") return;
+  ImGuiIO& io = ImGui::GetIO();
+  const auto dirs = cli::defaultDataDirs();
+  const auto load = [&](const char* name, float size) -> ImFont* {
+    const auto file = findFont(name, dirs);
+    ImFont* font = file ? io.Fonts->AddFontFromFileTTF(file->string().c_str(), size) : nullptr;
+    if (!font)
+      messages_.push_back(std::string("font ") + name + " not found (looked in fonts/ of the data folders); " +
+                          "using ImGui's built-in font, which looks coarse when scaled");
+    return font;
+  };
+  // Without the UI font, ImGui adds its built-in one on the first frame,
+  // and a null codeFont means "the current font" to PushFont.
+  uiFont_ = load(kUiFontFile, kUiFontSize);
+  if (!uiFont_) return;
+  codeFont_ = load(kCodeFontFile, kCodeFontSize);
+  io.FontDefault = uiFont_;
+  ImGui::GetStyle().FontSizeBase = kUiFontSize;
+}
+
+void ImGuiLayer::setContentScale(float scale) {
+  if (!contentScaleForced_ && scale > 0.0f) contentScale_ = scale;
+}
+
+void ImGuiLayer::setScaleChoice(const UiScaleChoice& choice) {
+  choice_ = choice;
+  if (scaleFile_.empty()) return;
+  if (auto saved = saveUiScale(scaleFile_, choice_); !saved) messages_.push_back("the UI scale was not kept: " + saved.error());
+}
+
+std::vector<std::string> ImGuiLayer::takeMessages() { return std::exchange(messages_, {}); }
+
+void ImGuiLayer::applyScale() {
+  const float s = scale();
+  if (s == appliedScale_) return;
+  // Sizes are scaled from the unscaled style each time, so that going
+  // 2x -> 1x -> 2x never compounds rounding.
+  ImGuiStyle& style = ImGui::GetStyle();
+  style = baseStyle_;
+  style.ScaleAllSizes(s);
+  style.FontScaleDpi = s;
+  appliedScale_ = s;
+}
+
 void ImGuiLayer::beginFrame() {
+  applyScale();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
@@ -47,6 +117,13 @@ void ImGuiLayer::beginFrame() {
 void ImGuiLayer::endFrame() {
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (reportFile_.empty()) return;
+  // Written only when it changes, and whole (a test reads it meanwhile).
+  std::string report = layoutReport(scale());
+  if (report == lastReport_) return;
+  if (auto written = live::writeFileAtomically(reportFile_, report); !written)
+    std::cerr << "ProgrammableShading: layout report: " << written.error() << "\n";
+  lastReport_ = std::move(report);
 }
 
 bool ImGuiLayer::inputQueued() const { return !ImGui::GetCurrentContext()->InputEventsQueue.empty(); }

@@ -2,8 +2,16 @@
 // Dear ImGui's context and its GLFW and OpenGL 3 backends, owned together:
 // created after the window's context is current, destroyed before it goes.
 // The context also owns the window layout, kept in the user's imgui.ini
-// (ui/layout_file.h).
+// (ui/layout_file.h), and the fonts: Roboto for the UI and Cousine for code
+// (ui/font_files.h), drawn at the UI scale (ui/ui_scale.h). ImGui 1.92 draws
+// glyphs at whatever size a frame asks for, so a new scale only changes the
+// style's factors; no font atlas is rebuilt.
 #include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "ui/ui_scale.h"
 
 struct GLFWwindow;
 
@@ -16,6 +24,7 @@ class ImGuiLayer {
   ImGuiLayer(const ImGuiLayer&) = delete;
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
+  // Applies a changed scale first, then starts ImGui's frame.
   void beginFrame();
   // Builds the draw lists and draws them into the bound window framebuffer.
   void endFrame();
@@ -24,8 +33,43 @@ class ImGuiLayer {
   // a frame still registers), and the rest wait for the following frames.
   bool inputQueued() const;
 
+  // The UI's font (the default) and the code editor's monospaced one, for
+  // ImGui::PushFont(codeFont(), 0.0f). When a file is missing (a message
+  // says so) or PS_FONT=builtin, ImGui's built-in font stands in and these
+  // are null, which PushFont takes as "keep the current font".
+  ImFont* uiFont() const { return uiFont_; }
+  ImFont* codeFont() const { return codeFont_; }
+
+  // The monitor's content scale, from the window (or PS_CONTENT_SCALE,
+  // which then wins over what the window reports).
+  void setContentScale(float scale);
+  float contentScale() const { return contentScale_; }
+  // View > UI scale; kept in ui_scale.json for the next start.
+  void setScaleChoice(const UiScaleChoice& choice);
+  const UiScaleChoice& scaleChoice() const { return choice_; }
+  // The factor the UI is drawn at now.
+  float scale() const { return effectiveUiScale(choice_, contentScale_); }
+
+  // Problems met on the way (a missing font, an unreadable setting), in
+  // words, for the UI to show once; the caller takes them.
+  std::vector<std::string> takeMessages();
+
  private:
+  void loadFonts();
+  void applyScale();
+
   std::string iniFile_;  // io.IniFilename points into it; empty: not kept
+  std::string scaleFile_;  // ui_scale.json; empty: not kept
+  ImFont* uiFont_ = nullptr;
+  ImFont* codeFont_ = nullptr;
+  ImGuiStyle baseStyle_;  // the style at a scale of 1
+  UiScaleChoice choice_;
+  float contentScale_ = 1.0f;
+  bool contentScaleForced_ = false;
+  float appliedScale_ = 0.0f;  // what the style holds; 0: not yet applied
+  std::vector<std::string> messages_;
+  std::string reportFile_;  // PS_LAYOUT_REPORT (ui/layout_report.h); empty: none
+  std::string lastReport_;
 };
 
 }  // namespace ps::ui

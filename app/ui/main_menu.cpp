@@ -2,13 +2,70 @@
 
 #include <imgui.h>
 
+#include <cmath>
+#include <string>
+
 namespace ps::ui {
 
-MenuAction drawMainMenu() {
-  MenuAction action = MenuAction::None;
+namespace {
+
+using Kind = MenuAction::Kind;
+
+void drawRecent(const MainMenuView& view, MenuAction& action) {
+  if (!ImGui::BeginMenu("Open Recent", !view.recent.empty())) return;
+  for (std::size_t i = 0; i < view.recent.size(); ++i) {
+    const auto& file = view.recent[i];
+    ImGui::PushID(int(i));
+    // The name first, where the eye looks; the folder after it, dimmed.
+    if (ImGui::MenuItem(file.filename().string().c_str(), file.parent_path().string().c_str()))
+      action = {Kind::OpenRecent, file, {}};
+    ImGui::PopID();
+  }
+  ImGui::Separator();
+  if (ImGui::MenuItem("Clear the list")) action = {Kind::ClearRecent, {}, {}};
+  ImGui::EndMenu();
+}
+
+void drawFileMenu(const MainMenuView& view, MenuAction& action) {
+  if (!ImGui::BeginMenu("File")) return;
+  if (ImGui::MenuItem("New vertex shader...")) action = {Kind::NewVertexShader, {}, {}};
+  if (ImGui::MenuItem("New fragment shader...")) action = {Kind::NewFragmentShader, {}, {}};
+  ImGui::Separator();
+  if (ImGui::MenuItem("Open...", "Ctrl+O")) action = {Kind::Open, {}, {}};
+  drawRecent(view, action);
+  ImGui::Separator();
+  if (ImGui::MenuItem("Use editor's file as vertex shader", nullptr, false, view.editorHasFile))
+    action = {Kind::UseAsVertex, {}, {}};
+  if (ImGui::MenuItem("Use editor's file as fragment shader", nullptr, false, view.editorHasFile))
+    action = {Kind::UseAsFragment, {}, {}};
+  ImGui::EndMenu();
+}
+
+void drawScaleMenu(const MainMenuView& view, MenuAction& action) {
+  if (!ImGui::BeginMenu("UI scale")) return;
+  const std::string monitor = "Match monitor (" + std::to_string(int(std::lround(view.monitorScale * 100))) + "%)";
+  if (ImGui::MenuItem(monitor.c_str(), nullptr, view.scale.matchMonitor)) action = {Kind::SetUiScale, {}, {}};
+  ImGui::Separator();
+  for (const float step : uiScaleSteps()) {
+    const std::string label = std::to_string(int(std::lround(step * 100))) + "%";
+    const bool current = !view.scale.matchMonitor && std::abs(view.scale.factor - step) < 0.001f;
+    if (ImGui::MenuItem(label.c_str(), nullptr, current)) action = {Kind::SetUiScale, {}, {false, step}};
+  }
+  ImGui::EndMenu();
+}
+
+}  // namespace
+
+MenuAction drawMainMenu(const MainMenuView& view) {
+  MenuAction action;
+  // Ctrl+O anywhere, as in other editors; ImGui routes it away from a text
+  // field that uses the chord itself.
+  if (ImGui::Shortcut(ImGuiMod_Ctrl | ImGuiKey_O, ImGuiInputFlags_RouteGlobal)) action = {Kind::Open, {}, {}};
   if (!ImGui::BeginMainMenuBar()) return action;
+  drawFileMenu(view, action);
   if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Reset layout")) action = MenuAction::ResetLayout;
+    if (ImGui::MenuItem("Reset layout")) action = {Kind::ResetLayout, {}, {}};
+    drawScaleMenu(view, action);
     // Where the arrangement is kept, so a user can copy or delete it.
     const char* ini = ImGui::GetIO().IniFilename;
     ImGui::TextDisabled("Layout file: %s", ini != nullptr ? ini : "none (not kept)");

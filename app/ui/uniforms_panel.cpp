@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -81,16 +82,22 @@ bool drawPresets(Workspace& ws) {
 
 // The images behind the two samplers, as thumbnails, each with a field to
 // load another file into it.
-void drawTextures(Workspace& ws) {
-  const std::pair<live::TextureSlot, const char*> slots[] = {{live::TextureSlot::NormalMap, "normalMap (unit 0)"},
-                                                            {live::TextureSlot::LightProbe, "lightProbe (unit 1)"}};
+constexpr std::pair<live::TextureSlot, const char*> kTextureSlots[] = {
+    {live::TextureSlot::NormalMap, "normalMap (unit 0)"}, {live::TextureSlot::LightProbe, "lightProbe (unit 1)"}};
+
+// drops: where each field is drawn, thumbnail to Load button, as a drop
+// target for images.
+void drawTextures(Workspace& ws, DropTargets* drops) {
   for (std::size_t i = 0; i < 2; ++i) {
-    const auto [slot, label] = slots[i];
+    const auto [slot, label] = kTextureSlots[i];
     PathField& field = ws.textureFields[i];
     ImGui::PushID(int(i));
+    const ImVec2 topLeft = ImGui::GetCursorScreenPos();
     const auto& textures = ws.scene.textures();
     const unsigned id = slot == live::TextureSlot::NormalMap ? textures.normalMap.id() : textures.lightProbe.id();
-    ImGui::Image(ImTextureID(id), ImVec2(64, 64), ImVec2(0, 1), ImVec2(1, 0));
+    // As tall as the label, the field and a line of error, at any UI scale.
+    const float side = 2.5f * ImGui::GetFrameHeightWithSpacing();
+    ImGui::Image(ImTextureID(id), ImVec2(side, side), ImVec2(0, 1), ImVec2(1, 0));
     ImGui::SameLine();
     ImGui::BeginGroup();
     ImGui::TextUnformatted(label);
@@ -98,12 +105,18 @@ void drawTextures(Workspace& ws) {
     ImGui::SetNextItemWidth(-60.0f);
     const bool entered = ImGui::InputText("##file", &field.text, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    if (ImGui::Button("Load") || entered) {
-      auto loaded = ws.reloader.setTextureFile(slot, field.text);
-      field.error = loaded ? "" : loaded.error();
-    }
+    if (ImGui::Button("Load") || entered) loadTextureField(ws, i, field.text);
     if (!field.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", field.error.c_str());
     ImGui::EndGroup();
+    if (drops) {
+      // Only the part on screen: a field scrolled out of view takes no drops.
+      const ImVec2 windowMin = ImGui::GetWindowPos();
+      const ImVec2 windowMax(windowMin.x + ImGui::GetWindowWidth(), windowMin.y + ImGui::GetWindowHeight());
+      const float bottom = std::max(ImGui::GetItemRectMax().y, topLeft.y + side);
+      const ScreenRect r{std::max(topLeft.x, windowMin.x), std::max(topLeft.y, windowMin.y), windowMax.x,
+                         std::min(bottom, windowMax.y)};
+      if (r.maxY > r.minY) drops->textureFields[i] = r;
+    }
     ImGui::PopID();
   }
 }
@@ -132,12 +145,20 @@ bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, boo
   return changed;
 }
 
-bool drawUniformsPanel(Workspace& ws, live::TimeControl& time) {
+void loadTextureField(Workspace& ws, std::size_t i, const std::string& file) {
+  PathField& field = ws.textureFields[i];
+  field.text = file;
+  auto loaded = ws.reloader.setTextureFile(kTextureSlots[i].first, field.text);
+  field.error = loaded ? "" : loaded.error();
+}
+
+bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drops) {
+  if (drops) *drops = {};
   bool changed = false;
   if (ImGui::Begin(panel::kUniforms, nullptr, ImGuiWindowFlags_NoCollapse)) {
     auto& shaders = ws.scene.shaders();
     changed |= drawUniformControls(shaders.uniforms(), time, shaders.program().has("time"));
-    if (ImGui::CollapsingHeader("Textures")) drawTextures(ws);
+    if (ImGui::CollapsingHeader("Textures")) drawTextures(ws, drops);
     if (ImGui::CollapsingHeader("Presets")) changed |= drawPresets(ws);
   }
   ImGui::End();

@@ -1,5 +1,9 @@
 #pragma once
+#include <cstddef>
+#include <string>
+
 #include "live/time_control.h"
+#include "ui/file_drop.h"
 #include "ui/workspace.h"
 
 namespace ps::ui {
@@ -7,7 +11,13 @@ namespace ps::ui {
 // Every uniform the program declares, as a widget, grouped (Material, Light,
 // Height field, Time, the rest), with a reset per uniform, the time controls,
 // and preset save and load. Returns true when a value changed.
-bool drawUniformsPanel(Workspace& ws, live::TimeControl& time);
+// drops (if given) learns where the texture fields are, for files dropped
+// on the window.
+bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drops = nullptr);
+
+// Loads `file` into texture field i (0 normal map, 1 light probe) as typing
+// it there and pressing Enter does; the field shows the outcome.
+void loadTextureField(Workspace& ws, std::size_t i, const std::string& file);
 
 // The panel's body without the window or the presets: the groups of widgets
 // and the time controls. Needs only an ImGui frame, so it is testable with

@@ -35,12 +35,17 @@ std::optional<std::string> GuiSession::unavailableReason() {
   return std::nullopt;
 }
 
-GuiSession::GuiSession(const std::filesystem::path& workDir, const std::vector<std::string>& args)
+GuiSession::GuiSession(const std::filesystem::path& workDir, const std::vector<std::string>& args,
+                       const Environment& env)
     : dir_(workDir), log_(workDir / "program.log") {
   pid_ = fork();
   if (pid_ == 0) {
     if (chdir(dir_.c_str()) != 0) _exit(127);
     if (setenv("XDG_CONFIG_HOME", configDir().c_str(), 1) != 0) _exit(127);
+    if (setenv("PS_FONT", "builtin", 1) != 0) _exit(127);
+    for (const auto& [name, value] : env) {
+      if (setenv(name.c_str(), value.c_str(), 1) != 0) _exit(127);
+    }
     const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ps::test {
@@ -16,10 +17,14 @@ class GuiSession {
   // Why GUI tests cannot run here (no display, no xdotool), or nullopt.
   static std::optional<std::string> unavailableReason();
 
+  using Environment = std::vector<std::pair<std::string, std::string>>;
   // Starts the program in workDir with args and waits for its window. Its
   // XDG_CONFIG_HOME is workDir/config (configDir()), so a user's saved
   // window layout never reaches a test, and what it saves stays there.
-  GuiSession(const std::filesystem::path& workDir, const std::vector<std::string>& args);
+  // PS_FONT=builtin, unless env says otherwise: most tests click by pixel
+  // coordinates measured with ImGui's built-in 13-pixel font. env's
+  // variables are set for the program on top of that.
+  GuiSession(const std::filesystem::path& workDir, const std::vector<std::string>& args, const Environment& env = {});
   ~GuiSession();
   GuiSession(const GuiSession&) = delete;
   GuiSession& operator=(const GuiSession&) = delete;

@@ -49,7 +49,7 @@ class Context {
   void frame() {
     ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
     ImGui::NewFrame();
-    EXPECT_EQ(ui::drawMainMenu(), ui::MenuAction::None);
+    EXPECT_EQ(ui::drawMainMenu({}).kind, ui::MenuAction::Kind::None);
     layout.draw();
     for (const char* name : kPanels) {
       ImGui::Begin(name);

@@ -1,0 +1,24 @@
+#include "ui/menu_dispatch.h"
+
+namespace ps::ui {
+
+MainMenuView menuView(const MenuContext& c) {
+  MainMenuView view;
+  c.files.fillMenuView(c.ws, view);
+  view.scale = c.imgui.scaleChoice();
+  view.monitorScale = c.imgui.contentScale();
+  return view;
+}
+
+bool dispatchMenu(const MenuAction& action, MenuContext& c) {
+  // What the ImGui layer met on the way (a font, a setting) is said once.
+  for (auto& m : c.imgui.takeMessages()) c.files.addMessage(std::move(m));
+  switch (action.kind) {
+    case MenuAction::Kind::None: return false;
+    case MenuAction::Kind::ResetLayout: c.dock.requestReset(); return true;
+    case MenuAction::Kind::SetUiScale: c.imgui.setScaleChoice(action.scale); return true;
+    default: c.files.handle(action, c.ws); return true;
+  }
+}
+
+}  // namespace ps::ui
