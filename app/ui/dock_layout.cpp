@@ -8,7 +8,7 @@
 
 namespace ps::ui {
 
-PanelRects defaultLayout(PanelRect work, float statusHeight, float separator) {
+PanelRects defaultLayout(PanelRect work, float statusHeight, float separator, float uiScale) {
   using namespace dock_layout;
   PanelRects r;
   // Each split leaves `separator` between its two sides; the first side gets
@@ -22,7 +22,7 @@ PanelRects defaultLayout(PanelRect work, float statusHeight, float separator) {
   r.viewport = {work.x, work.y, leftW, viewportH};
   r.log = {work.x, work.y + viewportH + separator, leftW, columnH - viewportH};
   const float rightX = work.x + leftW + separator;
-  const float shadersH = std::floor(std::min(kShadersHeight, bodyH * kShadersShare));
+  const float shadersH = std::floor(std::min(kShadersHeight * uiScale, bodyH * kShadersShare));
   r.shaders = {rightX, work.y, rightW, shadersH};
   const float belowY = work.y + shadersH + separator, belowH = columnH - shadersH;
   const float uniformsH = std::floor((belowH - separator) * kUniformsShare);
@@ -50,7 +50,8 @@ void split(ImGuiID parent, ImGuiDir dir, float first, float size, ImGuiID* atDir
 
 void buildDefault(ImGuiID dockspace, const ImRect& work) {
   const float sep = ImGui::GetStyle().DockingSeparatorSize;
-  const PanelRects r = defaultLayout({work.Min.x, work.Min.y, work.GetWidth(), work.GetHeight()}, statusPanelHeight(), sep);
+  const PanelRects r = defaultLayout({work.Min.x, work.Min.y, work.GetWidth(), work.GetHeight()}, statusPanelHeight(), sep,
+                                     ImGui::GetStyle().FontScaleDpi);
   ImGui::DockBuilderRemoveNode(dockspace);
   ImGui::DockBuilderAddNode(dockspace, ImGuiDockNodeFlags_DockSpace);
   ImGui::DockBuilderSetNodePos(dockspace, work.Min);

@@ -32,15 +32,17 @@ struct PanelRects {
 namespace dock_layout {
 inline constexpr float kLeftShare = 0.58f;      // of the width: Viewport and Log
 inline constexpr float kViewportShare = 0.66f;  // of the left column, over the Log
-inline constexpr float kShadersHeight = 190.0f;  // at most, and at most kShadersShare of the body
+inline constexpr float kShadersHeight = 190.0f;  // at most (times the UI scale), and at most kShadersShare of the body
 inline constexpr float kShadersShare = 0.4f;
 inline constexpr float kUniformsShare = 0.5f;  // of the right column below Shaders, over the Editor
 }  // namespace dock_layout
 
 // work: the dockspace (the window below the menu bar); statusHeight: the
 // Status panel's; separator: the gap ImGui leaves between docked panels
-// (ImGuiStyle::DockingSeparatorSize, 2 pixels in the default style).
-PanelRects defaultLayout(PanelRect work, float statusHeight, float separator);
+// (ImGuiStyle::DockingSeparatorSize, 2 pixels in the default style);
+// uiScale: the UI's scale (ui/ui_scale.h), which the Shaders panel's
+// height follows so that its rows still fit at 2x.
+PanelRects defaultLayout(PanelRect work, float statusHeight, float separator, float uiScale = 1.0f);
 
 // The dockspace itself, drawn each frame before any panel.
 class DockLayout {

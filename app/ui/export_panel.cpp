@@ -82,6 +82,11 @@ int sequenceFrames(const ExportSettings& settings) {
 
 namespace {
 
+// export_layout.h's grid is in pixels at ImGui's built-in 13-pixel font; it
+// grows with the font actually drawn (a TTF, the UI scale), so that labels
+// and choices keep their room.
+float em(float pixels) { return pixels * ImGui::GetFontSize() / 13.0f; }
+
 const ImVec4 kErrorColour(1.0f, 0.45f, 0.45f, 1.0f);
 
 // Every row is one frame high, so rows sit on the grid of export_layout.h.
@@ -92,17 +97,17 @@ void rowLabel(const char* text) {
 
 template <class T>
 void radioAt(int slot, const char* label, T& value, T choice) {
-  ImGui::SameLine(layout::kLabelColumn + float(slot) * layout::kSlotWidth);
+  ImGui::SameLine(em(layout::kLabelColumn + float(slot) * layout::kSlotWidth));
   if (ImGui::RadioButton(label, value == choice)) value = choice;
 }
 
 void drawFormatRows(ExportSettings& s, const Result<ImageFormat>& format) {
   rowLabel("Format");
-  ImGui::SameLine(layout::kLabelColumn);
+  ImGui::SameLine(em(layout::kLabelColumn));
   if (!format) {
     ImGui::TextColored(kErrorColour, "%s", format.error().c_str());
     rowLabel("Options");
-    ImGui::SameLine(layout::kLabelColumn);
+    ImGui::SameLine(em(layout::kLabelColumn));
     ImGui::TextDisabled("none until the format is known");
     return;
   }
@@ -115,8 +120,8 @@ void drawFormatRows(ExportSettings& s, const Result<ImageFormat>& format) {
       break;
     case ImageFormat::Jpeg:
       rowLabel("Quality");
-      ImGui::SameLine(layout::kLabelColumn);
-      ImGui::SetNextItemWidth(2.0f * layout::kSlotWidth);
+      ImGui::SameLine(em(layout::kLabelColumn));
+      ImGui::SetNextItemWidth(2.0f * em(layout::kSlotWidth));
       ImGui::SliderInt("##quality", &s.jpegQuality, 1, 100, "%d", ImGuiSliderFlags_AlwaysClamp);
       break;
     case ImageFormat::Exr:
@@ -132,7 +137,7 @@ void drawFormatRows(ExportSettings& s, const Result<ImageFormat>& format) {
       break;
     case ImageFormat::Hdr:
       rowLabel("Options");
-      ImGui::SameLine(layout::kLabelColumn);
+      ImGui::SameLine(em(layout::kLabelColumn));
       ImGui::TextDisabled("32-bit float, nothing to choose");
       break;
   }
@@ -153,13 +158,13 @@ void drawSizeRows(ExportSettings& s, const ExportPanelView& view) {
   PixelSize shown = withUi ? view.window : exportSize(s, view.viewport);
   PixelSize& edited = editable ? s.custom : shown;
   ImGui::BeginDisabled(!editable);
-  ImGui::SameLine(layout::kLabelColumn);
-  ImGui::SetNextItemWidth(layout::kSlotWidth - 24.0f);
+  ImGui::SameLine(em(layout::kLabelColumn));
+  ImGui::SetNextItemWidth(em(layout::kSlotWidth - 24.0f));
   ImGui::InputInt("##width", &edited.width, 0, 0);
   ImGui::SameLine();
   ImGui::TextUnformatted("x");
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(layout::kSlotWidth - 24.0f);
+  ImGui::SetNextItemWidth(em(layout::kSlotWidth - 24.0f));
   ImGui::InputInt("##height", &edited.height, 0, 0);
   ImGui::EndDisabled();
 
@@ -177,7 +182,7 @@ void drawSourceRow(ExportSettings& s, const Result<ImageFormat>& format) {
   rowLabel("Picture");
   radioAt(0, "Scene only", s.source, SourceChoice::Scene);
   radioAt(1, "With UI", s.source, SourceChoice::WindowWithUi);
-  ImGui::SameLine(layout::kLabelColumn + 2.0f * layout::kSlotWidth);
+  ImGui::SameLine(em(layout::kLabelColumn + 2.0f * em(layout::kSlotWidth)));
   ImGui::BeginDisabled(!keepsAlpha(format) || s.source == SourceChoice::WindowWithUi);
   ImGui::Checkbox("Transparent", &s.transparent);
   ImGui::EndDisabled();
@@ -208,7 +213,7 @@ void drawNotes(const ExportPanelState& state, const Result<ImageFormat>& format,
 bool drawSequenceProgress(const exporting::SequenceProgress& p) {
   const float fraction = p.total > 0 ? float(p.written) / float(p.total) : 0.0f;
   const std::string overlay = std::to_string(p.written) + "/" + std::to_string(p.total) + " frames";
-  ImGui::ProgressBar(fraction, ImVec2(-70.0f, 0.0f), overlay.c_str());
+  ImGui::ProgressBar(fraction, ImVec2(-em(70.0f), 0.0f), overlay.c_str());
   ImGui::SameLine();
   const bool cancel = ImGui::Button("Cancel", ImVec2(-1.0f, 0.0f));
   ImGui::Text("%.1f frames/s, about %.0f s left", p.framesPerSecond(), p.remaining().count());
@@ -226,19 +231,19 @@ void drawSequenceTimes(ExportSettings& s) {
     ImGui::TextUnformatted(after);
   };
   rowLabel("Start");
-  ImGui::SameLine(layout::kLabelColumn);
-  number("##start", s.startTime, -1.0e6, 1.0e6, 64.0f, "s, for");
+  ImGui::SameLine(em(layout::kLabelColumn));
+  number("##start", s.startTime, -1.0e6, 1.0e6, em(64.0f), "s, for");
   ImGui::SameLine();
-  number("##duration", s.duration, 0.001, 3600.0, 64.0f, "s at");
+  number("##duration", s.duration, 0.001, 3600.0, em(64.0f), "s at");
   ImGui::SameLine();
-  number("##fps", s.fps, 1.0, 240.0, 48.0f, "fps");
+  number("##fps", s.fps, 1.0, 240.0, em(48.0f), "fps");
 }
 
 ExportAction drawSequence(ExportPanelState& state, const ExportPanelView& view) {
   ExportSettings& s = state.settings;
   drawSequenceTimes(s);
   rowLabel("Pattern");
-  ImGui::SameLine(layout::kLabelColumn);
+  ImGui::SameLine(em(layout::kLabelColumn));
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::InputText("##pattern", &s.pattern);
 
@@ -275,7 +280,7 @@ ExportAction drawSequence(ExportPanelState& state, const ExportPanelView& view) 
 ExportAction drawExportControls(ExportPanelState& state, const ExportPanelView& view) {
   ExportSettings& s = state.settings;
   rowLabel("File");
-  ImGui::SameLine(layout::kLabelColumn);
+  ImGui::SameLine(em(layout::kLabelColumn));
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::InputText("##file", &s.file);
   const auto format = io::formatForPath(s.file);
@@ -286,9 +291,9 @@ ExportAction drawExportControls(ExportPanelState& state, const ExportPanelView& 
 
   ExportAction action = ExportAction::None;
   ImGui::BeginDisabled(!format || view.running.has_value());
-  if (ImGui::Button("Export", ImVec2(layout::kExportButtonWidth, 0.0f))) action = ExportAction::Still;
+  if (ImGui::Button("Export", ImVec2(em(layout::kExportButtonWidth), 0.0f))) action = ExportAction::Still;
   ImGui::EndDisabled();
-  ImGui::SameLine(layout::kLabelColumn);
+  ImGui::SameLine(em(layout::kLabelColumn));
   ImGui::Checkbox("Overwrite an existing file", &s.overwrite);
   outcomeLine(state.still);
   drawNotes(state, format, view);

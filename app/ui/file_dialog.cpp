@@ -64,6 +64,7 @@ std::optional<fs::path> FileDialog::draw() {
   ImGui::SetNextWindowPos(vp->GetWorkCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(vp->WorkSize.x, 16.0f * em), std::min(vp->WorkSize.y, 12.0f * em)),
                                       vp->WorkSize);
+  ImGui::SetNextWindowBgAlpha(1.0f);  // the panels behind would show through the list
   bool keepOpen = true;
   if (!ImGui::BeginPopupModal(title.c_str(), &keepOpen, ImGuiWindowFlags_NoSavedSettings)) {
     close();  // closed by its title bar's button, or by another popup

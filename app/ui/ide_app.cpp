@@ -322,7 +322,8 @@ void IdeApp::drawRightColumnTabs() {
   // drawUniformsPanel opens the "Uniforms" window itself; ImGui appends a
   // later Begin of the same name to the same window, so the tab bar goes in
   // first and the chosen tab's contents follow it.
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse;
+  // The Export tab's grid is wider than a narrow column: it scrolls sideways.
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar;
   bool exportTab = false;
   if (ImGui::Begin(panel::kUniforms, nullptr, flags) && ImGui::BeginTabBar("##rightColumn")) {
     if (ImGui::BeginTabItem("Uniforms")) ImGui::EndTabItem();

@@ -58,9 +58,10 @@ void drawScaleMenu(const MainMenuView& view, MenuAction& action) {
 
 MenuAction drawMainMenu(const MainMenuView& view) {
   MenuAction action;
-  // Ctrl+O anywhere, as in other editors; ImGui routes it away from a text
-  // field that uses the chord itself.
-  if (ImGui::Shortcut(ImGuiMod_Ctrl | ImGuiKey_O, ImGuiInputFlags_RouteGlobal)) action = {Kind::Open, {}, {}};
+  // Ctrl+O anywhere, as in other editors, even while typing in the editor
+  // (which owns the keys while active; no text field here uses the chord),
+  // as the editor reads its Ctrl+S.
+  if (ImGui::IsKeyChordPressed(ImGuiMod_Ctrl | ImGuiKey_O)) action = {Kind::Open, {}, {}};
   if (!ImGui::BeginMainMenuBar()) return action;
   drawFileMenu(view, action);
   if (ImGui::BeginMenu("View")) {

@@ -4,6 +4,7 @@
 #include <imgui_stdlib.h>
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 
 #include "cli/data_paths.h"
@@ -34,11 +35,15 @@ void drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
     std::string why;
     if (!ws.open(file, &why)) field.error = why;
   }
+  // The file's name here, its whole path in the field below: a long path
+  // would otherwise run off a narrow panel.
   ImGui::SameLine();
-  ImGui::TextUnformatted(file.string().c_str());
+  ImGui::TextUnformatted(file.filename().string().c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", file.string().c_str());
 
   if (field.text.empty()) field.text = file.string();
-  ImGui::SetNextItemWidth(-70.0f);
+  const float openWidth = ImGui::CalcTextSize("Open").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  ImGui::SetNextItemWidth(-(openWidth + ImGui::GetStyle().ItemSpacing.x));
   const bool entered = ImGui::InputText("##path", &field.text, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   if (ImGui::Button("Open") || entered) {
@@ -54,7 +59,11 @@ void drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
       field.error.clear();
     }
   }
-  if (!field.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", field.error.c_str());
+  if (!field.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.45f, 1.0f));
+    ImGui::TextWrapped("%s", field.error.c_str());
+    ImGui::PopStyleColor();
+  }
   ImGui::PopID();
 }
 
@@ -63,12 +72,12 @@ void drawLastReload(Workspace& ws) {
   if (history.empty()) return;
   const auto& last = history.back();
   const double ago = std::chrono::duration<double>(live::Clock::now() - last.when).count();
-  ImGui::Text("Last reload %.1f s ago (%s): %s, compile+link %.1f ms", ago, last.trigger.c_str(),
-              last.ok ? "ok" : "failed", last.compileLinkMs);
-  if (last.latencyMs) {
-    ImGui::SameLine();
-    ImGui::Text(", on screen after %.1f ms", *last.latencyMs);
-  }
+  char line[512];
+  int n = std::snprintf(line, sizeof line, "Last reload %.1f s ago (%s): %s, compile+link %.1f ms", ago,
+                        last.trigger.c_str(), last.ok ? "ok" : "failed", last.compileLinkMs);
+  if (last.latencyMs && n > 0 && std::size_t(n) < sizeof line)
+    std::snprintf(line + n, sizeof line - std::size_t(n), ", on screen after %.1f ms", *last.latencyMs);
+  ImGui::TextWrapped("%s", line);
 }
 
 }  // namespace
@@ -81,7 +90,9 @@ void drawShadersPanel(Workspace& ws) {
     drawLastReload(ws);
     if (ImGui::Button("Reload")) ws.reloader.rebuildNow("reload button");
     ImGui::SameLine();
-    ImGui::TextDisabled("watching: %s", ws.watcherMode.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("watching: %s", ws.watcherMode.c_str());
+    ImGui::PopStyleColor();
   }
   ImGui::End();
 }

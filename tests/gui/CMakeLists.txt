@@ -1,14 +1,15 @@
 # Tier three: the real window under a virtual X server, driven by synthetic
 # input (xdotool's XTEST events), exactly as a user's keys and mouse arrive.
 add_executable(gui_tests test_viewer_window.cpp test_ide_reload.cpp test_ide_idle.cpp test_uniforms_panel.cpp test_export_panel.cpp
-  test_editor_typing.cpp gui_session.cpp)
+  test_editor_typing.cpp test_fits_window.cpp gui_session.cpp)
 ps_target_warnings(gui_tests)
 target_compile_definitions(gui_tests PRIVATE ${PS_TEST_DEFINITIONS}
   PS_BINARY="$<TARGET_FILE:ProgrammableShading>")
 # ps_export for the scene record the Export tab's files carry.
 # ps_ui for export_layout.h and dock_layout.h, where the Export tab's rows
 # and the panels are, so a click lands on the control the panel draws there.
-target_link_libraries(gui_tests PRIVATE ps_io ps_export ps_ui GTest::gtest_main)
+# nlohmann_json reads the layout report (test_fits_window.cpp).
+target_link_libraries(gui_tests PRIVATE ps_io ps_export ps_ui nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(gui_tests ProgrammableShading)
 
 # The tests get their own X server from xvfb-run, so they never touch a real

@@ -93,6 +93,15 @@ void GuiSession::key(const std::string& keysym) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
 }
 
+void GuiSession::chord(const std::string& modifier, const std::string& keysym) {
+  xdotool("keydown --window " + window_ + " " + modifier);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  xdotool("key --window " + window_ + " " + keysym);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  xdotool("keyup --window " + window_ + " " + modifier);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+}
+
 void GuiSession::typeBurst(const std::vector<std::string>& parts, int delayMs) {
   // xdotool's type and key each take the rest of the command line, so every
   // part is a run of its own, straight after the one before.

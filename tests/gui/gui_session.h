@@ -37,6 +37,10 @@ class GuiSession {
   std::string log() const;
 
   void key(const std::string& keysym);
+  // A chord as a person types it: the modifier held across a few frames
+  // around the key. (xdotool's "key ctrl+o" is so quick that ImGui's input
+  // queue can apply the key after the modifier's release.)
+  void chord(const std::string& modifier, const std::string& keysym);
   // One burst of keystrokes, delayMs apart, with no pause between parts: each
   // part is text to type (a newline types Return; no single quotes) or, after
   // a leading '@', one key or chord such as @BackSpace or @ctrl+s.
