@@ -84,15 +84,18 @@ void FileCommands::startNew(const Workspace& ws, bool vertex) {
 }
 
 bool FileCommands::openInEditor(Workspace& ws, const fs::path& file) {
+  // The editor would take a missing file for a new, empty one; from Open
+  // Recent it is one that has gone away, and it leaves the list.
+  std::error_code ec;
+  if (!fs::exists(file, ec)) {
+    addMessage("cannot open " + file.string() + ": it no longer exists");
+    recent_.remove(file);
+    saveRecent();
+    return false;
+  }
   std::string why;
   if (!ws.open(file, &why)) {
     addMessage("cannot open " + file.string() + ": " + why);
-    // A recent file that has gone away leaves the list.
-    std::error_code ec;
-    if (!fs::exists(file, ec)) {
-      recent_.remove(file);
-      saveRecent();
-    }
     return false;
   }
   recent_.add(file);

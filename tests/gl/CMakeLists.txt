@@ -7,7 +7,8 @@ ps_target_warnings(gl_tests)
 target_compile_definitions(gl_tests PRIVATE ${PS_TEST_DEFINITIONS}
   PS_APP_BINARY="$<TARGET_FILE:ProgrammableShading>")
 # ps_io writes the images the render-command tests feed the real binary.
-target_link_libraries(gl_tests PRIVATE ps_live ps_render ps_platform_egl ps_io ps_export GTest::gtest_main)
+# ps_ui for the File menu's and the drop handler's work (test_file_commands.cpp), which needs a scene.
+target_link_libraries(gl_tests PRIVATE ps_live ps_render ps_platform_egl ps_io ps_export ps_ui GTest::gtest_main)
 # The command tests run the program itself, so it must be built first.
 add_dependencies(gl_tests ProgrammableShading)
 # One process for the whole binary: every process loads OpenImageIO and
