@@ -88,7 +88,9 @@ void ImGuiLayer::setContentScale(float scale) {
 }
 
 void ImGuiLayer::setScaleChoice(const UiScaleChoice& choice) {
+  if (choice == choice_) return;
   choice_ = choice;
+  choiceChanged_ = true;
   if (scaleFile_.empty()) return;
   if (auto saved = saveUiScale(scaleFile_, choice_); !saved) messages_.push_back("the UI scale was not kept: " + saved.error());
 }
@@ -97,7 +99,9 @@ std::vector<std::string> ImGuiLayer::takeMessages() { return std::exchange(messa
 
 void ImGuiLayer::applyScale() {
   const float s = scale();
+  const bool chosen = std::exchange(choiceChanged_, false);
   if (s == appliedScale_) return;
+  layoutResetDue_ = chosen && appliedScale_ != 0.0f;
   // Sizes are scaled from the unscaled style each time, so that going
   // 2x -> 1x -> 2x never compounds rounding.
   ImGuiStyle& style = ImGui::GetStyle();

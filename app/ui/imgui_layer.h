@@ -7,6 +7,7 @@
 // glyphs at whatever size a frame asks for, so a new scale only changes the
 // style's factors; no font atlas is rebuilt.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <imgui.h>
@@ -49,6 +50,10 @@ class ImGuiLayer {
   const UiScaleChoice& scaleChoice() const { return choice_; }
   // The factor the UI is drawn at now.
   float scale() const { return effectiveUiScale(choice_, contentScale_); }
+  // True once, in the first frame drawn at a scale the user chose in the
+  // menu: the time to lay the docked panels out again (their sizes are
+  // pixels), now that the style has the new sizes.
+  bool takeLayoutReset() { return std::exchange(layoutResetDue_, false); }
 
   // Problems met on the way (a missing font, an unreadable setting), in
   // words, for the UI to show once; the caller takes them.
@@ -67,6 +72,8 @@ class ImGuiLayer {
   float contentScale_ = 1.0f;
   bool contentScaleForced_ = false;
   float appliedScale_ = 0.0f;  // what the style holds; 0: not yet applied
+  bool choiceChanged_ = false;  // setScaleChoice since the last applyScale
+  bool layoutResetDue_ = false;
   std::vector<std::string> messages_;
   std::string reportFile_;  // PS_LAYOUT_REPORT (ui/layout_report.h); empty: none
   std::string lastReport_;

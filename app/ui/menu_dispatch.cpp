@@ -13,6 +13,12 @@ MainMenuView menuView(const MenuContext& c) {
 bool dispatchMenu(const MenuAction& action, MenuContext& c) {
   // What the ImGui layer met on the way (a font, a setting) is said once.
   for (auto& m : c.imgui.takeMessages()) c.files.addMessage(std::move(m));
+  // Docked panels keep their sizes in pixels, so the Status bar and the
+  // Shaders panel would stay sized for the old scale: after a scale chosen
+  // in the menu, the default arrangement is laid out again at the new one.
+  const bool rescaled = c.imgui.takeLayoutReset();
+  if (rescaled) c.dock.requestReset();
+  if (action.kind == MenuAction::Kind::None) return rescaled;
   switch (action.kind) {
     case MenuAction::Kind::None: return false;
     case MenuAction::Kind::ResetLayout: c.dock.requestReset(); return true;

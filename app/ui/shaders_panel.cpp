@@ -83,7 +83,9 @@ void drawLastReload(Workspace& ws) {
 }  // namespace
 
 void drawShadersPanel(Workspace& ws) {
-  if (ImGui::Begin(panel::kShaders, nullptr, ImGuiWindowFlags_NoCollapse)) {
+  // A stage's row (name, state, Edit, file name) scrolls sideways in a
+  // column too narrow for it.
+  if (ImGui::Begin(panel::kShaders, nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar)) {
     drawStage(ws, "vertex", true, ws.stageFields[0]);
     drawStage(ws, "fragment", false, ws.stageFields[1]);
     ImGui::Separator();
