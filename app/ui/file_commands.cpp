@@ -153,13 +153,28 @@ void FileCommands::handleDrops(Workspace& ws, const DropTargets& targets) {
   drops_.clear();
 }
 
-void FileCommands::draw(Workspace& ws) {
-  if (auto chosen = dialog_.draw()) {
-    if (purpose_ == Purpose::Open)
-      openInEditor(ws, *chosen);
-    else
-      createFromTemplate(ws, *chosen, purpose_ == Purpose::NewVertex, dialog_.checkbox());
+void FileCommands::browseForStage(const Workspace& ws, bool vertex) {
+  purpose_ = vertex ? Purpose::StageVertex : Purpose::StageFragment;
+  const auto sources = ws.scene.shaders().sources();
+  dialog_.startOpen((vertex ? sources.vertex : sources.fragment).parent_path(), kShaderFilter);
+}
+
+void FileCommands::chosen(Workspace& ws, const fs::path& file) {
+  switch (purpose_) {
+    case Purpose::Open: openInEditor(ws, file); break;
+    case Purpose::NewVertex:
+    case Purpose::NewFragment: createFromTemplate(ws, file, purpose_ == Purpose::NewVertex, dialog_.checkbox()); break;
+    case Purpose::StageVertex:
+    case Purpose::StageFragment:
+      useAsStage(ws, file, purpose_ == Purpose::StageVertex);
+      recent_.add(file);
+      saveRecent();
+      break;
   }
+}
+
+void FileCommands::draw(Workspace& ws) {
+  if (auto file = dialog_.draw()) chosen(ws, *file);
   if (!dialog_.open()) drawMessages();
 }
 

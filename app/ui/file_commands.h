@@ -25,6 +25,9 @@ class FileCommands {
   void fillMenuView(const Workspace& ws, MainMenuView& view) const;
   // Acts on a File menu choice; other kinds are ignored.
   void handle(const MenuAction& action, Workspace& ws);
+  // The Shaders panel's "...": the Open dialog, whose choice becomes the
+  // scene's vertex (or fragment) shader.
+  void browseForStage(const Workspace& ws, bool vertex);
   // Draws the dialog and the messages; call once a frame after the panels.
   void draw(Workspace& ws);
 
@@ -42,7 +45,7 @@ class FileCommands {
   const RecentFiles& recent() const { return recent_; }
 
  private:
-  enum class Purpose { Open, NewVertex, NewFragment };
+  enum class Purpose { Open, NewVertex, NewFragment, StageVertex, StageFragment };
   struct QueuedDrop {
     std::vector<std::filesystem::path> files;
     float x = 0, y = 0;
@@ -53,6 +56,7 @@ class FileCommands {
   void saveRecent();
   void drawMessages();
   std::filesystem::path startFolder(const Workspace& ws) const;
+  void chosen(Workspace& ws, const std::filesystem::path& file);
 
   FileDialog dialog_;
   Purpose purpose_ = Purpose::Open;

@@ -254,7 +254,8 @@ void IdeApp::drawPanels() {
     framesPending_ = std::max(framesPending_, 2);  // draw again at the new size
   }
   drawLogPanel(ws_, showRawLog_);
-  drawShadersPanel(ws_);
+  if (const auto request = drawShadersPanel(ws_); request != ShadersPanelRequest::None)
+    files_.browseForStage(ws_, request == ShadersPanelRequest::BrowseVertex);
   drawRightColumnTabs();
   drawEditorPanel(ws_);
   drawStatusBar(stats_, scene_.shaders());

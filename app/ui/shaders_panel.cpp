@@ -14,7 +14,8 @@ namespace ps::ui {
 
 namespace {
 
-void drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) {
+// True when the stage's "..." (choose a file in the dialog) was pressed.
+bool drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) {
   auto& shaders = ws.scene.shaders();
   const auto sources = shaders.sources();
   const auto& file = vertex ? sources.vertex : sources.fragment;
@@ -42,9 +43,13 @@ void drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", file.string().c_str());
 
   if (field.text.empty()) field.text = file.string();
-  const float openWidth = ImGui::CalcTextSize("Open").x + 2.0f * ImGui::GetStyle().FramePadding.x;
-  ImGui::SetNextItemWidth(-(openWidth + ImGui::GetStyle().ItemSpacing.x));
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float buttons = ImGui::CalcTextSize("Open").x + ImGui::CalcTextSize("...").x + 4.0f * style.FramePadding.x;
+  ImGui::SetNextItemWidth(-(buttons + 2.0f * style.ItemSpacing.x));
   const bool entered = ImGui::InputText("##path", &field.text, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  const bool browse = ImGui::Button("...");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Choose the %s shader in the Open dialog", label);
   ImGui::SameLine();
   if (ImGui::Button("Open") || entered) {
     // The command line's rule, without its data directories: the name is
@@ -65,6 +70,7 @@ void drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
     ImGui::PopStyleColor();
   }
   ImGui::PopID();
+  return browse;
 }
 
 void drawLastReload(Workspace& ws) {
@@ -82,12 +88,13 @@ void drawLastReload(Workspace& ws) {
 
 }  // namespace
 
-void drawShadersPanel(Workspace& ws) {
+ShadersPanelRequest drawShadersPanel(Workspace& ws) {
+  ShadersPanelRequest request = ShadersPanelRequest::None;
   // A stage's row (name, state, Edit, file name) scrolls sideways in a
   // column too narrow for it.
   if (ImGui::Begin(panel::kShaders, nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar)) {
-    drawStage(ws, "vertex", true, ws.stageFields[0]);
-    drawStage(ws, "fragment", false, ws.stageFields[1]);
+    if (drawStage(ws, "vertex", true, ws.stageFields[0])) request = ShadersPanelRequest::BrowseVertex;
+    if (drawStage(ws, "fragment", false, ws.stageFields[1])) request = ShadersPanelRequest::BrowseFragment;
     ImGui::Separator();
     drawLastReload(ws);
     if (ImGui::Button("Reload")) ws.reloader.rebuildNow("reload button");
@@ -97,6 +104,7 @@ void drawShadersPanel(Workspace& ws) {
     ImGui::PopStyleColor();
   }
   ImGui::End();
+  return request;
 }
 
 }  // namespace ps::ui
