@@ -10,6 +10,7 @@
 #include "ui/editor_panel.h"
 #include "ui/log_panel.h"
 #include "ui/main_menu.h"
+#include "ui/menu_dispatch.h"
 #include "ui/shaders_panel.h"
 #include "ui/status_bar.h"
 #include "ui/uniforms_panel.h"
@@ -113,6 +114,16 @@ void IdeApp::feedShaderMouse(const InputEvent& e) {
 }
 
 void IdeApp::onFramebufferResize(int, int) { framesPending_ = std::max(framesPending_, 2); }
+
+void IdeApp::onDrop(const std::vector<std::string>& paths, double x, double y) {
+  files_.queueDrop({paths.begin(), paths.end()}, float(x), float(y));
+  framesPending_ = std::max(framesPending_, kFramesAfterInput);
+}
+
+void IdeApp::onContentScale(float x, float y) {
+  imgui_.setContentScale(std::max(x, y));
+  framesPending_ = std::max(framesPending_, kFramesAfterInput);
+}
 
 int IdeApp::run() {
   // Two frames before any input is read: docking puts the panels into their
@@ -261,13 +272,13 @@ void IdeApp::drawPanels() {
   // handout's key), so F11 is the way back too.
   if (ImGui::IsKeyPressed(ImGuiKey_F11, false)) toggleViewportOnly();
   if (!viewportOnly_) {
-    const MenuAction action = drawMainMenu();
-    if (action == MenuAction::ResetLayout) {
-      dock_.requestReset();
-      framesPending_ = std::max(framesPending_, 2);  // the panels move: draw them again
-    }
-    if (action == MenuAction::ViewportOnly) toggleViewportOnly();
+    MenuContext menu{ws_, files_, imgui_, dock_};
+    const MenuAction action = drawMainMenu(menuView(menu));
+    if (action.kind == MenuAction::Kind::ViewportOnly) toggleViewportOnly();
+    else if (dispatchMenu(action, menu))
+      framesPending_ = std::max(framesPending_, 2);  // the panels move or change: draw them again
   }
+  dropTargets_ = {};
   // The panels are docked windows (ui/dock_layout.h): where each one is,
   // and how big, is ImGui's to say; the viewport reports its size back.
   if (viewportOnly_)
@@ -291,11 +302,14 @@ void IdeApp::drawPanels() {
   }
   if (viewportOnly_) return;
   drawLogPanel(ws_, showRawLog_);
-  drawShadersPanel(ws_);
+  if (const auto request = drawShadersPanel(ws_); request != ShadersPanelRequest::None)
+    files_.browseForStage(ws_, request == ShadersPanelRequest::BrowseVertex);
   drawRightColumnTabs();
   drawEditorPanel(ws_);
   drawStatusBar(stats_, {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs()},
                 scene_.shaders());
+  if (files_.dropsQueued()) files_.handleDrops(ws_, dropTargets_);
+  files_.draw(ws_);
 }
 
 void IdeApp::drawQuitDialog() {
@@ -358,7 +372,8 @@ void IdeApp::drawRightColumnTabs() {
   // drawUniformsPanel opens the "Uniforms" window itself; ImGui appends a
   // later Begin of the same name to the same window, so the tab bar goes in
   // first and the chosen tab's contents follow it.
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse;
+  // The Export tab's grid is wider than a narrow column: it scrolls sideways.
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar;
   bool exportTab = false;
   if (ImGui::Begin(panel::kUniforms, nullptr, flags) && ImGui::BeginTabBar("##rightColumn")) {
     if (ImGui::BeginTabItem("Uniforms")) ImGui::EndTabItem();
@@ -370,7 +385,7 @@ void IdeApp::drawRightColumnTabs() {
   }
   ImGui::End();
   if (!exportTab) {
-    if (drawUniformsPanel(ws_, time_)) {
+    if (drawUniformsPanel(ws_, time_, &dropTargets_)) {
       framesPending_ = std::max(framesPending_, 2);
       if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) uniformDrag_ = true;  // a slider, not a typed value
     }

@@ -4,6 +4,7 @@
 #include <imgui_stdlib.h>
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 
 #include "cli/data_paths.h"
@@ -13,7 +14,8 @@ namespace ps::ui {
 
 namespace {
 
-void drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) {
+// True when the stage's "..." (choose a file in the dialog) was pressed.
+bool drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) {
   auto& shaders = ws.scene.shaders();
   const auto sources = shaders.sources();
   const auto& file = vertex ? sources.vertex : sources.fragment;
@@ -34,12 +36,20 @@ void drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
     std::string why;
     if (!ws.open(file, &why)) field.error = why;
   }
+  // The file's name here, its whole path in the field below: a long path
+  // would otherwise run off a narrow panel.
   ImGui::SameLine();
-  ImGui::TextUnformatted(file.string().c_str());
+  ImGui::TextUnformatted(file.filename().string().c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", file.string().c_str());
 
   if (field.text.empty()) field.text = file.string();
-  ImGui::SetNextItemWidth(-70.0f);
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float buttons = ImGui::CalcTextSize("Open").x + ImGui::CalcTextSize("...").x + 4.0f * style.FramePadding.x;
+  ImGui::SetNextItemWidth(-(buttons + 2.0f * style.ItemSpacing.x));
   const bool entered = ImGui::InputText("##path", &field.text, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  const bool browse = ImGui::Button("...");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Choose the %s shader in the Open dialog", label);
   ImGui::SameLine();
   if (ImGui::Button("Open") || entered) {
     // The command line's rule, without its data directories: the name is
@@ -54,8 +64,13 @@ void drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
       field.error.clear();
     }
   }
-  if (!field.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", field.error.c_str());
+  if (!field.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.45f, 1.0f));
+    ImGui::TextWrapped("%s", field.error.c_str());
+    ImGui::PopStyleColor();
+  }
   ImGui::PopID();
+  return browse;
 }
 
 void drawLastReload(Workspace& ws) {
@@ -63,27 +78,33 @@ void drawLastReload(Workspace& ws) {
   if (history.empty()) return;
   const auto& last = history.back();
   const double ago = std::chrono::duration<double>(live::Clock::now() - last.when).count();
-  ImGui::Text("Last reload %.1f s ago (%s): %s, compile+link %.1f ms", ago, last.trigger.c_str(),
-              last.ok ? "ok" : "failed", last.compileLinkMs);
-  if (last.latencyMs) {
-    ImGui::SameLine();
-    ImGui::Text(", on screen after %.1f ms", *last.latencyMs);
-  }
+  char line[512];
+  int n = std::snprintf(line, sizeof line, "Last reload %.1f s ago (%s): %s, compile+link %.1f ms", ago,
+                        last.trigger.c_str(), last.ok ? "ok" : "failed", last.compileLinkMs);
+  if (last.latencyMs && n > 0 && std::size_t(n) < sizeof line)
+    std::snprintf(line + n, sizeof line - std::size_t(n), ", on screen after %.1f ms", *last.latencyMs);
+  ImGui::TextWrapped("%s", line);
 }
 
 }  // namespace
 
-void drawShadersPanel(Workspace& ws) {
-  if (ImGui::Begin(panel::kShaders, nullptr, ImGuiWindowFlags_NoCollapse)) {
-    drawStage(ws, "vertex", true, ws.stageFields[0]);
-    drawStage(ws, "fragment", false, ws.stageFields[1]);
+ShadersPanelRequest drawShadersPanel(Workspace& ws) {
+  ShadersPanelRequest request = ShadersPanelRequest::None;
+  // A stage's row (name, state, Edit, file name) scrolls sideways in a
+  // column too narrow for it.
+  if (ImGui::Begin(panel::kShaders, nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar)) {
+    if (drawStage(ws, "vertex", true, ws.stageFields[0])) request = ShadersPanelRequest::BrowseVertex;
+    if (drawStage(ws, "fragment", false, ws.stageFields[1])) request = ShadersPanelRequest::BrowseFragment;
     ImGui::Separator();
     drawLastReload(ws);
     if (ImGui::Button("Reload")) ws.reloader.rebuildNow("reload button");
     ImGui::SameLine();
-    ImGui::TextDisabled("watching: %s", ws.watcherMode.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("watching: %s", ws.watcherMode.c_str());
+    ImGui::PopStyleColor();
   }
   ImGui::End();
+  return request;
 }
 
 }  // namespace ps::ui

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ps::test {
@@ -23,10 +24,14 @@ class GuiSession {
   // Why GUI tests cannot run here (no display, no xdotool), or nullopt.
   static std::optional<std::string> unavailableReason();
 
+  using Environment = std::vector<std::pair<std::string, std::string>>;
   // Starts the program in workDir with args and waits for its window. Its
   // XDG_CONFIG_HOME is workDir/config (configDir()), so a user's saved
   // window layout never reaches a test, and what it saves stays there.
-  GuiSession(const std::filesystem::path& workDir, const std::vector<std::string>& args);
+  // PS_FONT=builtin, unless env says otherwise: most tests click by pixel
+  // coordinates measured with ImGui's built-in 13-pixel font. env's
+  // variables are set for the program on top of that.
+  GuiSession(const std::filesystem::path& workDir, const std::vector<std::string>& args, const Environment& env = {});
   ~GuiSession();
   GuiSession(const GuiSession&) = delete;
   GuiSession& operator=(const GuiSession&) = delete;
@@ -39,6 +44,10 @@ class GuiSession {
   std::string log() const;
 
   void key(const std::string& keysym);
+  // A chord as a person types it: the modifier held across a few frames
+  // around the key. (xdotool's "key ctrl+o" is so quick that ImGui's input
+  // queue can apply the key after the modifier's release.)
+  void chord(const std::string& modifier, const std::string& keysym);
   // One burst of keystrokes, delayMs apart, with no pause between parts: each
   // part is text to type (a newline types Return; no single quotes) or, after
   // a leading '@', one key or chord such as @BackSpace or @ctrl+s.
