@@ -177,9 +177,12 @@ void CodeEditor::follow(const live::EditorBuffer& buffer) {
   s.changed = false;  // the widget now holds the buffer's text, not an edit
 }
 
-bool CodeEditor::draw(const char* id, ImVec2 size) {
+bool CodeEditor::draw(const char* id, ImVec2 size, ImFont* font) {
   s_->changed = false;
+  // 0: the size stays the UI's, so the code scales with it.
+  if (font != nullptr) ImGui::PushFont(font, 0.0f);
   s_->editor.Render(id, size, ImGuiChildFlags_Borders);
+  if (font != nullptr) ImGui::PopFont();
   return s_->changed;
 }
 

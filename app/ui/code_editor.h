@@ -43,8 +43,9 @@ class CodeEditor {
   // call. The change goes in as one edit (Ctrl+Z brings the old text back),
   // and the cursor and the scroll position stay where the text allows.
   void follow(const live::EditorBuffer& buffer);
-  // Draws the editor filling `size`; true when the user changed the text.
-  bool draw(const char* id, ImVec2 size);
+  // Draws the editor filling `size` in `font` (null: the current one); true
+  // when the user changed the text.
+  bool draw(const char* id, ImVec2 size, ImFont* font = nullptr);
   std::string text() const;
 
   // Marks each message's line: a coloured line number and band with the

@@ -108,7 +108,7 @@ void drawTab(Workspace& ws, EditorTab& tab, bool panelFocused) {
   drawGoToPopup(tab, ws.goToField, ws.goToError);
   if (!tab.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", tab.message.c_str());
   tab.editor.setMarkers(markersFor(ws, tab.buffer.path()));
-  if (tab.editor.draw("##code", ImGui::GetContentRegionAvail())) tab.buffer.setText(tab.editor.text());
+  if (tab.editor.draw("##code", ImGui::GetContentRegionAvail(), ws.codeFont)) tab.buffer.setText(tab.editor.text());
 }
 
 void drawCloseDialog(Workspace& ws) {

@@ -47,7 +47,7 @@ Status IdeApp::edit(const std::filesystem::path& file, int line, int column) {
 
 bool IdeApp::overViewport(double x, double y) const {
   return x >= viewport_.minX && x < viewport_.maxX && y >= viewport_.minY && y < viewport_.maxY &&
-         !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+         viewport_.hovered && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
 }
 
 // A press and its release can land in one frame. ImGui's input queue then
@@ -305,6 +305,7 @@ void IdeApp::drawPanels() {
   if (const auto request = drawShadersPanel(ws_); request != ShadersPanelRequest::None)
     files_.browseForStage(ws_, request == ShadersPanelRequest::BrowseVertex);
   drawRightColumnTabs();
+  ws_.codeFont = imgui_.codeFont();
   drawEditorPanel(ws_);
   drawStatusBar(stats_, {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs()},
                 scene_.shaders());

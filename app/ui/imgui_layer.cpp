@@ -115,7 +115,10 @@ void ImGuiLayer::beginFrame() {
   applyScale();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  ImGuiContext& g = *ImGui::GetCurrentContext();
+  chords_.beforeNewFrame(g.InputEventsQueue);
   ImGui::NewFrame();
+  chords_.afterNewFrame(g.InputEventsQueue);
 }
 
 void ImGuiLayer::endFrame() {
@@ -130,6 +133,8 @@ void ImGuiLayer::endFrame() {
   lastReport_ = std::move(report);
 }
 
-bool ImGuiLayer::inputQueued() const { return !ImGui::GetCurrentContext()->InputEventsQueue.empty(); }
+bool ImGuiLayer::inputQueued() const {
+  return !ImGui::GetCurrentContext()->InputEventsQueue.empty();
+}
 
 }  // namespace ps::ui

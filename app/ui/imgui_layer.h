@@ -12,6 +12,7 @@
 
 #include <imgui.h>
 
+#include "ui/chord_guard.h"
 #include "ui/ui_scale.h"
 
 struct GLFWwindow;
@@ -77,6 +78,7 @@ class ImGuiLayer {
   std::vector<std::string> messages_;
   std::string reportFile_;  // PS_LAYOUT_REPORT (ui/layout_report.h); empty: none
   std::string lastReport_;
+  ChordGuard chords_;  // ui/chord_guard.h: a quick Ctrl+S stays Ctrl+S in a slow frame
 };
 
 }  // namespace ps::ui

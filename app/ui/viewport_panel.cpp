@@ -67,6 +67,7 @@ ViewportFrame drawViewportPanel(const ViewportView& view) {
       if (ImGui::IsWindowHovered() && (ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(1))) ImGui::SetWindowFocus();
     }
     out.focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
+    out.hovered = ImGui::IsWindowHovered(ImGuiHoveredFlags_ChildWindows | ImGuiHoveredFlags_AllowWhenBlockedByActiveItem);
   }
   ImGui::End();
   return out;

@@ -25,6 +25,9 @@ struct ViewportFrame {
   int pixelHeight = 0;
   float minX = 0, minY = 0, maxX = 0, maxY = 0;  // the image, in window coordinates
   bool focused = false;
+  // The pointer is over the panel and no other window covers it there (a
+  // panel floated over the viewport takes its own clicks).
+  bool hovered = false;
 };
 
 ViewportFrame drawViewportPanel(const ViewportView& view);

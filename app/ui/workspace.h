@@ -52,6 +52,7 @@ struct Workspace {
   std::array<PathField, 2> stageFields;  // the Shaders panel's vertex and fragment paths
   PathField presetField;                 // the Uniforms panel's preset file
   std::array<PathField, 2> textureFields;  // normal map, light probe
+  ImFont* codeFont = nullptr;              // the editor's monospaced font (null: the UI's)
   std::string goToField;                   // the editor's Go to line box
   std::string goToError;
 

@@ -90,7 +90,8 @@ class EditorDisk : public ::testing::Test {
     std::vector<std::string> args{"--window-size", "1600x1000"};
     args.insert(args.end(), extra.begin(), extra.end());
     args.insert(args.end(), {"shaders/default.vert", "shaders/phong.frag"});
-    auto app = std::make_unique<GuiSession>(dir_, args);
+    // The real fonts: these tests find what they click in the item map.
+    auto app = std::make_unique<GuiSession>(dir_, args, GuiSession::Environment{{"PS_FONT", ""}});
     if (!app->hasWindow()) return app;
     // The first frames and builds, and the first item map.
     waitFor([&] { return app->findWindow("Editor/##code").has_value(); }, std::chrono::seconds(30));
@@ -121,6 +122,8 @@ class EditorDisk : public ::testing::Test {
   // Types a line at the top of the file.
   void typeAtTop(GuiSession& app, const std::string& text) {
     app.key("ctrl+Home");
+    ASSERT_TRUE(waitForTab(app, "line", 1)) << "Ctrl+Home did not reach the editor: " << app.state("tab phong.frag").value_or("?");
+    ASSERT_EQ(tabField(app, "column"), 1);
     app.typeBurst({text, "@Return"}, 20);
   }
   bool savedAs(const std::string& want) {
