@@ -22,7 +22,7 @@ DiffView::DiffView(const std::string& disk, const std::string& mine) : s_(std::m
 
 DiffView::~DiffView() = default;
 
-DiffView::Answer DiffView::draw(const std::string& fileName) {
+DiffView::Answer DiffView::draw(const std::string& fileName, ImFont* font) {
   Answer answer = Answer::None;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x * 0.8f, vp->WorkSize.y * 0.7f), ImGuiCond_Appearing);
@@ -38,7 +38,9 @@ DiffView::Answer DiffView::draw(const std::string& fileName) {
     if (ImGui::Button("Reload from disk")) answer = Answer::Reload;
     row.next(ImGui::CalcTextSize("Close").x);
     if (ImGui::Button("Close")) answer = Answer::Close;
+    if (font != nullptr) ImGui::PushFont(font, 0.0f);
     s_->diff.Render("##diff", ImGui::GetContentRegionAvail(), ImGuiChildFlags_Borders);
+    if (font != nullptr) ImGui::PopFont();
   }
   ImGui::End();
   if (!s_->open) answer = Answer::Close;

@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+struct ImFont;
+
 namespace ps::ui {
 
 class DiffView {
@@ -17,7 +19,8 @@ class DiffView {
 
   enum class Answer { None, Overwrite, Reload, Close };
   // Draws the window; the user's answer, if any, this frame.
-  Answer draw(const std::string& fileName);
+  // The texts are drawn in `font` (null: the current one), the editor's.
+  Answer draw(const std::string& fileName, ImFont* font);
 
  private:
   struct State;

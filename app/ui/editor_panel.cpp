@@ -145,7 +145,7 @@ void drawCloseDialog(Workspace& ws) {
 void drawDiffWindows(Workspace& ws) {
   for (auto& tab : ws.tabs) {
     if (!tab.diff) continue;
-    switch (tab.diff->draw(tab.buffer.path().filename().string())) {
+    switch (tab.diff->draw(tab.buffer.path().filename().string(), ws.codeFont)) {
       case DiffView::Answer::None: continue;
       case DiffView::Answer::Overwrite:
         if (auto written = tab.buffer.overwrite(); !written) tab.message = written.error();
