@@ -81,6 +81,17 @@ void drawGoToPopup(EditorTab& tab, std::string& field, std::string& error) {
   ImGui::EndPopup();
 }
 
+// text, or its end after "...", whichever is the longest that fits width.
+std::string fitFromLeft(const std::string& text, float width) {
+  if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
+  for (std::size_t cut = 1; cut < text.size(); ++cut) {
+    if ((text[cut] & 0xC0) == 0x80) continue;  // not inside a UTF-8 character
+    const std::string candidate = "..." + text.substr(cut);
+    if (ImGui::CalcTextSize(candidate.c_str()).x <= width) return candidate;
+  }
+  return "...";
+}
+
 void drawToolbar(Workspace& ws, EditorTab& tab) {
   WrapRow row;
   if (button(row, "Save")) ws.save(tab);
@@ -89,11 +100,16 @@ void drawToolbar(Workspace& ws, EditorTab& tab) {
   if (button(row, "Find")) tab.editor.openFind();
   if (button(row, "Go to line")) ImGui::OpenPopup(kGoToPopup);
   const TextPlace at = tab.editor.cursor();
-  const std::string where = "Ln " + std::to_string(at.line) + ", Col " + std::to_string(at.column) + "   " +
-                            tab.buffer.path().string() + (tab.buffer.dirty() ? "  (unsaved)" : "");
-  row.next(ImGui::CalcTextSize(where.c_str()).x);
+  const std::string place = "Ln " + std::to_string(at.line) + ", Col " + std::to_string(at.column);
+  row.next(ImGui::CalcTextSize(place.c_str()).x);
   ImGui::AlignTextToFramePadding();
-  ImGui::TextDisabled("%s", where.c_str());
+  ImGui::TextDisabled("%s", place.c_str());
+  // The path on a line of its own, cut from the left to the panel's width
+  // (the file name matters most), whole on hover.
+  const std::string path = tab.buffer.path().string() + (tab.buffer.dirty() ? "  (unsaved)" : "");
+  const std::string shown = fitFromLeft(path, ImGui::GetContentRegionAvail().x);
+  ImGui::TextDisabled("%s", shown.c_str());
+  if (shown != path && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
 }
 
 void drawTab(Workspace& ws, EditorTab& tab, bool panelFocused) {
