@@ -23,15 +23,15 @@ void say(const std::string& message) {
   if (message.empty() || message.back() != '\n') std::cerr << "\n";
 }
 
-// The job's uniform values: from the record's JSON, or from --preset/--set.
-// Problems are reported and the other values still apply.
-void applyUniforms(const RenderJob& job, live::ShaderSession& shaders) {
-  if (!job.uniformsWhere.empty()) {
-    for (const auto& problem : live::applyPresetJson(job.uniforms, job.uniformsWhere, shaders.uniforms()).problems)
-      say(problem);
-    return;
-  }
-  for (const auto& problem : applyUniformOverrides(job.overrides, shaders)) say(problem);
+// The job's uniform values: from the record's JSON, or from --preset/--set
+// (and FRAG.preset.json beside the shader). Every problem is said; any one
+// of them means the picture would not be the one asked for.
+bool applyUniforms(const RenderJob& job, live::ShaderSession& shaders) {
+  const std::vector<std::string> problems =
+      job.uniformsWhere.empty() ? applyUniformOverrides(job.overrides, shaders)
+                                : live::applyPresetJson(job.uniforms, job.uniformsWhere, shaders.uniforms()).problems;
+  for (const auto& problem : problems) say(problem);
+  return problems.empty();
 }
 
 int renderStill(const cli::RenderOptions& options, const exporting::ExportSource& source, const RenderJob& job) {
@@ -102,7 +102,12 @@ int runRender(const cli::RenderOptions& options) {
     say("the shaders do not build; no image written");
     return cli::kExitInput;
   }
-  applyUniforms(*job, shaders);
+  // A batch job must not make a wrong picture and succeed: a uniform value
+  // that does not apply is exit 2 with no image, as a bad option is.
+  if (!applyUniforms(*job, shaders)) {
+    say("the uniform values above could not all be applied; no image written");
+    return cli::kExitInput;
+  }
 
   const exporting::ExportSource source{*session,
                                        [&](const gl::Program& program) { shaders.uniforms().apply(program); },

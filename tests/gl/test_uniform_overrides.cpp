@@ -16,6 +16,8 @@
 // applyUniformOverrides itself.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -341,18 +343,32 @@ TEST_F(UniformOverrideCommand, RenderWithSetMaterialDiffuseDrawsARedPlane) {
   EXPECT_GE(redDominant, lit.count * 3 / 4) << redDominant << " of " << lit.count << " lit pixels are mostly red";
 }
 
-TEST_F(UniformOverrideCommand, UnknownUniformIsNamedAndTheRenderStillHappens) {
+TEST_F(UniformOverrideCommand, AnUnknownUniformIsNamedAndNothingIsWritten) {
   const fs::path out = dir_ / "x.png";
   const RunResult r = renderWith("nope=1", out);
-  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("'nope'"), std::string::npos) << "the message should name 'nope':\n" << r.output;
-  ASSERT_TRUE(fs::exists(out)) << r.output;
-  auto image = io::loadImage(out);
-  ASSERT_TRUE(image) << image.error();
-  // The default material: blue.
-  const Lit lit = litPixels(*image);
-  EXPECT_GE(lit.count, lit.total / 10);
-  EXPECT_GT(lit.mean.b, lit.mean.r) << "mean " << lit.mean.r << ", " << lit.mean.g << ", " << lit.mean.b;
+  EXPECT_NE(r.output.find("no image written"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "a batch job must not get a wrong picture:\n" << r.output;
+}
+
+TEST_F(UniformOverrideCommand, APresetThatDoesNotParseIsExitTwoWithItsPosition) {
+  const fs::path preset = dir_ / "bad.json";
+  std::ofstream(preset) << "{\n  \"shininess\": 3,\n  oops\n}\n";
+  const fs::path out = dir_ / "x.png";
+  const RunResult r = runProgram({"render", (dir_ / "default.vert").string(), (dir_ / "phong.frag").string(),
+                                  (dir_ / "probe.png").string(), (dir_ / "normal.png").string(), "--preset",
+                                  preset.string(), "--out", out.string(), "--size", "16x16"});
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find(preset.string() + ":3"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << r.output;
+  // The same preset beside the fragment shader, loaded by itself, is held to the same rule.
+  fs::copy_file(preset, dir_ / "phong.frag.preset.json");
+  const RunResult beside = runProgram({"render", (dir_ / "default.vert").string(), (dir_ / "phong.frag").string(),
+                                       (dir_ / "probe.png").string(), (dir_ / "normal.png").string(), "--out",
+                                       out.string(), "--size", "16x16"});
+  EXPECT_EQ(beside.exitCode, 2) << beside.output;
+  EXPECT_FALSE(fs::exists(out)) << beside.output;
 }
 
 }  // namespace
