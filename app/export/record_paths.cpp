@@ -62,15 +62,6 @@ std::string recordLevelNote(RecordLevel level) {
   return {};
 }
 
-const char* recordLevelName(RecordLevel level) {
-  switch (level) {
-    case RecordLevel::Full: return "full";
-    case RecordLevel::Relative: return "relative";
-    case RecordLevel::None: return "none";
-  }
-  return "relative";
-}
-
 bool isWithin(const fs::path& file, const fs::path& root) {
   std::error_code ec;
   const fs::path f = fs::weakly_canonical(file, ec);

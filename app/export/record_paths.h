@@ -26,8 +26,6 @@ SceneRecord recordForImage(SceneRecord record, const std::filesystem::path& imag
                            const std::filesystem::path& home);
 // One line for the user: what an image exported at this level tells others.
 std::string recordLevelNote(RecordLevel level);
-// "full", "relative", "none".
-const char* recordLevelName(RecordLevel level);
 
 struct FoundFile {
   std::filesystem::path path;  // absolute; empty when no candidate exists

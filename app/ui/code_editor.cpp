@@ -205,8 +205,6 @@ void CodeEditor::goTo(int line, int column) {
   s_->editor.SetFocus();
 }
 
-void CodeEditor::focus() { s_->editor.SetFocus(); }
-
 TextPlace CodeEditor::cursor() const {
   const auto pos = s_->editor.GetMainCursorPosition();
   return {int(pos.line) + 1, int(pos.index) + 1};

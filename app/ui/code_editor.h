@@ -55,7 +55,6 @@ class CodeEditor {
   // Moves the cursor to line:column (1-based, clamped to the text), scrolls
   // it into view and gives the editor the keyboard on its next draw.
   void goTo(int line, int column);
-  void focus();
   TextPlace cursor() const;
   int lineCount() const;
 

@@ -47,7 +47,7 @@ TEST(RecordPaths, NoUserNameInARelativeRecord) {
 TEST(RecordPaths, LevelsSayWhatTheyReveal) {
   EXPECT_NE(ps::exporting::recordLevelNote(RecordLevel::Full).find("user name"), std::string::npos);
   EXPECT_NE(ps::exporting::recordLevelNote(RecordLevel::None).find("no record"), std::string::npos);
-  EXPECT_STREQ(ps::exporting::recordLevelName(RecordLevel::Relative), "relative");
+  EXPECT_NE(ps::exporting::recordLevelNote(RecordLevel::Relative).find("relative to the image"), std::string::npos);
 }
 
 class RecordFind : public ::testing::Test {
