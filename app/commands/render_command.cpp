@@ -86,6 +86,8 @@ int runRender(const cli::RenderOptions& options) {
   for (const auto& warning : job->warnings) say("warning: " + warning);
   if (!options.quiet)
     for (const auto& note : job->notes) say("using the " + note);
+  if (!options.quiet && job->streams)
+    for (const auto& note : job->streams->notes()) say(note);
   auto context = platform::EglContext::create();
   if (!context) {
     say(context.error());

@@ -12,10 +12,12 @@
 namespace ps::commands {
 
 Result<RenderJob> jobFromOptions(const cli::RenderOptions& options) {
-  auto files = resolveSceneFiles(options.files);
+  auto streams = std::make_shared<StreamCopies>(StreamCopies::temporary());
+  auto files = resolveSceneFiles(options.files, *streams);
   if (!files) return fail(files.error());
   RenderJob job;
   job.files = *files;
+  job.streams = std::move(streams);
   job.overrides = options.uniforms;
   job.scene = cli::sceneOf(options);
   job.output = cli::outputOf(options);

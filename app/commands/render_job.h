@@ -3,6 +3,7 @@
 // image's metadata did (--from-image). runRender turns either into pixels
 // the same way, through the export entry point, which is what makes a
 // render from metadata match.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "base/result.h"
 #include "base/scene_state.h"
 #include "cli/options.h"
+#include "commands/stream_copies.h"
 #include "live/scene_session.h"
 
 namespace ps::commands {
@@ -35,6 +37,9 @@ struct RenderJob {
   // From an image: the compiler's messages are printed without the text
   // they quote, since the files are a stranger's choice.
   bool untrustedSources = false;
+  // The copies of inputs that were pipes (stream_copies.h); they are
+  // removed when the last holder of the job goes. notes() says where.
+  std::shared_ptr<StreamCopies> streams;
 };
 
 Result<RenderJob> jobFromOptions(const cli::RenderOptions& options);

@@ -11,11 +11,15 @@
 namespace ps::ui {
 
 int runWindow(const cli::WindowOptions& options) {
-  auto files = commands::resolveSceneFiles(options.files);
+  // Kept: the editor opens the copies, and what the user types into one
+  // must outlive the session.
+  auto streams = commands::StreamCopies::kept();
+  auto files = commands::resolveSceneFiles(options.files, streams);
   if (!files) {
     std::cerr << "ProgrammableShading: " << files.error() << "\n";
     return cli::kExitInput;
   }
+  for (const auto& note : streams.notes()) std::cerr << "ProgrammableShading: " << note << "\n";
   auto window = platform::GlfwWindow::create({"ProgrammableShading", options.windowSize.width, options.windowSize.height});
   if (!window) {
     std::cerr << "ProgrammableShading: " << window.error() << "\n";

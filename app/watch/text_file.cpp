@@ -1,5 +1,7 @@
 #include "watch/text_file.h"
 
+#include "watch/stream_read.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -61,6 +63,10 @@ Result<std::string> readTextFileAs(const std::filesystem::path& path, std::strin
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return fail("cannot read " + path.string() + ": no such file");
   if (std::filesystem::is_directory(path, ec)) return fail("cannot read " + path.string() + ": it is a directory");
+  // A FIFO with no writer would block this thread (the window's) for ever;
+  // the command line copies pipes it is given (stream_read.h) before this.
+  if (isStream(path))
+    return fail("cannot read " + path.string() + ": it is a pipe or a device, not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) return fail("cannot read " + path.string() + ": " + std::strerror(errno));
   std::ostringstream text;

@@ -16,10 +16,9 @@ std::string shellQuote(const std::string& s) {
 }
 }  // namespace
 
-RunResult runProgram(const std::vector<std::string>& args) {
-  std::string command = shellQuote(PS_APP_BINARY);
-  for (const auto& a : args) command += " " + shellQuote(a);
-  command += " 2>&1";
+namespace {
+
+RunResult runCommand(const std::string& command) {
   RunResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) {
@@ -32,6 +31,18 @@ RunResult runProgram(const std::vector<std::string>& args) {
   const int status = pclose(pipe);
   if (status != -1 && WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
   return r;
+}
+
+}  // namespace
+
+RunResult runProgram(const std::vector<std::string>& args) {
+  std::string command = shellQuote(PS_APP_BINARY);
+  for (const auto& a : args) command += " " + shellQuote(a);
+  return runCommand(command + " 2>&1");
+}
+
+RunResult runProgramInBash(const std::string& arguments) {
+  return runCommand("bash -c " + shellQuote(shellQuote(PS_APP_BINARY) + " " + arguments) + " 2>&1");
 }
 
 }  // namespace ps::test

@@ -14,4 +14,9 @@ struct RunResult {
 // Each argument is quoted for the shell, so paths with spaces pass whole.
 RunResult runProgram(const std::vector<std::string>& args);
 
+// Runs "PS_APP_BINARY <arguments>" through bash, for what only a shell makes:
+// process substitution (<(cat x)), pipes into /dev/stdin. The arguments are
+// bash text, not quoted here.
+RunResult runProgramInBash(const std::string& arguments);
+
 }  // namespace ps::test
