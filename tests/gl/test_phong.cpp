@@ -126,4 +126,41 @@ TEST_F(PhongTest, LowLightAndLowViewMatchEquationOne) {
   expectMatches(t);
 }
 
+// The light under the plane: L.N < 0 at every pixel, so equation (1)'s
+// max(L.N, 0) leaves the ambient term (and whatever R.V gives) and nothing
+// of the diffuse; a shader without the clamp subtracts light and shows it.
+TEST_F(PhongTest, LightBelowThePlaneLeavesNoDiffuse) {
+  render::SceneParams params = render::defaultSceneParams();
+  params.material = {{0.2f, 0.2f, 0.2f}, {0.9f, 0.9f, 0.9f}, {0.0f, 0.0f, 0.0f}, 16.0f};
+  params.light.position = {0.3f, -0.8f, 0.2f};
+  const render::OrbitCamera camera;
+  const Tally t = renderAndCompare(camera, params);
+  EXPECT_GE(t.compared, 100);
+  EXPECT_LE(t.maxError, kTolerance) << "worst: " << t.worst;
+}
+
+// A light just above the plane, far to the side: L.N is small and positive
+// everywhere, the case where a clamp at the wrong place or a sign slip in L
+// shows least and matters most.
+TEST_F(PhongTest, GrazingLightMatchesEquationOne) {
+  render::SceneParams params = render::defaultSceneParams();
+  params.light.position = {4.0f, 0.05f, 0.0f};
+  params.light.diffuse = {3.0f, 3.0f, 3.0f};
+  render::OrbitCamera camera;
+  camera.orbit(1.2f, 0.0f);
+  const Tally t = renderAndCompare(camera, params);
+  EXPECT_GE(t.compared, 100);
+  EXPECT_LE(t.maxError, kTolerance) << "worst: " << t.worst;
+}
+
+// Only the specular term: no ambient, no diffuse, so every error in R, V or
+// the exponent is the whole difference.
+TEST_F(PhongTest, SpecularTermAloneMatchesEquationOne) {
+  render::SceneParams params = render::defaultSceneParams();
+  params.material = {{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {1.0f, 0.8f, 0.6f}, 24.0f};
+  const render::OrbitCamera camera;
+  const Tally t = renderAndCompare(camera, params);
+  expectMatches(t);
+}
+
 }  // namespace
