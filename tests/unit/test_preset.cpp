@@ -17,12 +17,14 @@ namespace {
 using namespace ps::live;
 namespace fs = std::filesystem;
 
-ReflectedUniform U(const std::string& name, GLenum type, int arraySize = 1) {
+// isArray: what GL says for `float w[1]` (its name is reflected as "w[0]"),
+// which arraySize alone cannot tell from a plain float.
+ReflectedUniform U(const std::string& name, GLenum type, int arraySize = 1, bool isArray = false) {
   ReflectedUniform u;
   u.name = name;
   u.type = type;
   u.arraySize = arraySize;
-  u.isArray = arraySize > 1;
+  u.isArray = isArray || arraySize > 1;
   if (isSampler(type)) u.textureUnits.assign(std::size_t(arraySize), 0);
   return u;
 }
@@ -94,6 +96,23 @@ TEST_F(PresetTest, RoundTrip) {
   for (const auto& e : t.entries()) {
     EXPECT_EQ(fresh.find(e.name)->value, e.value) << e.name;
   }
+}
+
+// A one-element array is an array in the file too, so that the file says
+// what the shader declares and loads back into it.
+TEST_F(PresetTest, AOneElementArrayStaysAnArray) {
+  UniformTable t;
+  t.update({U("weights", GL_FLOAT, 1, true), U("single", GL_FLOAT)}, {});
+  ASSERT_TRUE(t.set("weights", {0.5}));
+  ASSERT_TRUE(t.set("single", {0.25}));
+  const std::string text = presetJson(t);
+  EXPECT_NE(text.find("\"weights\": [\n    0.5\n  ]"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"single\": 0.25"), std::string::npos) << text;
+  UniformTable fresh;
+  fresh.update({U("weights", GL_FLOAT, 1, true), U("single", GL_FLOAT)}, {});
+  const auto load = applyPresetJson(text, "test", fresh);
+  EXPECT_TRUE(load.ok()) << problems(load);
+  EXPECT_EQ(fresh.find("weights")->value, std::vector<double>{0.5});
 }
 
 TEST_F(PresetTest, FloatsAreWrittenAsTheirShortestText) {

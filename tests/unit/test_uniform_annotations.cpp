@@ -264,6 +264,21 @@ TEST(AnnotationScan, NonNumbers) {
   EXPECT_FALSE(only(s, "a").range);
 }
 
+// The edges of each numeric annotation: a zero span is no range, the
+// smallest positive step is a step.
+TEST(AnnotationScan, BoundaryValues) {
+  auto s = scan(
+      "uniform float a; // @range(1, 1)\n"
+      "uniform float b; // @range(0, 1e-30)\n"
+      "uniform float c; // @step(1e-30)\n"
+      "uniform float d; // @step(-0)\n"
+      "uniform float e; // @log @range(1e-30, 1)\n");
+  const std::string all = warningsText(s);
+  ASSERT_EQ(s.warnings.size(), 2u) << all;
+  EXPECT_NE(s.warnings[0].message.find("@range(1, 1): min must be less than max"), std::string::npos) << all;
+  EXPECT_NE(s.warnings[1].message.find("@step(-0) must be positive"), std::string::npos) << all;
+}
+
 TEST(AnnotationScan, BadValues) {
   auto s = scan(
       "uniform float a; // @range(5, 1)\n"
