@@ -27,8 +27,13 @@ trap 'git -C "$repo" worktree remove --force "$scratch/tree" >/dev/null 2>&1; rm
 # The working tree as it is, uncommitted changes included, so a mutant is
 # judged against the code being released.
 git -C "$repo" worktree add --detach -q "$scratch/tree" HEAD
-git -C "$repo" diff HEAD | git -C "$scratch/tree" apply --allow-empty
+git -C "$repo" diff HEAD >"$scratch/uncommitted.diff"
 tree=$scratch/tree
+reset() {
+  git -C "$tree" checkout -q -- .
+  if [[ -s $scratch/uncommitted.diff ]]; then git -C "$tree" apply "$scratch/uncommitted.diff"; fi
+}
+reset
 build=$scratch/build
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -37,8 +42,8 @@ cmake -S "$tree" -B "$build" -G Ninja "${launcher[@]}" >"$scratch/configure.log"
 
 suite() {
   local log=$1
-  timeout 900 "$build/tests/unit/unit_tests" >"$log" 2>&1 || return 1
-  CI=true timeout 900 "$build/tests/gl/gl_tests" >>"$log" 2>&1 || return 1
+  timeout 300 "$build/tests/unit/unit_tests" >"$log" 2>&1 || return 1
+  CI=true timeout 600 "$build/tests/gl/gl_tests" >>"$log" 2>&1 || return 1
   if ((gui)); then
     timeout 1800 xvfb-run -a -s '-screen 0 1920x1200x24' "$build/tests/gui/gui_tests" >>"$log" 2>&1 || return 1
   fi
@@ -52,8 +57,7 @@ suite "$scratch/baseline.log" || { echo "the suite fails without any mutation; s
 survivors=()
 for patch in "${patches[@]}"; do
   name=$(basename "$patch" .patch)
-  git -C "$tree" checkout -q -- .
-  git -C "$tree" diff HEAD --quiet || git -C "$repo" diff HEAD | git -C "$tree" apply --allow-empty
+  reset
   if ! git -C "$tree" apply "$patch" 2>"$scratch/$name.apply"; then
     echo "  $name: does not apply any more (update it)"
     survivors+=("$name (stale)")
@@ -69,8 +73,8 @@ for patch in "${patches[@]}"; do
     failed=$(grep -c '^\[  FAILED  \] [A-Za-z]' "$scratch/$name.log")
     echo "  $name: caught ($((failed / 2)) failing tests)"
   fi
-  git -C "$tree" checkout -q -- .
 done
+reset
 
 echo
 echo "${#patches[@]} mutants, ${#survivors[@]} not caught${survivors:+: ${survivors[*]}}"
