@@ -32,6 +32,22 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 option(PS_BUILD_TESTS "Build the test suite" ON)
+# Sanitizers for everything built, ours and vendored: a memory error or
+# undefined behaviour stops the test that ran into it (tools/sanitizer-check).
+option(PS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The libFuzzer targets of tests/fuzz, built with the same sanitizers and
+# coverage for libFuzzer in every library they link (tools/fuzz-check).
+option(PS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(PS_SANITIZE OR PS_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PS_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Warnings are errors for our own targets only; third-party headers are
 # included as SYSTEM by their imported targets, so they do not trip -Werror.
@@ -68,6 +84,10 @@ set(PS_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/ProgrammableShading")
 
 add_subdirectory(third_party)
 add_subdirectory(app)
+
+if(PS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(PS_BUILD_TESTS)
   enable_testing()
