@@ -68,7 +68,7 @@ ReloadStep LiveReloader::poll() {
   }
   if (firstShaderEvent) {
     const auto before = scene_.shaders().dependencies();
-    scene_.shaders().reload(trigger, *firstShaderEvent);
+    scene_.shaders().reload(trigger, *firstShaderEvent, BuildCause::Edit);
     step.shadersRebuilt = true;
     if (scene_.shaders().dependencies() != before) updateWatchSet();
   }

@@ -31,8 +31,14 @@ ShaderSession::ShaderSession(ProgramSources sources) : sources_(std::move(source
   dependencies_ = {sources_.vertex, sources_.fragment};
 }
 
-const ReloadRecord& ShaderSession::reload(const std::string& trigger, Clock::time_point triggerTime) {
-  last_ = buildProgram(sources_);
+const ReloadRecord& ShaderSession::reload(const std::string& trigger, Clock::time_point triggerTime,
+                                          BuildCause cause) {
+  ProgramSources sources = sources_;
+  if (cause == BuildCause::Edit && guardForEdits_) {
+    sources.loopGuard = guardForEdits_;
+    sources.loopGuard->report = guardForEdits_->report && loopGuardCanReport();
+  }
+  last_ = buildProgram(sources);
   if (!last_.dependencies.empty()) dependencies_ = last_.dependencies;
   ReloadRecord record;
   record.trigger = trigger;
@@ -44,6 +50,9 @@ const ReloadRecord& ShaderSession::reload(const std::string& trigger, Clock::tim
   if (last_.ok()) {
     good_ = std::move(*last_.program);
     framesDrawn_ = 0;
+    goodLoops_ = sources.loopGuard && sources.loopGuard->report ? last_.guardedLoops : std::vector<GuardedLoop>{};
+    loopsInLog_.assign(goodLoops_.size(), false);
+    if (!goodLoops_.empty()) prepareGuardCounters();
     refreshUniforms();
   }
   last_.program.reset();
@@ -51,6 +60,49 @@ const ReloadRecord& ShaderSession::reload(const std::string& trigger, Clock::tim
   triggerTime_ = triggerTime;
   history_.push_back(std::move(record));
   return history_.back();
+}
+
+// One counter per guarded loop (shader/loop_guard.h), zeroed, at the
+// guard's binding point. Nothing else binds storage buffers, so it stays
+// bound for every draw with the guarded program.
+void ShaderSession::prepareGuardCounters() {
+  if (!guardCounters_) guardCounters_ = gl::Buffer::create();
+  const std::vector<GLuint> zeros(kMaxReportedLoops, 0u);
+  guardCounters_->upload(GL_SHADER_STORAGE_BUFFER, zeros.data(), zeros.size() * sizeof(GLuint), GL_DYNAMIC_READ);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLoopGuardBinding, guardCounters_->id());
+}
+
+std::vector<std::string> ShaderSession::takeLoopGuardReports() {
+  if (!loopGuardOn() || !guardCounters_) return {};
+  std::vector<GLuint> counts(kMaxReportedLoops, 0u);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, guardCounters_->id());
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(counts.size() * sizeof(GLuint)), counts.data());
+  std::vector<std::string> reports;
+  const int limit = guardForEdits_ ? guardForEdits_->maxIterations : 0;
+  for (std::size_t i = 0; i < counts.size() && i < goodLoops_.size(); ++i) {
+    if (counts[i] == 0) continue;
+    const GuardedLoop& loop = goodLoops_[i];
+    const bool shared = i + 1 == counts.size() && goodLoops_.size() > counts.size();
+    reports.push_back("the loop guard stopped " + std::string(shared ? "a loop from " : "the loop at ") + loop.file +
+                      ":" + std::to_string(loop.line) + " in " + std::to_string(counts[i]) +
+                      " invocations, after " + std::to_string(limit) +
+                      " iterations of all loops together; what is drawn there is cut short");
+    if (!loopsInLog_[i]) {
+      loopsInLog_[i] = true;
+      last_.diagnostics.push_back({Severity::Warning, loop.file, loop.line, 0,
+                                   "the loop guard stopped this loop after " + std::to_string(limit) +
+                                       " iterations of all loops together (an endless loop?); the picture is cut "
+                                       "short where it ran"});
+    }
+  }
+  if (!reports.empty()) prepareGuardCounters();
+  return reports;
+}
+
+void ShaderSession::dropProgram(const std::string& why) {
+  good_.reset();
+  goodLoops_.clear();
+  last_.diagnostics.push_back({Severity::Warning, "", 0, 0, why});
 }
 
 void ShaderSession::refreshUniforms() {

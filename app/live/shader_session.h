@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gl/buffer.h"
 #include "gl/program.h"
 #include "shader/program_builder.h"
 #include "uniforms/uniform_table.h"
@@ -18,6 +19,11 @@ namespace ps::live {
 using Clock = std::chrono::steady_clock;
 
 enum class ProgramState { Good, StaleAfterError, Fallback };
+
+// Why a build runs: the files were opened (start, a new pair) or edited.
+// Only an edit's build gets the loop guard (setLoopGuardForEdits): a shader
+// being typed is the one likely to hold an endless loop for a moment.
+enum class BuildCause { Open, Edit };
 
 struct ReloadRecord {
   std::string trigger;    // the file whose change started it, or "start"
@@ -37,7 +43,25 @@ class ShaderSession {
 
   // Rebuilds from the files. triggerTime is when the change was first seen;
   // it is the start of the reload's latency.
-  const ReloadRecord& reload(const std::string& trigger, Clock::time_point triggerTime = Clock::now());
+  const ReloadRecord& reload(const std::string& trigger, Clock::time_point triggerTime = Clock::now(),
+                             BuildCause cause = BuildCause::Open);
+
+  // The loop guard for builds an edit starts; nullopt (the default) for
+  // none. Its `report` is turned off where the context cannot report.
+  void setLoopGuardForEdits(std::optional<LoopGuardOptions> guard) { guardForEdits_ = guard; }
+  // True when program() carries the loop guard.
+  bool loopGuardOn() const { return good_.has_value() && !goodLoops_.empty(); }
+  // What the guard stopped in the frames drawn since the last call, one
+  // line per loop ("the loop guard stopped the loop at a.frag:12 in 4096
+  // invocations ..."); reads the guard's counters back, so call it after a
+  // frame, not before each draw. Each loop that fired also gets a warning at
+  // its line in lastOutcome()'s diagnostics, once per build.
+  std::vector<std::string> takeLoopGuardReports();
+
+  // The watchdog's way out: the program took too long for a frame, so the
+  // fallback draws until the next successful build. `why` goes into the
+  // latest build's diagnostics as a warning.
+  void dropProgram(const std::string& why);
   // The first frame using the latest reload's result has been presented.
   void markPresented(Clock::time_point presented = Clock::now());
 
@@ -71,8 +95,14 @@ class ShaderSession {
  private:
   void refreshUniforms();
 
+  void prepareGuardCounters();
+
   ProgramSources sources_;
   std::optional<gl::Program> good_;
+  std::optional<LoopGuardOptions> guardForEdits_;
+  std::vector<GuardedLoop> goodLoops_;  // the guarded loops of good_
+  std::vector<bool> loopsInLog_;        // goodLoops_[i] already has its warning in last_
+  std::optional<gl::Buffer> guardCounters_;
   gl::Program fallback_;
   BuildOutcome last_;
   std::vector<ReloadRecord> history_;

@@ -50,10 +50,47 @@ void addDependencies(std::vector<std::filesystem::path>& into, const std::vector
   }
 }
 
+// The stage with the loop guard, when it applies and the guarded text
+// compiles; nullopt otherwise (with a note when a guard was asked for).
+// Its diagnostics are those of the text as the user wrote it.
+std::optional<gl::Shader> compileGuarded(GLenum stage, const ExpandedSource& source, const std::string& name,
+                                         const LoopGuardOptions& options, BuildOutcome& out) {
+  LoopGuardOptions stageOptions = options;
+  stageOptions.firstId = int(out.guardedLoops.size());
+  const GuardedSource guarded = guardLoops(source, stageOptions);
+  if (!guarded.guarded) {
+    if (guarded.why != "no loop to guard") out.guardNotes.push_back(name + ": no loop guard: " + guarded.why);
+    return std::nullopt;
+  }
+  auto compiled = gl::Shader::compile(stage, guarded.strings);
+  if (!compiled.ok()) {
+    // Most often the user's own error; the unguarded build that follows
+    // reports it exactly. The note matters only if that build succeeds.
+    out.guardNotes.push_back(name + ": no loop guard: the guarded text does not compile");
+    return std::nullopt;
+  }
+  if (!compiled.log.empty()) {
+    out.rawLog += std::string(gl::stageName(stage)) + " shader " + name + " (loop guard on):\n" + compiled.log + "\n";
+  }
+  std::string log = compiled.log;
+  const std::vector<Diagnostic> raw = parseDriverLog(log, source.stringFiles);
+  if (std::any_of(raw.begin(), raw.end(), [&](const Diagnostic& d) { return hasGuardOnLine(guarded, d.line); })) {
+    // The driver's columns on a guarded line are not the user's; the text
+    // as written says where (its program is not used).
+    log = gl::Shader::compile(stage, source.strings).log;
+  }
+  for (auto& d : parseExpandedLog(log, source)) out.diagnostics.push_back(std::move(d));
+  out.guardedLoops.insert(out.guardedLoops.end(), guarded.loops.begin(), guarded.loops.end());
+  return std::move(compiled.shader);
+}
+
 // Compiles one expanded stage, adding its diagnostics; a failed compile with
 // a log the parser could not place still yields one error naming the file.
 std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& source, const std::string& name,
-                                       BuildOutcome& out) {
+                                       BuildOutcome& out, const std::optional<LoopGuardOptions>& guard) {
+  if (guard) {
+    if (auto shader = compileGuarded(stage, source, name, *guard, out)) return shader;
+  }
   auto compiled = gl::Shader::compile(stage, source.strings);
   if (!compiled.log.empty()) {
     out.rawLog += std::string(gl::stageName(stage)) + " shader " + name + ":\n" + compiled.log + "\n";
@@ -64,6 +101,9 @@ std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& sourc
     out.diagnostics.push_back(std::move(d));
   }
   if (compiled.ok()) return std::move(compiled.shader);
+  // The guard's note said the guarded text failed; this build failing too
+  // says the fault is the user's, and its diagnostics say where.
+  if (guard && !out.guardNotes.empty() && out.guardNotes.back().starts_with(name + ":")) out.guardNotes.pop_back();
   if (!located) {
     out.diagnostics.push_back({Severity::Error, name, 0, 0,
                                std::string(gl::stageName(stage)) + " shader failed to compile" +
@@ -83,6 +123,12 @@ void link(const gl::Shader& vertex, const gl::Shader& fragment, const std::strin
   }
   if (linked.ok()) {
     out.program = std::move(linked.program);
+    // The guard's storage block names no binding (that would need GLSL 4.20
+    // or another extension); it gets its binding point here.
+    if (!out.guardedLoops.empty()) {
+      const GLuint block = glGetProgramResourceIndex(out.program->id(), GL_SHADER_STORAGE_BLOCK, "PsLoopGuard_");
+      if (block != GL_INVALID_INDEX) glShaderStorageBlockBinding(out.program->id(), block, kLoopGuardBinding);
+    }
   } else if (linked.log.empty()) {
     out.diagnostics.push_back({Severity::Error, pairName, 0, 0, "link failed (no log)"});
   }
@@ -93,25 +139,28 @@ using Expanded = Result<ExpandedSource>;
 // One stage into the outcome: its files as dependencies, its expanded text
 // (what reflection scans), and its compiled shader; an #include that failed
 // is that stage's diagnostic instead.
-std::optional<gl::Shader> addStage(GLenum type, const Expanded& stage, const std::string& name, BuildOutcome& out) {
+std::optional<gl::Shader> addStage(GLenum type, const Expanded& stage, const std::string& name, BuildOutcome& out,
+                                   const std::optional<LoopGuardOptions>& guard) {
   if (!stage) {
     out.diagnostics.push_back(includeError(stage.error(), name));
     return std::nullopt;
   }
   addDependencies(out.dependencies, stage->dependencies);
   out.expanded.push_back(*stage);
-  return compileStage(type, *stage, name, out);
+  return compileStage(type, *stage, name, out, guard);
 }
 
 BuildOutcome build(const Expanded& vertex, const std::string& vertexName, const Expanded& fragment,
-                   const std::string& fragmentName, const gl::LinkOptions& extra) {
+                   const std::string& fragmentName, const gl::LinkOptions& extra,
+                   const std::optional<LoopGuardOptions>& guard = std::nullopt) {
   BuildOutcome out;
   const auto start = std::chrono::steady_clock::now();
   // Both stages are tried even when one fails, so one build reports the
   // errors of both files.
-  const std::optional<gl::Shader> vs = addStage(GL_VERTEX_SHADER, vertex, vertexName, out);
-  const std::optional<gl::Shader> fs = addStage(GL_FRAGMENT_SHADER, fragment, fragmentName, out);
+  const std::optional<gl::Shader> vs = addStage(GL_VERTEX_SHADER, vertex, vertexName, out, guard);
+  const std::optional<gl::Shader> fs = addStage(GL_FRAGMENT_SHADER, fragment, fragmentName, out, guard);
   if (vs && fs) link(*vs, *fs, vertexName + " + " + fragmentName, extra, out);
+  for (const std::string& note : out.guardNotes) out.diagnostics.push_back({Severity::Note, "", 0, 0, note});
   out.compileLinkMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
@@ -131,10 +180,18 @@ BuildOutcome buildProgramFromText(const std::string& vertexText, const std::stri
                expandIncludesInText(fragmentText, fragmentName, readGlslFile), fragmentName, extra);
 }
 
+bool loopGuardCanReport() {
+  if (!GLEW_VERSION_4_3 && !GLEW_ARB_shader_storage_buffer_object) return false;
+  GLint vertexBlocks = 0, fragmentBlocks = 0;
+  glGetIntegerv(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, &vertexBlocks);
+  glGetIntegerv(GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS, &fragmentBlocks);
+  return vertexBlocks > 0 && fragmentBlocks > 0;
+}
+
 BuildOutcome buildProgram(const ProgramSources& sources, const gl::LinkOptions& extra) {
   const FileReader read = sources.read ? sources.read : FileReader(readGlslFile);
   auto out = build(expandIncludes(sources.vertex, read), sources.vertex.string(),
-                   expandIncludes(sources.fragment, read), sources.fragment.string(), extra);
+                   expandIncludes(sources.fragment, read), sources.fragment.string(), extra, sources.loopGuard);
   // Watch the shader files even when they could not be read, so that
   // creating or fixing them triggers a build.
   std::vector<std::filesystem::path> deps = {sources.vertex, sources.fragment};

@@ -9,6 +9,7 @@
 
 #include "gl/program.h"
 #include "shader/diagnostics.h"
+#include "shader/loop_guard.h"
 #include "shader/shader_source.h"
 
 namespace ps::live {
@@ -20,6 +21,10 @@ struct ProgramSources {
   // "GLSL text"). A render from a stranger's image record passes one that
   // refuses files outside the folders it may read.
   FileReader read = {};
+  // When set, every loop gets the loop guard (shader/loop_guard.h). A stage
+  // the guard cannot rewrite, or whose rewritten text does not compile, is
+  // built as written; BuildOutcome::guardNotes says so.
+  std::optional<LoopGuardOptions> loopGuard = {};
 };
 
 struct BuildOutcome {
@@ -34,6 +39,12 @@ struct BuildOutcome {
   // else reads the shaders (the annotation scan) reads this, so a build
   // reads each file once.
   std::vector<ExpandedSource> expanded;
+  // With a loop guard: the loops it guards, vertex stage first; the
+  // program's counter k belongs to guardedLoops[k] (the last counter is
+  // shared by the loops from there on).
+  std::vector<GuardedLoop> guardedLoops;
+  // With a loop guard: a line for each stage built without it, and why.
+  std::vector<std::string> guardNotes;
 
   bool ok() const { return program.has_value(); }
   // The diagnostics, one per line, ready for a terminal.
@@ -43,6 +54,10 @@ struct BuildOutcome {
 // extra may add transform-feedback varyings; the contract's attribute
 // locations are always bound.
 BuildOutcome buildProgram(const ProgramSources& sources, const gl::LinkOptions& extra = {});
+
+// True when the current context can run a reporting loop guard (GL 4.3, or
+// GL_ARB_shader_storage_buffer_object, with storage blocks in both stages).
+bool loopGuardCanReport();
 
 // The same from source text, for tests and for the built-in fallback program.
 BuildOutcome buildProgramFromText(const std::string& vertexText, const std::string& vertexName,

@@ -37,6 +37,10 @@ bool ensureGlContext(std::string* whyNot) {
   ContextState& s = contextState();
   if (!s.tried) {
     s.tried = true;
+    // As the program does (app/main.cpp): Mesa's cache hands back binaries
+    // without their warnings, so a test of diagnostics would pass or fail
+    // by what an earlier run left in ~/.cache.
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
     auto created = platform::EglContext::create();
     if (created) {
       s.context = std::make_unique<platform::EglContext>(std::move(*created));
