@@ -1,5 +1,7 @@
 #include "ui/ide_app.h"
 
+#include <cstdio>
+
 #include <imgui.h>
 
 #include <iostream>
@@ -170,6 +172,7 @@ void IdeApp::frame() {
 
   stepSequence();
   const bool sceneDrawn = drawScene();
+  if (sceneDrawn) watchOverScene();
   imgui_.beginFrame();
   drawPanels();
   replayInput();
@@ -201,6 +204,22 @@ void IdeApp::writeItemMap() {
                         " column=" + std::to_string(at.column));
   }
   itemMap_->endFrame();
+}
+
+void IdeApp::watchOverScene() {
+  auto& shaders = scene_.shaders();
+  // Only a program that is the user's: the fallback is what the watchdog
+  // switches to.
+  if (shaders.state() == live::ProgramState::Fallback) return;
+  shaders.takeLoopGuardReports();
+  const std::optional<double> ms = sceneView_.timedJustNow();
+  if (ms && *ms > kWatchdogMs) {
+    char took[32];
+    std::snprintf(took, sizeof took, "%.1f", *ms / 1000.0);
+    shaders.dropProgram(std::string("the watchdog: a frame of these shaders took ") + took + " s, more than its " +
+                        std::to_string(int(kWatchdogMs / 1000)) +
+                        " s, so the fallback draws until the shaders build again (save to retry)");
+  }
 }
 
 bool IdeApp::drawScene() {

@@ -92,6 +92,13 @@ class IdeApp final : public platform::InputHandler {
   void runPendingExport();
   ExportScene exportScene() const;
   void drawQuitDialog();
+  // After a scene frame: the loop guard's reports into the Log, and the
+  // watchdog, which drops a program whose timed frame took over kWatchdogMs.
+  void watchOverScene();
+  // Over ten times what a scene frame of the shipped shaders takes on
+  // llvmpipe at 1600x1000 (about 0.3 s), short enough that a stuck one is
+  // noticed.
+  static constexpr double kWatchdogMs = 4000.0;
   void apply(ViewerAction action);
   void saveScreenshot();
   std::string bannerText() const;

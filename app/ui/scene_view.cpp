@@ -41,9 +41,11 @@ bool SceneView::draw(const render::FrameInputs& in, const render::UniformHook& u
   const bool timed = !preview && policy_ == RedrawPolicy::OnChange && redraw_.shouldTimeFullFrame(inputs);
   const auto start = std::chrono::steady_clock::now();
   render::drawFrame(frame, *target, userUniforms);
+  timedJustNow_.reset();
   if (timed) {
     render::finishGpuWork();
-    redraw_.fullFrameTook(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    timedJustNow_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    redraw_.fullFrameTook(*timedJustNow_);
   }
   redraw_.drawn(inputs, divisor);
   showingPreview_ = preview;

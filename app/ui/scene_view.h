@@ -35,12 +35,16 @@ class SceneView {
   int shownDivisor() const { return redraw_.shownDivisor(); }
   std::uint64_t framesDrawn() const { return redraw_.framesDrawn(); }
   std::optional<double> lastFullMs() const { return redraw_.lastFullMs(); }
+  // The full frame's time when the latest draw() was timed (it finished
+  // the GPU's work), nullopt otherwise: what the watchdog judges.
+  std::optional<double> timedJustNow() const { return timedJustNow_; }
 
  private:
   bool ensureTarget(std::optional<render::RenderTarget>& target, int width, int height, int samples);
 
   RedrawPolicy policy_;
   live::SceneRedraw redraw_;
+  std::optional<double> timedJustNow_;
   std::optional<render::RenderTarget> full_;
   std::optional<render::RenderTarget> preview_;
   bool showingPreview_ = false;

@@ -42,6 +42,9 @@ int runWindow(const cli::WindowOptions& options) {
     return cli::kExitInput;
   }
   std::cerr << session->shaders().lastOutcome().report();
+  // A shader being edited is the one likely to hold an endless loop for a
+  // moment (shader/loop_guard.h); the opening build is left as written.
+  session->shaders().setLoopGuardForEdits(live::LoopGuardOptions{});
   for (const auto& problem : commands::applyUniformOverrides(options.uniforms, session->shaders())) {
     std::cerr << "ProgrammableShading: " << problem << "\n";
   }
