@@ -16,6 +16,8 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(GLEW REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
+# OpenImageIO only for the plugin app/oiio (loaded at run time when a file
+# needs it) and for the tests that compare the small codecs with it.
 find_package(OpenImageIO REQUIRED)
 # Debian's OpenImageIO config lists /usr/include/opencv4 among its include
 # directories although OpenCV's headers are an optional extra; CMake refuses a

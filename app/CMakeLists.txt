@@ -1,11 +1,14 @@
 # One folder, one target, one layer. Dependencies point one way:
 #   base <- gl <- render <- shader <- uniforms <- live <- export <- commands <- ui <- main
 #   base <- watch <- shader;  base <- io <- export;  gl <- platform;  base <- cli
+# io reads PNG and JPEG itself and loads OpenImageIO from the plugin module
+# ps_oiio (app/oiio) only when a file needs another format: nothing links it.
 # The core (gl, render, and the live layer: watch, shader, uniforms, live)
 # must not see GLFW, ImGui or OpenImageIO, so that a binary built from it
 # alone travels to a machine without those libraries; io sees no GL, so the
 # image tools need no context. ps_layer (top-level CMakeLists.txt) makes a
 # wrong #include fail to compile, and tests/layers checks the rest.
+set(PS_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/ProgrammableShading")
 add_subdirectory(base)
 add_subdirectory(gl)
 add_subdirectory(render)
@@ -14,6 +17,7 @@ add_subdirectory(shader)
 add_subdirectory(uniforms)
 add_subdirectory(live)
 add_subdirectory(io)
+add_subdirectory(oiio)
 add_subdirectory(export)
 add_subdirectory(platform)
 add_subdirectory(cli)

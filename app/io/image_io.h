@@ -1,7 +1,13 @@
 #pragma once
-// Reading and writing image files through OpenImageIO. Pixel values travel as
-// stored: no colour-space conversion either way (an sRGB PNG reads as its
-// encoded values; a linear EXR as linear floats).
+// Reading and writing image files. PNG and JPEG go through small codecs
+// linked in (libpng, libjpeg-turbo: png_codec.h, jpeg_codec.h); every other
+// format through OpenImageIO, in a plugin loaded on first need
+// (oiio_plugin.h), so that starting the program maps no OpenImageIO. Which
+// one reads a file is chosen by its first bytes, which one writes it by the
+// name's extension. Where the plugin is needed and cannot be loaded, the
+// error says so and names the format. Pixel values travel as stored: no
+// colour-space conversion either way (an sRGB PNG reads as its encoded
+// values; a linear EXR as linear floats).
 #include "base/result.h"
 #include "base/image.h"
 
@@ -15,8 +21,9 @@ namespace ps::io {
 
 // Any format OpenImageIO reads. Integer formats are normalised (8-bit v
 // becomes v/255, 16-bit v/65535); float formats keep their values. Images with
-// more than four channels keep the first four. Errors read
-// "cannot read <file>: <OpenImageIO's explanation>".
+// more than four channels keep the first four. A header that claims more than
+// kMaxImageSide pixels on a side is refused before anything is allocated.
+// Errors read "cannot read <file>: <the decoder's explanation>".
 Result<ps::Image> loadImage(const std::filesystem::path& file);
 
 using Metadata = std::vector<std::pair<std::string, std::string>>;
@@ -30,7 +37,7 @@ struct WriteOptions {
   int jpegQuality = 95;  // 1..100
   // Name/value text stored with the pixels; readImageMetadata returns the
   // same names and values for png, exr, tif and jpg. What OpenImageIO 2.4
-  // keeps under the name given (found by writing each name alone and reading
+  // kept under the name given, and the small PNG and JPEG codecs keep too (found by writing each name alone and reading
   // it back):
   //   png  a text chunk each; exr  a string attribute each: for "Owner:name"
   //        names whose owner is no format and no metadata block OpenImageIO
@@ -75,9 +82,10 @@ bool existsError(const Status& status);
 
 // The string metadata of an image file, name -> value: what WriteOptions::
 // metadata wrote (unpacked from ImageDescription where writeImage packed
-// it), and whatever else OpenImageIO reports as text (oiio:ColorSpace,
-// compression, a DateTime it added). Fails in words when the file cannot be
-// opened as an image.
+// it), and whatever else the file says as text, as OpenImageIO 2.4 named it
+// (oiio:ColorSpace, compression, DateTime, jpeg:subsampling). For JPEG that
+// is Exif's text tags and the comment; its IPTC and XMP blocks are not read.
+// Fails in words when the file cannot be opened as an image.
 Result<std::map<std::string, std::string>> readImageMetadata(const std::filesystem::path& file);
 
 // True for formats that keep linear floats (.exr, .hdr), where a renderer

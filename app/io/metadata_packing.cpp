@@ -1,7 +1,5 @@
 #include "io/metadata_packing.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cctype>
 #include <iterator>
@@ -67,9 +65,7 @@ bool hasOwnNamespace(std::string_view name) {
                                                  "IPTC", "XMP", "photoshop", "smpte", "ICCProfile"};
   for (std::string_view c : claimed)
     if (iequals(owner, c)) return false;
-  std::string lower = owner;
-  for (char& ch : lower) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-  return !OIIO::is_imageio_format_name(owner) && !OIIO::is_imageio_format_name(lower);
+  return !isOiioFormatName(owner);
 }
 
 bool storedAsIs(Container c, std::string_view name) {
@@ -126,6 +122,16 @@ std::optional<Metadata> unpack(std::string_view text) {
 }
 
 }  // namespace
+
+// OpenImageIO 2.4.7's format names as Debian builds it (oiiotool --help, input
+// and output); a unit test compares them with the library's own list.
+bool isOiioFormatName(std::string_view name) {
+  static constexpr std::string_view kNames[] = {
+      "bmp",  "cineon", "dds", "dicom", "dpx", "ffmpeg", "fits",      "gif",  "hdr",  "heif",  "ico",
+      "iff",  "jpeg",   "jpeg2000", "null", "openexr", "openvdb", "png", "pnm", "psd", "raw", "rla",
+      "sgi",  "softimage", "targa", "term", "tiff", "webp", "zfile"};
+  return std::any_of(std::begin(kNames), std::end(kNames), [&](std::string_view n) { return iequals(n, name); });
+}
 
 // The entries as the format will hold them: as they are, plus the packing
 // of the rest under ImageDescription. Fails when they cannot be stored whole.

@@ -11,7 +11,7 @@ target_compile_definitions(gl_tests PRIVATE ${PS_TEST_DEFINITIONS}
 target_link_libraries(gl_tests PRIVATE ps_live ps_render ps_platform_egl ps_io ps_export ps_ui GTest::gtest_main)
 # The command tests run the program itself, so it must be built first.
 add_dependencies(gl_tests ProgrammableShading)
-# One process for the whole binary: every process loads OpenImageIO and
-# makes an EGL context, which costs far more than most tests themselves.
+# One process for the whole binary: every process makes an EGL context,
+# which costs far more than most tests themselves.
 add_test(NAME gl_tests COMMAND gl_tests)
 set_tests_properties(gl_tests PROPERTIES LABELS gl TIMEOUT 600)

@@ -12,7 +12,9 @@
 #                  or OpenImageIO; that of io, watch and the image commands
 #                  (probe, normalmap: CPU only) no GL; that of the
 #                  benchmark (the binary that travels to the GPU machine) no
-#                  glfw, ImGui or OpenImageIO.
+#                  glfw, ImGui or OpenImageIO; that of io and the image
+#                  commands no OpenImageIO (the program loads it from the
+#                  plugin ps_oiio when a file needs it, issue 14).
 #
 # cmake -DAPP_DIR=<app/> -DLINKS_FILE=<target|lib;lib per line> -P check_layers.cmake
 # With -DEXPECT=<file>, it passes only if the violations found are exactly
@@ -105,6 +107,7 @@ set(window_ui_image "^(glfw|PkgConfig::IMGUI|imgui.*|ps_imgui.*|OpenImageIO::.*|
 forbid_links("ps_gl;ps_render;ps_watch;ps_shader;ps_uniforms;ps_live" "${window_ui_image}" "the core links no window system, ImGui or image library")
 forbid_links("ps_io;ps_watch;ps_image_commands" "^(ps_gl|ps_render|GLEW::GLEW|OpenGL::.*|ps_platform_.*)$" "no GL here")
 forbid_links("ps_bench" "${window_ui_image}" "the benchmark travels without them")
+forbid_links("ps_io;ps_image_commands" "^OpenImageIO::.*$" "OpenImageIO is loaded from the plugin ps_oiio, never linked")
 
 if(DEFINED EXPECT)
   file(STRINGS "${EXPECT}" expected)
