@@ -6,6 +6,7 @@
 
 #include "cli/options.h"
 #include "bench/bench_reload.h"
+#include "bench/bench_startup.h"
 #include "commands/image_commands.h"
 #include "commands/render_command.h"
 #include "io/image_io.h"
@@ -29,8 +30,9 @@ int main(int argc, char** argv) {
         if constexpr (std::is_same_v<T, ps::cli::RenderOptions>) return ps::commands::runRender(options);
         if constexpr (std::is_same_v<T, ps::cli::ProbeOptions>) return ps::commands::runProbe(options);
         if constexpr (std::is_same_v<T, ps::cli::NormalMapOptions>) return ps::commands::runNormalMap(options);
-        if constexpr (std::is_same_v<T, ps::cli::BenchReloadOptions>) 
+        if constexpr (std::is_same_v<T, ps::cli::BenchReloadOptions>)
           return ps::bench::runBenchReload(options, ps::io::loadImage);
+        if constexpr (std::is_same_v<T, ps::cli::BenchStartupOptions>) return ps::bench::runBenchStartup(options);
         if constexpr (std::is_same_v<T, ps::cli::WindowOptions>) return ps::ui::runWindow(options);
       },
       *parsed.command);

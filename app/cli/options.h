@@ -106,7 +106,15 @@ struct BenchReloadOptions {
   Size size{256, 256};        // the frame drawn after each reload
 };
 
-using Command = std::variant<WindowOptions, RenderOptions, ProbeOptions, NormalMapOptions, BenchReloadOptions>;
+// `bench startup`: whole-process start times against floors (app/bench/bench_startup.h).
+struct BenchStartupOptions {
+  int runs = 10;        // runs of every pair
+  std::string json;     // also write the JSON here when not empty
+  std::string program;  // the ProgrammableShading to time; empty: this one (another build, to compare)
+};
+
+using Command =
+    std::variant<WindowOptions, RenderOptions, ProbeOptions, NormalMapOptions, BenchReloadOptions, BenchStartupOptions>;
 
 struct ParseOutcome {
   std::optional<Command> command;  // absent when the program should just exit

@@ -113,10 +113,12 @@ struct Parser {
   ProbeOptions probe;
   NormalMapOptions normalMap;
   BenchReloadOptions benchReload;
+  BenchStartupOptions benchStartup;
   CLI::App* renderCmd = nullptr;
   CLI::App* probeCmd = nullptr;
   CLI::App* normalMapCmd = nullptr;
   CLI::App* benchReloadCmd = nullptr;
+  CLI::App* benchStartupCmd = nullptr;
 
   Parser() {
     app.set_version_flag("--version", versionString());
@@ -186,6 +188,14 @@ struct Parser {
             "poll the files every N ms instead of using inotify")
         ->check(CLI::Range(1, 60000));
     addSize(*benchReloadCmd, "--size", benchReload.size, "size of the frame drawn after each reload (default 256x256)");
+    benchStartupCmd = benchCmd->add_subcommand(
+        "startup", "time whole starts (--help, a 64x64 render, the window's first frame) against floors");
+    benchStartupCmd->add_option("--runs", benchStartup.runs, "runs of each pair")
+        ->check(CLI::Range(1, 10000))
+        ->capture_default_str();
+    benchStartupCmd->add_option("--json", benchStartup.json, "also write the results as JSON to this file");
+    benchStartupCmd->add_option("--program", benchStartup.program,
+                                "time this ProgrammableShading binary instead of this one (another build)");
     app.require_subcommand(0, 1);
     // Last: a subcommand copies its parent's footer when it is added, and
     // the controls belong to the window alone.
@@ -224,6 +234,8 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
     outcome.command = p.normalMap;
   } else if (*p.benchReloadCmd) {
     outcome.command = p.benchReload;
+  } else if (*p.benchStartupCmd) {
+    outcome.command = p.benchStartup;
   } else {
     outcome.command = p.window;
   }

@@ -8,7 +8,9 @@ target_compile_definitions(gl_tests PRIVATE ${PS_TEST_DEFINITIONS}
   PS_APP_BINARY="$<TARGET_FILE:ProgrammableShading>")
 # ps_io writes the images the render-command tests feed the real binary.
 # ps_ui for the File menu's and the drop handler's work (test_file_commands.cpp), which needs a scene.
-target_link_libraries(gl_tests PRIVATE ps_live ps_render ps_platform_egl ps_io ps_export ps_ui GTest::gtest_main)
+# nlohmann_json reads bench startup's report (test_bench_startup.cpp).
+target_link_libraries(gl_tests PRIVATE ps_live ps_render ps_platform_egl ps_io ps_export ps_ui
+  nlohmann_json::nlohmann_json GTest::gtest_main)
 # The command tests run the program itself, so it must be built first.
 add_dependencies(gl_tests ProgrammableShading)
 # One process for the whole binary: every process makes an EGL context,
