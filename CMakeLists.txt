@@ -30,6 +30,8 @@ endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_ps_oiio_existing}")
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Wavefront OBJ meshes (--mesh FILE.obj): Debian's libtinyobjloader-dev.
+find_package(tinyobjloader REQUIRED)
 
 option(PS_BUILD_TESTS "Build the test suite" ON)
 

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   # the design card's libraries
   libglfw3-dev libglew-dev libglm-dev libopenimageio-dev libegl-dev libgl-dev
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
   # OpenImageIO's CMake config names Imath's Python module; without it CMake warns
   python3-imath
   # ... and names OpenImageIO's tools (/usr/bin/iconvert, ...); without them find_package(OpenImageIO) stops

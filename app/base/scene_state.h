@@ -21,13 +21,18 @@ struct Lens {
   float farPlane = 100.0f;
 };
 
-enum class MeshKind { Plane, Teapot };
+// The built-in meshes, and Obj: a Wavefront OBJ file, whose path travels
+// with the scene's other files (live::SceneFiles::mesh), not here.
+enum class MeshKind { Plane, Teapot, Quad, Sphere, Cube, Torus, Obj };
 
 struct SceneState {
   CameraPose camera;
   Lens lens;
   MeshKind mesh = MeshKind::Plane;
   int planeQuads = 256;  // plane tessellation, quads per side
+  // An OBJ mesh is centred and scaled to the plane's size; false keeps the
+  // file's own units. Built-in meshes ignore it.
+  bool fitMesh = true;
   float time = 0.0f;     // seconds: the 'time' uniform (a sequence's first frame)
 };
 

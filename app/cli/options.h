@@ -18,6 +18,7 @@ struct SceneFiles {
   std::string fragment = "shaders/phong.frag";
   std::string lightProbe = "images/lightprobe.jpg";
   std::string normalMap = "images/normalmap.png";
+  std::string mesh;  // the OBJ file when --mesh names one; empty otherwise
 };
 
 using MeshChoice = ps::MeshKind;
@@ -41,6 +42,8 @@ enum class RedrawChoice { OnChange, Always };
 struct WindowOptions {
   SceneFiles files;
   UniformOverrides uniforms;
+  MeshChoice mesh = MeshChoice::Plane;  // Obj: files.mesh
+  bool fitMesh = true;                  // --no-fit: an OBJ keeps its own units
   Size windowSize{1024, 768};
   int samples = 4;
   int planeQuads = 256;
@@ -61,7 +64,8 @@ struct RenderOptions {
   SceneFiles files;
   UniformOverrides uniforms;
   std::string out;             // a file, a pattern with %04d for --frames, or - for raw RGBA on stdout
-  MeshChoice mesh = MeshChoice::Plane;
+  MeshChoice mesh = MeshChoice::Plane;  // Obj: files.mesh
+  bool fitMesh = true;                  // --no-fit: an OBJ keeps its own units
   Size size{1024, 768};
   float time = 0.0f;           // the first frame's time
   int samples = 4;

@@ -4,7 +4,10 @@
 #include <sstream>
 
 #include "base/image.h"
+#include "base/mesh_kind.h"
 #include "base/value_limits.h"
+#include "cli/fragment_alone.h"
+#include "cli/mesh_argument.h"
 #include "cli/option_checks.h"
 #include "cli/options.h"
 #include "cli/window_help.h"
@@ -40,10 +43,29 @@ std::string parseSize(const std::string& text, Size& out) {
 }
 
 void addSceneFiles(CLI::App& app, SceneFiles& files) {
-  app.add_option("VERT", files.vertex, "vertex shader")->capture_default_str();
+  app.add_option("VERT", files.vertex,
+                 "vertex shader; given alone, a fragment shader drawn on a full-screen quad (shaders/quad.vert)")
+      ->capture_default_str();
   app.add_option("FRAG", files.fragment, "fragment shader")->capture_default_str();
   app.add_option("LIGHTPROBE", files.lightProbe, "mirror-ball light probe image")->capture_default_str();
   app.add_option("NORMALMAP", files.normalMap, "tangent-space normal map image")->capture_default_str();
+}
+
+// --mesh NAME|FILE.obj and --no-fit.
+void addMesh(CLI::App& app, MeshChoice& mesh, std::string& file, bool& fit) {
+  app.add_option_function<std::string>(
+         "--mesh",
+         [&mesh, &file](const std::string& given) {
+           const auto parsed = parseMeshArgument(given);
+           if (!parsed) throw CLI::ValidationError("--mesh", parsed.error());
+           mesh = parsed->kind;
+           file = parsed->file;
+         },
+         "the mesh: " + builtInMeshList() + " (default plane), or a Wavefront .obj file")
+      ->type_name("NAME|FILE.obj");
+  app.add_flag_function(
+      "--no-fit", [&fit](std::int64_t) { fit = false; },
+      "an OBJ mesh keeps its own units (default: centred and scaled to the plane's size)");
 }
 
 void addSize(CLI::App& app, const std::string& name, Size& size, const std::string& help) {
@@ -99,10 +121,21 @@ void addExportOptions(CLI::App& cmd, RenderOptions& r) {
                "with --from-image: read files the record names outside the image's folder and the current folder");
   CLI::Option* from =
       cmd.add_option("--from-image", r.fromImage, "render again from the metadata of an image this program wrote");
-  for (const char* name : {"VERT", "FRAG", "LIGHTPROBE", "NORMALMAP", "--mesh", "--size", "--time", "--samples",
+  for (const char* name : {"VERT", "FRAG", "LIGHTPROBE", "NORMALMAP", "--mesh", "--no-fit", "--size", "--time", "--samples",
                            "--plane-quads", "--preset", "--set", "--supersample", "--transparent"})
     from->excludes(cmd.get_option(name));
   cmd.get_option("--allow-outside-paths")->needs(from);
+}
+
+// One positional shader that is a fragment shader: it goes to FRAG, the
+// built-in quad vertex shader to VERT, and the mesh is the quad unless
+// --mesh chose another.
+void applyFragmentAlone(const CLI::App& app, SceneFiles& files, MeshChoice& mesh) {
+  if (app.get_option("VERT")->count() != 1 || app.get_option("FRAG")->count() != 0) return;
+  if (!isFragmentShaderFile(files.vertex)) return;
+  files.fragment = files.vertex;
+  files.vertex = kQuadVertexShader;
+  if (app.get_option("--mesh")->count() == 0) mesh = MeshChoice::Quad;
 }
 
 struct Parser {
@@ -121,6 +154,7 @@ struct Parser {
   Parser() {
     app.set_version_flag("--version", versionString());
     addSceneFiles(app, window.files);
+    addMesh(app, window.mesh, window.files.mesh, window.fitMesh);
     addSize(app, "--window-size", window.windowSize, "initial window size (default 1024x768)");
     addRenderQuality(app, window.samples, window.planeQuads);
     addUniformOverrides(app, window.uniforms);
@@ -149,8 +183,7 @@ struct Parser {
     addSceneFiles(*renderCmd, render.files);
     renderCmd->add_option("--out,-o", render.out, "output image (the extension picks the format), or - for raw RGBA")
         ->required();
-    addNamedChoice(*renderCmd, "--mesh", render.mesh, {{"plane", MeshChoice::Plane}, {"teapot", MeshChoice::Teapot}},
-                   "mesh", "plane (default) or teapot");
+    addMesh(*renderCmd, render.mesh, render.files.mesh, render.fitMesh);
     addSize(*renderCmd, "--size", render.size, "image size (default 1024x768)");
     renderCmd->add_option("--time", render.time, "the 'time' uniform, in seconds")->capture_default_str();
     addRenderQuality(*renderCmd, render.samples, render.planeQuads);
@@ -217,6 +250,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
     return outcome;
   }
   if (*p.renderCmd) {
+    applyFragmentAlone(*p.renderCmd, p.render.files, p.render.mesh);
     outcome.command = p.render;
   } else if (*p.probeCmd) {
     outcome.command = p.probe;
@@ -225,6 +259,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
   } else if (*p.benchReloadCmd) {
     outcome.command = p.benchReload;
   } else {
+    applyFragmentAlone(p.app, p.window.files, p.window.mesh);
     outcome.command = p.window;
   }
   return outcome;

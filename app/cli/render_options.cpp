@@ -5,6 +5,7 @@ namespace ps::cli {
 SceneState sceneOf(const RenderOptions& options) {
   SceneState scene;
   scene.mesh = options.mesh;
+  scene.fitMesh = options.fitMesh;
   scene.planeQuads = options.planeQuads;
   scene.time = options.time;
   return scene;

@@ -91,11 +91,14 @@ int runRender(const cli::RenderOptions& options) {
     say(context.error());
     return cli::kExitEnvironment;
   }
-  auto session = live::SceneSession::load({job->files, job->scene.planeQuads, job->shaderReader}, io::loadImage);
+  auto session = live::SceneSession::load(
+      {job->files, job->scene.planeQuads, job->shaderReader, job->scene.fitMesh}, io::loadImage);
   if (!session) {
-    say(session.error());
+    // A stranger's OBJ file is not quoted either.
+    say(job->untrustedSources ? withoutQuotes(session.error()) : session.error());
     return cli::kExitInput;
   }
+  for (const auto& warning : session->meshWarnings()) say("warning: " + warning);
   auto& shaders = session->shaders();
   std::cerr << buildReport(shaders.lastOutcome(), job->untrustedSources);
   if (!shaders.history().back().ok) {

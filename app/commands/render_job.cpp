@@ -99,6 +99,7 @@ Result<RenderJob> jobFromImage(const cli::RenderOptions& options) {
   file("fragment shader", job.files.fragment);
   file("light probe", job.files.lightProbe);
   file("normal map", job.files.normalMap);
+  if (record->scene.mesh == MeshKind::Obj) file("mesh", job.files.mesh);
   if (!missing.empty()) return fail(missing);
   if (!outside.empty())
     return fail(image + " names files outside its own folder and the current folder; none was read:\n" + outside +

@@ -20,6 +20,7 @@ Result<live::SceneFiles> resolveSceneFiles(const cli::SceneFiles& names) {
   resolve(names.fragment, files.fragment);
   resolve(names.lightProbe, files.lightProbe);
   resolve(names.normalMap, files.normalMap);
+  if (!names.mesh.empty()) resolve(names.mesh, files.mesh);
   if (!problems.empty()) return fail(problems);
   return files;
 }

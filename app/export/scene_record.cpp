@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/mesh_kind.h"
 #include "base/value_limits.h"
 #include "watch/content_hash.h"
 #include "uniforms/preset.h"
@@ -73,8 +74,6 @@ json uniformsJson(const std::string& text) {
   return text;
 }
 
-const char* meshName(live::MeshKind mesh) { return mesh == live::MeshKind::Teapot ? "teapot" : "plane"; }
-
 // Reads the fields of one JSON object; the first problem is kept, with the
 // field's full name ("camera.yaw"), and later reads do nothing.
 class Reader {
@@ -82,6 +81,7 @@ class Reader {
   Reader(const json& object, std::string prefix, std::string* problem)
       : object_(object), prefix_(std::move(prefix)), problem_(problem) {}
 
+  bool has(const char* name) const { return object_.contains(name); }
   const json* field(const char* name) {
     if (!problem_->empty()) return nullptr;
     const auto it = object_.find(name);
@@ -201,9 +201,12 @@ void readMesh(Reader& top, SceneRecord& record, std::string& problem) {
   std::string mesh;
   top.read("mesh", mesh);
   if (!problem.empty()) return;
-  if (mesh == "plane") record.scene.mesh = live::MeshKind::Plane;
-  else if (mesh == "teapot") record.scene.mesh = live::MeshKind::Teapot;
-  else problem = "the scene record's mesh '" + mesh + "' is not one this program draws (plane or teapot)";
+  if (const auto kind = meshNamed(mesh)) record.scene.mesh = *kind;
+  else
+    problem = "the scene record's mesh '" + mesh + "' is not one this program draws (" + builtInMeshList() +
+              " or obj)";
+  // Written for an OBJ mesh only.
+  if (problem.empty() && top.has("fitMesh")) top.read("fitMesh", record.scene.fitMesh);
 }
 
 // The format comes first: a newer record may lack fields this one needs,
@@ -297,10 +300,15 @@ SceneRecord captureScene(const live::SceneSession& session, std::string program,
   if (!probe.empty()) record.files.push_back(recordFile("light probe", absoluteNormal(probe)));
   const fs::path& normalMap = session.texturePath(live::TextureSlot::NormalMap);
   if (!normalMap.empty()) record.files.push_back(recordFile("normal map", absoluteNormal(normalMap)));
+  // The OBJ file, when the scene draws one: like the shaders, it is what the
+  // picture was made from.
+  if (scene.mesh == MeshKind::Obj && !session.files().mesh.empty())
+    record.files.push_back(recordFile("mesh", absoluteNormal(session.files().mesh)));
   record.uniforms = live::presetJson(session.shaders().uniforms());
   record.scene = scene;
   // The plane drawn is the session's, whatever the caller thought it was.
   record.scene.planeQuads = session.planeQuads();
+  record.scene.fitMesh = session.fitsMesh();
   record.output = output;
   return record;
 }
@@ -321,7 +329,7 @@ std::string toJson(const SceneRecord& record) {
               {"files", std::move(files)},
               {"uniforms", uniformsJson(record.uniforms)},
               {"camera", std::move(camera)},
-              {"mesh", meshName(record.scene.mesh)},
+              {"mesh", std::string(meshName(record.scene.mesh))},
               {"planeQuads", record.scene.planeQuads},
               {"time", floatForJson(record.scene.time)},
               {"width", record.output.width},
@@ -329,6 +337,9 @@ std::string toJson(const SceneRecord& record) {
               {"samples", record.output.samples},
               {"supersample", record.output.supersample},
               {"transparent", record.output.transparent}};
+  // Only an OBJ file is fitted, and records of the other meshes keep the
+  // layout they always had.
+  if (record.scene.mesh == MeshKind::Obj) out["fitMesh"] = record.scene.fitMesh;
   return out.dump(2);
 }
 

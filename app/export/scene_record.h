@@ -23,7 +23,7 @@ namespace ps::exporting {
 inline constexpr const char* kSceneRecordKey = "ProgrammableShading:scene";
 
 struct FileRecord {
-  std::string role;  // "vertex shader", "fragment shader", "include", "light probe", "normal map"
+  std::string role;  // "vertex shader", "fragment shader", "include", "light probe", "normal map", "mesh"
   std::string path;  // absolute, or as stored in an image (record_paths.h)
   std::string hash;  // "fnv1a64:" + 16 lowercase hex digits of live::contentHash; empty if unreadable
 };

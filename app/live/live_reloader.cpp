@@ -27,6 +27,7 @@ void LiveReloader::updateWatchSet() {
   std::vector<std::filesystem::path> files = scene_.shaders().dependencies();
   files.push_back(scene_.texturePath(TextureSlot::NormalMap));
   files.push_back(scene_.texturePath(TextureSlot::LightProbe));
+  if (!scene_.files().mesh.empty()) files.push_back(scene_.files().mesh);
   for (const auto& e : extra_) files.push_back(e);
   watcher_.setWatched(files);
 }
@@ -66,6 +67,19 @@ ReloadStep LiveReloader::poll() {
       }
     }
   }
+  // A mesh file is written in one go by most tools, but a burst may still
+  // bring several events: it is read once, after all of them.
+  const bool meshChanged = !scene_.files().mesh.empty() && std::any_of(events.begin(), events.end(), [&](const auto& e) {
+    return e.exists && samePath(e.path, scene_.files().mesh);
+  });
+  if (meshChanged) {
+    if (auto loaded = scene_.reloadMesh(); loaded) {
+      step.meshReloaded = true;
+      step.meshWarnings = scene_.meshWarnings();
+    } else {
+      step.meshError = loaded.error();
+    }
+  }
   if (firstShaderEvent) {
     const auto before = scene_.shaders().dependencies();
     scene_.shaders().reload(trigger, *firstShaderEvent);
@@ -83,6 +97,12 @@ void LiveReloader::setShaderSources(const ProgramSources& sources) {
 
 Status LiveReloader::setTextureFile(TextureSlot slot, const std::filesystem::path& file) {
   auto status = scene_.setTextureFile(slot, file);
+  if (status) updateWatchSet();
+  return status;
+}
+
+Status LiveReloader::setMeshFile(const std::filesystem::path& file) {
+  auto status = scene_.setMeshFile(file);
   if (status) updateWatchSet();
   return status;
 }

@@ -19,6 +19,11 @@ struct ReloadStep {
   std::vector<std::filesystem::path> deletedFiles;     // watched files that are gone
   std::vector<std::string> textureErrors;              // an image that failed to reload (old one kept)
   std::vector<std::filesystem::path> texturesReloaded;
+  // The OBJ file changed: loaded again (meshReloaded, with what it lacks in
+  // meshWarnings), or not, the old mesh kept and the reason in meshError.
+  bool meshReloaded = false;
+  std::string meshError;
+  std::vector<std::string> meshWarnings;
 };
 
 class LiveReloader {
@@ -36,6 +41,9 @@ class LiveReloader {
   void setShaderSources(const ProgramSources& sources);
   // Shows another image in a texture slot and watches it instead.
   Status setTextureFile(TextureSlot slot, const std::filesystem::path& file);
+  // Draws another OBJ file and watches it instead; on failure the old one
+  // stays (SceneSession::setMeshFile).
+  Status setMeshFile(const std::filesystem::path& file);
   // Rebuilds now, as the reload button does.
   void rebuildNow(const std::string& why);
 

@@ -1,6 +1,11 @@
 #include "live/scene_session.h"
 
+#include <algorithm>
+
+#include "base/mesh_kind.h"
+#include "live/mesh_file.h"
 #include "render/plane.h"
+#include "render/shapes.h"
 #include "render/teapot.h"
 
 namespace ps::live {
@@ -30,11 +35,49 @@ Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader l
   }
   auto teapot = render::makeTeapot();
   if (!teapot) return Error{teapot.error()};
-  s.plane_ = render::GpuMesh::upload(render::makePlane(config.planeQuads));
+  const auto upload = [&](MeshKind kind, const render::MeshData& data) {
+    const auto& kinds = builtInMeshes();
+    s.builtIn_[std::size_t(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin())] = render::GpuMesh::upload(data);
+  };
+  upload(MeshKind::Plane, render::makePlane(config.planeQuads));
   s.planeQuads_ = config.planeQuads;
-  s.teapot_ = render::GpuMesh::upload(*teapot);
+  upload(MeshKind::Teapot, *teapot);
+  upload(MeshKind::Quad, render::makeQuad());
+  upload(MeshKind::Sphere, render::makeSphere());
+  upload(MeshKind::Cube, render::makeCube());
+  upload(MeshKind::Torus, render::makeTorus());
+  s.fitMesh_ = config.fitMesh;
+  if (!s.files_.mesh.empty())
+    if (auto loaded = s.reloadMesh(); !loaded) return Error{loaded.error()};
   s.shaders_.reload("start");
   return s;
+}
+
+Status SceneSession::reloadMesh() {
+  auto loaded = loadObjFile(files_.mesh, {fitMesh_, {}});
+  if (!loaded) return Error{loaded.error()};
+  obj_ = render::GpuMesh::upload(loaded->mesh);
+  objLoaded_ = true;
+  meshWarnings_ = std::move(loaded->warnings);
+  ++meshRevision_;
+  return {};
+}
+
+Status SceneSession::setMeshFile(const std::filesystem::path& file) {
+  const auto previous = files_.mesh;
+  files_.mesh = file;
+  if (auto loaded = reloadMesh(); !loaded) {
+    files_.mesh = previous;
+    return loaded;
+  }
+  return {};
+}
+
+const render::GpuMesh& SceneSession::mesh(MeshKind kind) const {
+  if (kind == MeshKind::Obj) return objLoaded_ ? obj_ : builtIn_[0];
+  const auto& kinds = builtInMeshes();
+  const auto it = std::find(kinds.begin(), kinds.end(), kind);
+  return it == kinds.end() ? builtIn_[0] : builtIn_[std::size_t(it - kinds.begin())];
 }
 
 Status SceneSession::reloadTexture(TextureSlot slot) {

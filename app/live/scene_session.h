@@ -1,11 +1,13 @@
 #pragma once
-// Everything a frame needs that comes from files or is built once: the two
-// meshes, the two textures and the shader session. The window and the
+// Everything a frame needs that comes from files or is built once: the
+// built-in meshes (and an OBJ file's), the two textures and the shader session. The window and the
 // headless renderer both load their scene through here.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "base/result.h"
 #include "base/scene_state.h"
@@ -28,12 +30,14 @@ struct SceneFiles {
   std::filesystem::path fragment;
   std::filesystem::path lightProbe;
   std::filesystem::path normalMap;
+  std::filesystem::path mesh = {};  // a Wavefront OBJ file; empty: none
 };
 
 struct SceneConfig {
   SceneFiles files;
   int planeQuads = 256;
   FileReader shaderReader = {};  // empty: the usual one (ProgramSources::read)
+  bool fitMesh = true;  // the OBJ file (files.mesh) is centred and scaled to the plane's size
 };
 
 class SceneSession {
@@ -42,13 +46,26 @@ class SceneSession {
   // built too, but a failed build is not a failure here: see shaders().
   static Result<SceneSession> load(const SceneConfig& config, ImageLoader loadImage);
 
-  const render::GpuMesh& mesh(MeshKind kind) const { return kind == MeshKind::Teapot ? teapot_ : plane_; }
+  // The built-in mesh of that kind; for MeshKind::Obj the OBJ file's (the
+  // plane until one has loaded).
+  const render::GpuMesh& mesh(MeshKind kind) const;
   const render::SceneTextures& textures() const { return textures_; }
   ShaderSession& shaders() { return shaders_; }
   const ShaderSession& shaders() const { return shaders_; }
   const SceneFiles& files() const { return files_; }
   // The plane's tessellation, quads per side, as loaded.
   int planeQuads() const { return planeQuads_; }
+
+  // The OBJ file (files().mesh) read again, or another one read in its
+  // place; on failure the old mesh and file stay and the message says why
+  // ("boat.obj:12: ..."). What the file lacks (uvs, say) is in meshWarnings().
+  Status reloadMesh();
+  Status setMeshFile(const std::filesystem::path& file);
+  bool hasObjMesh() const { return objLoaded_; }
+  bool fitsMesh() const { return fitMesh_; }
+  const std::vector<std::string>& meshWarnings() const { return meshWarnings_; }
+  // Grows with every OBJ mesh loaded, like texturesRevision().
+  std::uint64_t meshRevision() const { return meshRevision_; }
 
   // Reads the image again; on failure the old texture stays and the message
   // says why.
@@ -65,8 +82,12 @@ class SceneSession {
   SceneFiles files_;
   ImageLoader loadImage_;
   ShaderSession shaders_;
-  render::GpuMesh plane_;
-  render::GpuMesh teapot_;
+  std::array<render::GpuMesh, 6> builtIn_;  // in builtInMeshes() order
+  render::GpuMesh obj_;
+  bool objLoaded_ = false;
+  bool fitMesh_ = true;
+  std::vector<std::string> meshWarnings_;
+  std::uint64_t meshRevision_ = 0;
   render::SceneTextures textures_;
   int planeQuads_ = 0;
   std::uint64_t texturesRevision_ = 0;

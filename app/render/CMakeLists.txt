@@ -10,4 +10,4 @@ configure_file(teapot_bpt_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/teapot_bpt_tex
 file(GLOB PS_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(ps_render STATIC ${PS_RENDER_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/teapot_bpt_text.cpp)
 ps_layer(ps_render render)
-target_link_libraries(ps_render PUBLIC ps_gl glm::glm)
+target_link_libraries(ps_render PUBLIC ps_gl glm::glm PRIVATE tinyobjloader::tinyobjloader)

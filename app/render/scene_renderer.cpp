@@ -4,8 +4,8 @@ namespace ps::render {
 
 FrameValues cameraFrameValues(const OrbitCamera& camera, float time, float aspect, const glm::mat4& clipTransform) {
   FrameValues v;
-  // Both meshes are modelled in world units already (the teapot is scaled to
-  // the plane at load), so the model matrix is the identity.
+  // Every mesh is modelled in world units already (the teapot and an OBJ
+  // file are scaled to the plane at load), so the model matrix is the identity.
   v.model = glm::mat4(1.0f);
   v.view = camera.view();
   v.projection = clipTransform * camera.projection(aspect);
@@ -34,6 +34,7 @@ void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformH
   FrameValues values = cameraFrameValues(in.camera, in.params.time, aspect, in.clipTransform);
   values.frame = in.frame;
   values.mouse = in.mouse;
+  values.tileOrigin = in.tileOrigin;
   values.resolution = in.resolution.x > 0.0f && in.resolution.y > 0.0f ? in.resolution : targetSize;
   setProgramUniforms(in.program, values);
   if (userUniforms) {

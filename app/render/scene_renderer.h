@@ -40,6 +40,10 @@ struct FrameInputs {
   // The contract's `resolution`; 0 means the target's size. A tile passes the
   // whole image's.
   glm::vec2 resolution{0.0f};
+  // The bottom-left corner of the target in the whole image, in pixels, for
+  // gl_FragCoord (render/shader_contract.h, kTileOriginUniform); 0 unless a
+  // tile of a larger image.
+  glm::vec2 tileOrigin{0.0f};
 };
 
 // The Program rows' values for the camera at the given aspect ratio; the

@@ -30,9 +30,14 @@ glm::mat4 modelView(F f) { return f.view * f.model; }
 const std::vector<ContractAttribute>& contractAttributes() {
   static const std::vector<ContractAttribute> rows = {
       {kAttribPosition, "position", "vec3",
-       "object space; the plane spans -1..1 in x and z at y = 0, the teapot is scaled to the same size"},
-      {kAttribNormal, "normal", "vec3", "unit; (0,1,0) on the plane, analytic from the Bézier patches on the teapot"},
-      {kAttribUv, "uv", "vec2", "in [0,1]; on the plane v grows towards -z; each teapot patch has its own 0..1 square"},
+       "object space; the plane spans -1..1 in x and z at y = 0; the teapot, sphere, cube, torus and an OBJ mesh "
+       "(unless `--no-fit`) are centred and scaled to the same size; the quad spans -1..1 in x and y at z = 0"},
+      {kAttribNormal, "normal", "vec3",
+       "unit; (0,1,0) on the plane, (0,0,1) on the quad, analytic on the teapot (from its Bézier patches), sphere and "
+       "torus, flat on each cube face; an OBJ mesh's own, or made smooth (area-weighted) where it has none"},
+      {kAttribUv, "uv", "vec2",
+       "in [0,1]; on the plane v grows towards -z; each teapot patch and cube face has its own 0..1 square; u runs "
+       "round the sphere and torus; an OBJ mesh's own, (0,0) where it has none"},
       {kAttribTangent, "tangent", "vec4",
        "xyz: unit, along +u, perpendicular to the normal; w = ±1 handedness, so `B = cross(N, T.xyz) * T.w` points "
        "along +v"},
@@ -70,7 +75,7 @@ const std::vector<ContractUniform>& contractUniforms() {
        "frames drawn since the program was last built (0 on the first); in a sequence the frame's index, in a "
        "still 0",
        [](P p, N n, F f) { p.set(n, f.frame); }},
-      {"modelMatrix", "mat4", kGroupApp, SetBy::Program, "object to world; the identity for both meshes",
+      {"modelMatrix", "mat4", kGroupApp, SetBy::Program, "object to world; the identity for every mesh",
        [](P p, N n, F f) { p.set(n, f.model); }},
       {"viewMatrix", "mat4", kGroupApp, SetBy::Program, "world to eye", [](P p, N n, F f) { p.set(n, f.view); }},
       {"projectionMatrix", "mat4", kGroupApp, SetBy::Program, "eye to clip",
@@ -93,6 +98,11 @@ const std::vector<ContractUniform>& contractUniforms() {
        "is held over the viewport, zw where it was pressed, negated once it is released; 0 before a press and in "
        "exports",
        [](P p, N n, F f) { p.set(n, f.mouse); }},
+      {kTileOriginUniform, "vec2", kGroupApp, SetBy::Program,
+       "declared by the app, not by you, in a fragment shader that reads `gl_FragCoord`: a tile's bottom-left "
+       "corner in the whole image, added to `gl_FragCoord` so that it counts from the image's corner in every tile "
+       "of a large still; 0 otherwise",
+       [](P p, N n, F f) { p.set(n, f.tileOrigin); }},
       {"normalMap", "sampler2D", kGroupApp, SetBy::Program,
        "unit 0: tangent-space normal map, RGB = n * 0.5 + 0.5", [](P p, N n, F) { p.set(n, kNormalMapUnit); }},
       {"lightProbe", "sampler2D", kGroupApp, SetBy::Program, "unit 1: orthographic mirror-ball probe",

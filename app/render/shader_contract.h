@@ -45,7 +45,13 @@ struct FrameValues {
   int frame = 0;
   glm::vec2 resolution{0.0f};
   glm::vec4 mouse{0.0f};
+  glm::vec2 tileOrigin{0.0f};  // a tile's bottom-left corner in the whole image, pixels
 };
+
+// The uniform the program builder declares in a fragment shader that reads
+// gl_FragCoord, so that gl_FragCoord counts from the whole image's corner in
+// every tile of a large still (shader/tile_origin.h).
+inline constexpr const char* kTileOriginUniform = "ps_tileOrigin";
 
 struct ContractUniform {
   std::string_view name;

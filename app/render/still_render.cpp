@@ -62,8 +62,8 @@ Result<Image> renderStill(const FrameInputs& in, const OutputSpec& settings, con
   FrameInputs tileIn = in;
   tileIn.aspect = float(fullW) / float(fullH);
   // Every tile is part of one image, so it sees that image's size: anything
-  // derived from it (aspect, pixel size) agrees across the seams. gl_FragCoord
-  // stays the tile's own, as the header says.
+  // derived from it (aspect, pixel size) agrees across the seams, and
+  // gl_FragCoord counts from the image's corner (tileOrigin).
   tileIn.resolution = {float(fullW), float(fullH)};
   if (settings.transparent) tileIn.clearColor.a = 0.0f;
   std::optional<RenderTarget> target;
@@ -77,6 +77,8 @@ Result<Image> renderStill(const FrameInputs& in, const OutputSpec& settings, con
         target = std::move(*made);
       }
       tileIn.clipTransform = tileTransform(tile, fullW, fullH);
+      // GL counts rows from the bottom, the tiles from the top.
+      tileIn.tileOrigin = {float(x0), float(fullH - (y0 + tile.height))};
       drawFrame(tileIn, *target, userUniforms);
       paste(downsample(target->readPixels(), k), out, x0 / k, y0 / k);
     }

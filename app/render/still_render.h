@@ -3,10 +3,11 @@
 // The image is drawn at supersample times the size asked for and filtered
 // down (downsample.h); when that is larger than one render target may be, it
 // is drawn in tiles, each through the full image's projection cut to the
-// tile, and the tiles are put together. What a tile cannot reproduce is a
-// shader that reads gl_FragCoord as if it were the whole image: every tile
-// sees the whole image's drawn size (width and height times supersample) as
-// `resolution`, but gl_FragCoord counts from the tile's corner.
+// tile, and the tiles are put together. Every tile sees the whole image's
+// drawn size (width and height times supersample) as `resolution`, and
+// gl_FragCoord counts from the whole image's corner (FrameInputs::tileOrigin,
+// shader/tile_origin.h), so a shader of gl_FragCoord / resolution draws the
+// same image in tiles as in one piece.
 #include "base/output_spec.h"
 #include "base/result.h"
 #include "base/image.h"

@@ -8,6 +8,7 @@
 #include <glm/common.hpp>
 
 #include "render/bpt.h"
+#include "render/mesh_fit.h"
 #include "render/teapot_bpt_text.h"
 
 namespace ps::render {
@@ -59,23 +60,6 @@ void appendPatchIndices(const std::vector<Vertex>& vertices, std::uint32_t first
   }
 }
 
-// Centres the mesh on its bounding box and scales it uniformly so that the
-// largest extent is the plane's size, whatever units the patches came in.
-void fitToPlane(std::vector<Vertex>& vertices) {
-  glm::vec3 lo(std::numeric_limits<float>::max());
-  glm::vec3 hi(std::numeric_limits<float>::lowest());
-  for (const Vertex& vertex : vertices) {
-    lo = glm::min(lo, vertex.position);
-    hi = glm::max(hi, vertex.position);
-  }
-  const glm::vec3 size = hi - lo;
-  const float largest = glm::max(size.x, glm::max(size.y, size.z));
-  assert(largest > 0.0f);
-  const glm::vec3 centre = 0.5f * (lo + hi);
-  const float scale = 2.0f * kPlaneHalfSize / largest;
-  for (Vertex& vertex : vertices) vertex.position = (vertex.position - centre) * scale;
-}
-
 }  // namespace
 
 MeshData tessellateTeapot(const std::vector<BezierPatch>& patches, int segmentsPerPatch) {
@@ -92,7 +76,8 @@ MeshData tessellateTeapot(const std::vector<BezierPatch>& patches, int segmentsP
     appendPatchVertices(patch, s, mesh.vertices);
     appendPatchIndices(mesh.vertices, first, s, mesh.indices);
   }
-  fitToPlane(mesh.vertices);
+  [[maybe_unused]] const bool fitted = fitToPlane(mesh.vertices);
+  assert(fitted);
   return mesh;
 }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "shader/shader_source.h"
+#include "shader/tile_origin.h"
 #include "watch/text_file.h"
 #include "render/shader_contract.h"
 
@@ -54,7 +55,9 @@ void addDependencies(std::vector<std::filesystem::path>& into, const std::vector
 // a log the parser could not place still yields one error naming the file.
 std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& source, const std::string& name,
                                        BuildOutcome& out) {
-  auto compiled = gl::Shader::compile(stage, source.strings);
+  // A fragment shader's gl_FragCoord counts from the whole image's corner in
+  // the tiles of a large still (tile_origin.h).
+  auto compiled = gl::Shader::compile(stage, stage == GL_FRAGMENT_SHADER ? withTileOrigin(source) : source.strings);
   if (!compiled.log.empty()) {
     out.rawLog += std::string(gl::stageName(stage)) + " shader " + name + ":\n" + compiled.log + "\n";
   }

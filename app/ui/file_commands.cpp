@@ -58,6 +58,12 @@ void FileCommands::handle(const MenuAction& action, Workspace& ws) {
       dialog_.startOpen(startFolder(ws), kShaderFilter);
       break;
     case Kind::OpenRecent: openInEditor(ws, action.file); break;
+    case Kind::OpenObj: {
+      purpose_ = Purpose::Mesh;
+      const fs::path& now = ws.scene.files().mesh;
+      dialog_.startOpen(now.empty() ? startFolder(ws) : now.parent_path(), kMeshFilter);
+      break;
+    }
     case Kind::ClearRecent:
       recent_.clear();
       saveRecent();
@@ -110,6 +116,16 @@ void FileCommands::useAsStage(Workspace& ws, const fs::path& file, bool vertex) 
   PathField& field = ws.stageFields[vertex ? 0 : 1];
   field.text = file.string();
   field.error.clear();
+}
+
+void FileCommands::useAsMesh(Workspace& ws, const fs::path& file) {
+  if (auto loaded = ws.reloader.setMeshFile(file); !loaded) {
+    addMessage("cannot draw " + file.string() + ": " + loaded.error());
+    return;
+  }
+  ws.mesh = live::MeshKind::Obj;
+  ws.meshMessages = ws.scene.meshWarnings();
+  ws.meshFailed = false;
 }
 
 void FileCommands::createFromTemplate(Workspace& ws, const fs::path& target, bool vertex, bool useAsStage_) {
@@ -170,6 +186,7 @@ void FileCommands::chosen(Workspace& ws, const fs::path& file) {
       recent_.add(file);
       saveRecent();
       break;
+    case Purpose::Mesh: useAsMesh(ws, file); break;
   }
 }
 

@@ -45,7 +45,7 @@ class FileCommands {
   const RecentFiles& recent() const { return recent_; }
 
  private:
-  enum class Purpose { Open, NewVertex, NewFragment, StageVertex, StageFragment };
+  enum class Purpose { Open, NewVertex, NewFragment, StageVertex, StageFragment, Mesh };
   struct QueuedDrop {
     std::vector<std::filesystem::path> files;
     float x = 0, y = 0;
@@ -53,6 +53,8 @@ class FileCommands {
   void startNew(const Workspace& ws, bool vertex);
   void createFromTemplate(Workspace& ws, const std::filesystem::path& target, bool vertex, bool useAsStage);
   void useAsStage(Workspace& ws, const std::filesystem::path& file, bool vertex);
+  // Draws an OBJ file, or says why not (the mesh drawn stays).
+  void useAsMesh(Workspace& ws, const std::filesystem::path& file);
   void saveRecent();
   void drawMessages();
   std::filesystem::path startFolder(const Workspace& ws) const;

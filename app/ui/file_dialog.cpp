@@ -158,7 +158,7 @@ std::optional<fs::path> FileDialog::drawListing(float footerHeight) {
     if (file && !saveAs_) chosen = file;
     if (file && saveAs_) chosen = confirmSave();
   }
-  if (b.entries().empty() && b.error().empty()) ImGui::TextDisabled("(no %s here)", b.filterIndex() == 2 ? "files" : "matching files");
+  if (b.entries().empty() && b.error().empty()) ImGui::TextDisabled("(no %s here)", b.filterIndex() == kAllFilesFilter ? "files" : "matching files");
   ImGui::EndChild();
   if (navigated) {
     pathText_ = b.dir().string();

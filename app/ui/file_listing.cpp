@@ -20,6 +20,7 @@ bool FileFilter::accepts(const std::filesystem::path& file) const {
 std::vector<FileFilter> standardFilters() {
   return {{"Shaders: .vert .frag .glsl", {".vert", ".frag", ".glsl"}},
           {"Images: .png .jpg .jpeg .exr .hdr .tif .tiff", {".png", ".jpg", ".jpeg", ".exr", ".hdr", ".tif", ".tiff"}},
+          {"Meshes: .obj", {".obj"}},
           {"All files", {}}};
 }
 

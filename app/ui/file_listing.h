@@ -22,6 +22,8 @@ struct FileFilter {
 std::vector<FileFilter> standardFilters();
 inline constexpr std::size_t kShaderFilter = 0;
 inline constexpr std::size_t kImageFilter = 1;
+inline constexpr std::size_t kMeshFilter = 2;
+inline constexpr std::size_t kAllFilesFilter = 3;
 
 struct DirEntry {
   std::string name;

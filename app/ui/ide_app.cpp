@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "base/mesh_kind.h"
 #include "watch/text_file.h"
 #include "render/scene_renderer.h"
 #include "render/window_frame.h"
@@ -18,6 +19,19 @@
 
 namespace ps::ui {
 
+namespace {
+
+// The handout's `t` went from the plane to the teapot and back; with more
+// meshes it steps through the built-in ones in the Mesh menu's order.
+live::MeshKind nextMesh(live::MeshKind now) {
+  const auto kinds = builtInMeshes();
+  for (std::size_t i = 0; i < kinds.size(); ++i)
+    if (kinds[i] == now) return kinds[(i + 1) % kinds.size()];
+  return kinds.front();
+}
+
+}  // namespace
+
 IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples,
                FrameOptions frames)
     : window_(window),
@@ -29,6 +43,8 @@ IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::Fi
       samples_(samples),
       sceneView_(frames.redraw),
       frameLog_(std::move(frames.log)) {
+  ws_.mesh = frames.mesh;
+  ws_.meshMessages = scene.meshWarnings();
   // Start with the fragment shader open: that is what people edit first.
   ws_.open(scene.shaders().sources().fragment);
   window_.setInputHandler(this);
@@ -166,6 +182,14 @@ void IdeApp::frame() {
     framesPending_ = std::max(framesPending_, 2);
   }
   for (const auto& e : step.textureErrors) ws_.imageErrors.push_back(e);
+  if (step.meshReloaded) {
+    ws_.meshMessages = step.meshWarnings;
+    ws_.meshFailed = false;
+  }
+  if (!step.meshError.empty()) {
+    ws_.meshMessages = {step.meshError + " (the last good mesh stays)"};
+    ws_.meshFailed = true;
+  }
   if (!step.texturesReloaded.empty() && step.textureErrors.empty()) ws_.imageErrors.clear();
 
   stepSequence();
@@ -210,7 +234,7 @@ bool IdeApp::drawScene() {
   // shows the last image again, and the UI frame costs only the UI.
   const live::ScenePlan plan = sceneView_.plan(inputs, controls_.dragging() || uniformDrag_);
   if (!plan.draw) return false;
-  render::FrameInputs in{scene_.shaders().program(), scene_.mesh(mesh_), camera_, params_, scene_.textures()};
+  render::FrameInputs in{scene_.shaders().program(), scene_.mesh(ws_.mesh), camera_, params_, scene_.textures()};
   in.frame = scene_.shaders().nextFrame();
   in.mouse = shaderMouse_.value();
   return sceneView_.draw(in, userUniforms(), inputs, plan);
@@ -221,7 +245,8 @@ live::SceneInputs IdeApp::sceneInputs() const {
   const bool readsTime = shaders.program().has("time");
   live::SceneInputs in;
   in.camera = camera_.pose();
-  in.mesh = mesh_;
+  in.mesh = ws_.mesh;
+  in.meshRevision = scene_.meshRevision();
   in.uniformsRevision = shaders.uniforms().revision();
   in.programBuilds = shaders.history().size();
   in.texturesRevision = scene_.texturesRevision();
@@ -343,7 +368,7 @@ void IdeApp::apply(ViewerAction action) {
     case ViewerAction::None: break;
     case ViewerAction::Redraw: framesPending_ = std::max(framesPending_, 1); break;
     case ViewerAction::ToggleMesh:
-      mesh_ = mesh_ == live::MeshKind::Plane ? live::MeshKind::Teapot : live::MeshKind::Plane;
+      ws_.mesh = nextMesh(ws_.mesh);
       framesPending_ = std::max(framesPending_, 1);
       break;
     case ViewerAction::Screenshot: screenshotPending_ = true; break;
@@ -367,7 +392,7 @@ void IdeApp::saveScreenshot() {
             << std::endl;
 }
 
-ExportScene IdeApp::exportScene() const { return {scene_, mesh_, camera_, params_, userUniforms(), samples_}; }
+ExportScene IdeApp::exportScene() const { return {scene_, ws_.mesh, camera_, params_, userUniforms(), samples_}; }
 
 void IdeApp::drawRightColumnTabs() {
   // drawUniformsPanel opens the "Uniforms" window itself; ImGui appends a

@@ -39,6 +39,7 @@ namespace ps::ui {
 struct FrameOptions {
   RedrawPolicy redraw = RedrawPolicy::OnChange;
   std::optional<FrameLog> log;
+  live::MeshKind mesh = live::MeshKind::Plane;  // the mesh shown first (--mesh)
 };
 
 class IdeApp final : public platform::InputHandler {
@@ -110,7 +111,6 @@ class IdeApp final : public platform::InputHandler {
   render::SceneParams params_ = render::defaultSceneParams();
   // The contract's mouse: the left button over the viewport.
   render::ShaderMouse shaderMouse_;
-  live::MeshKind mesh_ = live::MeshKind::Plane;
   SceneView sceneView_;
   std::optional<FrameLog> frameLog_;
   // A uniform's widget changed with the left button held: a drag, until release.

@@ -22,7 +22,7 @@ ImVec4 severityColour(live::Severity s) {
 
 void drawDiagnostics(Workspace& ws) {
   const auto& diagnostics = ws.scene.shaders().lastOutcome().diagnostics;
-  if (diagnostics.empty() && ws.imageErrors.empty()) {
+  if (diagnostics.empty() && ws.imageErrors.empty() && ws.meshMessages.empty()) {
     ImGui::TextDisabled("No messages: the last build was clean.");
     return;
   }
@@ -64,6 +64,14 @@ void drawDiagnostics(Workspace& ws) {
     ImGui::TextColored(severityColour(live::Severity::Error), "image");
     ImGui::TableSetColumnIndex(4);
     ImGui::TextWrapped("%s", e.c_str());
+  }
+  // The OBJ file's: an error (it did not load) or a warning (what it lacks).
+  for (const auto& m : ws.meshMessages) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextColored(severityColour(ws.meshFailed ? live::Severity::Error : live::Severity::Warning), "mesh");
+    ImGui::TableSetColumnIndex(4);
+    ImGui::TextWrapped("%s", m.c_str());
   }
   ImGui::EndTable();
 }

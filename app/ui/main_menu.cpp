@@ -2,8 +2,11 @@
 
 #include <imgui.h>
 
+#include <cctype>
 #include <cmath>
 #include <string>
+
+#include "base/mesh_kind.h"
 
 namespace ps::ui {
 
@@ -41,6 +44,23 @@ void drawFileMenu(const MainMenuView& view, MenuAction& action) {
   ImGui::EndMenu();
 }
 
+void drawMeshMenu(const MainMenuView& view, MenuAction& action) {
+  if (!ImGui::BeginMenu("Mesh")) return;
+  for (MeshKind kind : builtInMeshes()) {
+    std::string label(meshName(kind));
+    label[0] = char(std::toupper(static_cast<unsigned char>(label[0])));
+    if (ImGui::MenuItem(label.c_str(), nullptr, view.mesh == kind)) action = {Kind::SetMesh, {}, {}, kind};
+  }
+  ImGui::Separator();
+  if (!view.objFile.empty()) {
+    const std::string label = view.objFile.filename().string();
+    if (ImGui::MenuItem(label.c_str(), view.objFile.parent_path().string().c_str(), view.mesh == MeshKind::Obj))
+      action = {Kind::SetMesh, {}, {}, MeshKind::Obj};
+  }
+  if (ImGui::MenuItem("Open OBJ...")) action = {Kind::OpenObj, {}, {}, MeshKind::Obj};
+  ImGui::EndMenu();
+}
+
 void drawScaleMenu(const MainMenuView& view, MenuAction& action) {
   if (!ImGui::BeginMenu("UI scale")) return;
   const std::string monitor = "Match monitor (" + std::to_string(int(std::lround(view.monitorScale * 100))) + "%)";
@@ -64,6 +84,7 @@ MenuAction drawMainMenu(const MainMenuView& view) {
   if (ImGui::IsKeyChordPressed(ImGuiMod_Ctrl | ImGuiKey_O)) action = {Kind::Open, {}, {}};
   if (!ImGui::BeginMainMenuBar()) return action;
   drawFileMenu(view, action);
+  drawMeshMenu(view, action);
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Reset layout")) action = {Kind::ResetLayout, {}, {}};
     if (ImGui::MenuItem("Viewport only", "F11")) action = {Kind::ViewportOnly, {}, {}};

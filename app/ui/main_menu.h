@@ -1,11 +1,12 @@
 #pragma once
 // The menu bar across the top of the window: File (new shaders from the
-// templates, Open, Open Recent, using the editor's file as a stage) and
-// View (layout, UI scale). It only reports what was chosen; IdeApp hands
+// templates, Open, Open Recent, using the editor's file as a stage), Mesh
+// (the built-in meshes, an OBJ file) and View (layout, UI scale). It only reports what was chosen; IdeApp hands
 // the choice on (ui/file_commands.h does the File menu's work).
 #include <filesystem>
 #include <vector>
 
+#include "base/scene_state.h"
 #include "ui/ui_scale.h"
 
 namespace ps::ui {
@@ -23,10 +24,13 @@ struct MenuAction {
     UseAsFragment,
     SetUiScale,       // scale
     ViewportOnly,     // F11: the viewport alone
+    SetMesh,          // mesh: a built-in one, or Obj for the OBJ file already loaded
+    OpenObj,          // the Open dialog for an OBJ file to draw
   };
   Kind kind = Kind::None;
   std::filesystem::path file;
   UiScaleChoice scale;
+  MeshKind mesh = MeshKind::Plane;
 };
 
 // What the menus show besides their fixed items.
@@ -35,6 +39,8 @@ struct MainMenuView {
   bool editorHasFile = false;  // an editor tab is open, so Use as ... applies
   UiScaleChoice scale;
   float monitorScale = 1.0f;   // the content scale "Match monitor" would use
+  MeshKind mesh = MeshKind::Plane;  // the one drawn now
+  std::filesystem::path objFile;    // the OBJ file loaded; empty: none
 };
 
 // Draws the bar; call before the dockspace, which fills the space below it.

@@ -7,6 +7,8 @@ MainMenuView menuView(const MenuContext& c) {
   c.files.fillMenuView(c.ws, view);
   view.scale = c.imgui.scaleChoice();
   view.monitorScale = c.imgui.contentScale();
+  view.mesh = c.ws.mesh;
+  if (c.ws.scene.hasObjMesh()) view.objFile = c.ws.scene.files().mesh;
   return view;
 }
 
@@ -23,6 +25,7 @@ bool dispatchMenu(const MenuAction& action, MenuContext& c) {
     case MenuAction::Kind::None: return false;
     case MenuAction::Kind::ResetLayout: c.dock.requestReset(); return true;
     case MenuAction::Kind::SetUiScale: c.imgui.setScaleChoice(action.scale); return true;
+    case MenuAction::Kind::SetMesh: c.ws.mesh = action.mesh; return true;
     default: c.files.handle(action, c.ws); return true;
   }
 }

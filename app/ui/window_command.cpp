@@ -32,16 +32,18 @@ int runWindow(const cli::WindowOptions& options) {
   watcherOptions.wake = [windowPtr] { windowPtr->postEmptyEvent(); };
   live::FileWatcher watcher(watcherOptions);
 
-  auto session = live::SceneSession::load({*files, options.planeQuads}, io::loadImage);
+  auto session = live::SceneSession::load({*files, options.planeQuads, {}, options.fitMesh}, io::loadImage);
   if (!session) {
     std::cerr << "ProgrammableShading: " << session.error() << "\n";
     return cli::kExitInput;
   }
+  for (const auto& warning : session->meshWarnings()) std::cerr << "ProgrammableShading: warning: " << warning << "\n";
   std::cerr << session->shaders().lastOutcome().report();
   for (const auto& problem : commands::applyUniformOverrides(options.uniforms, session->shaders())) {
     std::cerr << "ProgrammableShading: " << problem << "\n";
   }
   FrameOptions frames;
+  frames.mesh = options.mesh;
   frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
   if (!options.frameLog.empty()) {
     auto log = FrameLog::open(options.frameLog);

@@ -48,6 +48,11 @@ struct Workspace {
   std::optional<std::size_t> activeTab;  // the tab the editor shows
   std::optional<std::size_t> closingTab;  // asked to close with unsaved edits: the panel asks first
   std::vector<std::string> imageErrors;
+  live::MeshKind mesh = live::MeshKind::Plane;  // what the Viewport draws (Mesh menu, `t`, --mesh)
+  // The OBJ file's problems: why it did not load, or what it lacks (a
+  // warning); shown in the Log until it next loads.
+  std::vector<std::string> meshMessages;
+  bool meshFailed = false;  // meshMessages says why it did not load, not what it lacks
   std::string watcherMode;
   std::array<PathField, 2> stageFields;  // the Shaders panel's vertex and fragment paths
   PathField presetField;                 // the Uniforms panel's preset file

@@ -5,6 +5,10 @@
 #include "base/image.h"
 #include "cli/window_help.h"
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <regex>
 #include <string>
@@ -191,7 +195,68 @@ TEST(CliRender, MeshNameIgnoresCase) {
 }
 
 TEST(CliRender, UnknownMeshIsAUsageError) {
-  expectUsageError(parse({"render", "--out", "o.png", "--mesh", "cube"}));
+  expectUsageError(parse({"render", "--out", "o.png", "--mesh", "cone"}));
+  expectUsageError(parse({"render", "--out", "o.png", "--mesh", "obj"}));
+  expectUsageError(parse({"render", "--out", "o.png", "--mesh", ".obj"}));
+}
+
+TEST(CliRender, EveryBuiltInMeshAndAnObjFile) {
+  const std::pair<const char*, MeshChoice> named[] = {{"quad", MeshChoice::Quad},     {"sphere", MeshChoice::Sphere},
+                                                      {"Cube", MeshChoice::Cube},     {"TORUS", MeshChoice::Torus},
+                                                      {"teapot", MeshChoice::Teapot}, {"plane", MeshChoice::Plane}};
+  for (const auto& [name, kind] : named) {
+    const auto r = commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--mesh", name}));
+    EXPECT_EQ(r.mesh, kind) << name;
+    EXPECT_TRUE(r.files.mesh.empty()) << name;
+  }
+  const auto r = commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--mesh", "models/Boat.OBJ"}));
+  EXPECT_EQ(r.mesh, MeshChoice::Obj);
+  EXPECT_EQ(r.files.mesh, "models/Boat.OBJ");
+  EXPECT_TRUE(r.fitMesh);
+  EXPECT_FALSE(commandAs<RenderOptions>(parse({"render", "--out", "o.png", "--mesh", "b.obj", "--no-fit"})).fitMesh);
+  const auto w = commandAs<WindowOptions>(parse({"--mesh", "torus"}));
+  EXPECT_EQ(w.mesh, MeshChoice::Torus);
+  EXPECT_FALSE(commandAs<WindowOptions>(parse({"--mesh", "b.obj", "--no-fit"})).fitMesh);
+}
+
+// `ProgrammableShading shader.frag`: one fragment shader alone goes on the
+// quad with the built-in vertex shader; a vertex shader alone keeps its place.
+TEST(CliFragmentAlone, AFragmentShaderAloneGetsTheQuad) {
+  const auto w = commandAs<WindowOptions>(parse({"plasma.frag"}));
+  EXPECT_EQ(w.files.fragment, "plasma.frag");
+  EXPECT_EQ(w.files.vertex, "shaders/quad.vert");
+  EXPECT_EQ(w.mesh, MeshChoice::Quad);
+  const auto r = commandAs<RenderOptions>(parse({"render", "a/b.FS", "--out", "o.png"}));
+  EXPECT_EQ(r.files.fragment, "a/b.FS");
+  EXPECT_EQ(r.files.vertex, "shaders/quad.vert");
+  EXPECT_EQ(r.mesh, MeshChoice::Quad);
+  // --mesh still picks the mesh, and the built-in vertex shader stays.
+  const auto s = commandAs<RenderOptions>(parse({"render", "p.frag", "--mesh", "sphere", "--out", "o.png"}));
+  EXPECT_EQ(s.mesh, MeshChoice::Sphere);
+  EXPECT_EQ(s.files.vertex, "shaders/quad.vert");
+}
+
+TEST(CliFragmentAlone, AVertexShaderOrTwoShadersAreAsBefore) {
+  const auto v = commandAs<WindowOptions>(parse({"wave.vert"}));
+  EXPECT_EQ(v.files.vertex, "wave.vert");
+  EXPECT_EQ(v.files.fragment, "shaders/phong.frag");
+  EXPECT_EQ(v.mesh, MeshChoice::Plane);
+  const auto two = commandAs<WindowOptions>(parse({"a.frag", "b.frag"}));
+  EXPECT_EQ(two.files.vertex, "a.frag");
+  EXPECT_EQ(two.mesh, MeshChoice::Plane);
+}
+
+TEST(CliFragmentAlone, AShaderWithAnotherExtensionIsJudgedByItsText) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ps_cli_sniff_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto fragment = (dir / "effect.glsl").string(), vertex = (dir / "move.glsl").string();
+  std::ofstream(fragment) << "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+  std::ofstream(vertex) << "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n";
+  EXPECT_EQ(commandAs<WindowOptions>(parse({fragment.c_str()})).files.fragment, fragment);
+  EXPECT_EQ(commandAs<WindowOptions>(parse({vertex.c_str()})).files.vertex, vertex);
+  // A file that is not there is not guessed at: the usual message follows.
+  EXPECT_EQ(commandAs<WindowOptions>(parse({(dir / "gone.glsl").c_str()})).mesh, MeshChoice::Plane);
+  std::filesystem::remove_all(dir);
 }
 
 // The message a user meets names the bad value and lists the good ones, in
@@ -204,9 +269,9 @@ void expectWordsOnly(const ParseOutcome& outcome, const std::string& words) {
 }
 
 TEST(CliRender, UnknownMeshListsTheMeshes) {
-  expectWordsOnly(parse({"render", "--out", "o.png", "--mesh", "cube"}), "--mesh: unknown mesh 'cube' (plane, teapot)");
+  expectWordsOnly(parse({"render", "--out", "o.png", "--mesh", "cone"}), "--mesh: unknown mesh 'cone' (plane, teapot, quad, sphere, cube, torus, or a FILE.obj)");
   // Case is kept as typed in the message.
-  expectWordsOnly(parse({"render", "--out", "o.png", "--mesh", "Cube"}), "unknown mesh 'Cube'");
+  expectWordsOnly(parse({"render", "--out", "o.png", "--mesh", "Cone"}), "unknown mesh 'Cone'");
 }
 
 TEST(CliRender, UnknownReadbackListsTheChoices) {

@@ -39,7 +39,7 @@ class FileListing : public ::testing::Test {
 };
 
 TEST_F(FileListing, FoldersFirstThenFilesEachSortedIgnoringCase) {
-  auto all = listDirectory(dir_.path(), {&filters_[2], false});
+  auto all = listDirectory(dir_.path(), {&filters_[kAllFilesFilter], false});
   ASSERT_TRUE(all) << all.error();
   EXPECT_EQ(names(*all), (std::vector<std::string>{"Alpha/", "zeta/", "A.vert", "b.frag", "c.GLSL", "notes.txt",
                                                     "Photo.PNG", "probe.hdr"}));

@@ -131,8 +131,32 @@ TEST(SceneRecord, MeshIsWrittenByName) {
   r.scene.mesh = ps::live::MeshKind::Teapot;
   EXPECT_EQ(json::parse(toJson(r))["mesh"], "teapot");
   json j = sampleJson();
-  j["mesh"] = "sphere";
-  EXPECT_NE(errorFor(j).find("mesh 'sphere'"), std::string::npos) << errorFor(j);
+  j["mesh"] = "cone";
+  EXPECT_NE(errorFor(j).find("mesh 'cone'"), std::string::npos) << errorFor(j);
+}
+
+TEST(SceneRecord, EveryMeshReadsBackAndOnlyAnObjSaysWhetherItIsFitted) {
+  for (ps::MeshKind kind : {ps::MeshKind::Quad, ps::MeshKind::Sphere, ps::MeshKind::Cube, ps::MeshKind::Torus}) {
+    SceneRecord r;
+    r.scene.mesh = kind;
+    const json j = json::parse(toJson(r));
+    EXPECT_FALSE(j.contains("fitMesh"));
+    json sample = sampleJson();
+    sample["mesh"] = j["mesh"];
+    auto back = sceneRecordFromJson(sample.dump());
+    ASSERT_TRUE(back) << back.error();
+    EXPECT_EQ(back->scene.mesh, kind);
+  }
+  json j = sampleJson();
+  j["mesh"] = "obj";
+  j["fitMesh"] = false;
+  auto back = sceneRecordFromJson(j.dump());
+  ASSERT_TRUE(back) << back.error();
+  EXPECT_EQ(back->scene.mesh, ps::MeshKind::Obj);
+  EXPECT_FALSE(back->scene.fitMesh);
+  EXPECT_EQ(json::parse(toJson(*back))["fitMesh"], false);
+  j["fitMesh"] = "no";
+  EXPECT_NE(errorFor(j).find("fitMesh"), std::string::npos) << errorFor(j);
 }
 
 TEST(SceneRecord, MissingFieldsAreNamed) {

@@ -52,6 +52,7 @@ TEST(SceneRedraw, EachInputWhenChangedAsksForARedraw) {
       {"uniform values", [](SceneInputs& in) { ++in.uniformsRevision; }},
       {"program rebuilt", [](SceneInputs& in) { ++in.programBuilds; }},
       {"textures reloaded", [](SceneInputs& in) { ++in.texturesRevision; }},
+      {"OBJ mesh reloaded", [](SceneInputs& in) { ++in.meshRevision; }},
       {"viewport width", [](SceneInputs& in) { in.width += 1; }},
       {"viewport height", [](SceneInputs& in) { in.height -= 1; }},
       {"MSAA samples", [](SceneInputs& in) { in.samples = 8; }},
