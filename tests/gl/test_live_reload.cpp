@@ -352,4 +352,37 @@ TEST_F(LiveReload, RewrittenNormalMapReloadsInPlaceAndACorruptOneKeepsTheOld) {
   expectPlaneColour(kGreen, "after repairing the normal map");
 }
 
+// The OBJ file is watched like the images: a save draws the new mesh, a
+// broken one keeps the last good mesh and says why with the line, and the
+// fix loads again.
+TEST_F(LiveReload, AnObjMeshReloadsOnSaveAndABrokenSaveKeepsTheLastGoodOne) {
+  writeText(files_.fragment, solidFragment("1.0, 0.0, 0.0"));
+  files_.mesh = dir_ / "shape.obj";
+  const std::string square = "v -1 0 1\nv 1 0 1\nv 1 0 -1\nv -1 0 -1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
+  writeText(files_.mesh, square + "f 1/1 2/2 3/3\n");
+  start();
+  ASSERT_TRUE(session_);
+  ASSERT_TRUE(session_->hasObjMesh());
+  EXPECT_EQ(session_->mesh(live::MeshKind::Obj).indexCount(), 3u);
+  const auto revision = session_->meshRevision();
+
+  saveFile(files_.mesh, square + "f 1/1 2/2 3/3 4/4\n", SaveMethod::AtomicRename);
+  pumpUntil([](const ReloadStep& s) { return s.meshReloaded; }, "mesh reload");
+  EXPECT_EQ(session_->mesh(live::MeshKind::Obj).indexCount(), 6u);
+  EXPECT_GT(session_->meshRevision(), revision);
+
+  saveFile(files_.mesh, square + "f 1/1 2/2 9/3\n", SaveMethod::InPlace);
+  const ReloadStep failed = pumpUntil([](const ReloadStep& s) { return !s.meshError.empty(); }, "mesh error");
+  EXPECT_NE(failed.meshError.find("shape.obj:9: position index 9 names none of the file's 4 positions"),
+            std::string::npos)
+      << failed.meshError;
+  EXPECT_EQ(session_->mesh(live::MeshKind::Obj).indexCount(), 6u) << "the last good mesh is not kept";
+
+  saveFile(files_.mesh, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", SaveMethod::AtomicRename);
+  const ReloadStep fixed = pumpUntil([](const ReloadStep& s) { return s.meshReloaded; }, "mesh reload after the fix");
+  EXPECT_EQ(session_->mesh(live::MeshKind::Obj).indexCount(), 3u);
+  ASSERT_EQ(fixed.meshWarnings.size(), 1u) << "a file without uvs is worth a warning";
+  EXPECT_NE(fixed.meshWarnings[0].find("no uvs"), std::string::npos);
+}
+
 }  // namespace
