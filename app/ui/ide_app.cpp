@@ -4,7 +4,6 @@
 
 #include <iostream>
 
-#include "base/mesh_kind.h"
 #include "watch/text_file.h"
 #include "render/scene_renderer.h"
 #include "render/window_frame.h"
@@ -18,19 +17,6 @@
 #include "ui/viewport_panel.h"
 
 namespace ps::ui {
-
-namespace {
-
-// The handout's `t` went from the plane to the teapot and back; with more
-// meshes it steps through the built-in ones in the Mesh menu's order.
-live::MeshKind nextMesh(live::MeshKind now) {
-  const auto kinds = builtInMeshes();
-  for (std::size_t i = 0; i < kinds.size(); ++i)
-    if (kinds[i] == now) return kinds[(i + 1) % kinds.size()];
-  return kinds.front();
-}
-
-}  // namespace
 
 IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples,
                FrameOptions frames)
@@ -368,7 +354,8 @@ void IdeApp::apply(ViewerAction action) {
     case ViewerAction::None: break;
     case ViewerAction::Redraw: framesPending_ = std::max(framesPending_, 1); break;
     case ViewerAction::ToggleMesh:
-      ws_.mesh = nextMesh(ws_.mesh);
+      // The handout's key: the plane and the teapot (the Mesh menu has the rest).
+      ws_.mesh = ws_.mesh == live::MeshKind::Plane ? live::MeshKind::Teapot : live::MeshKind::Plane;
       framesPending_ = std::max(framesPending_, 1);
       break;
     case ViewerAction::Screenshot: screenshotPending_ = true; break;

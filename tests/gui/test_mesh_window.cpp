@@ -1,0 +1,124 @@
+// The meshes of issue 11 in the real window: the Mesh menu switches to a
+// built-in mesh and the screenshot is the headless render of it; a fragment
+// shader alone opens on the quad, and its `mouse` follows the left button
+// over the viewport.
+//
+// With PS_CAPTURE_DIR set, captures of the open Mesh menu and of the held
+// button are copied there, to look at.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "gui_test.h"
+#include "io/image_io.h"
+
+namespace fs = std::filesystem;
+using ps::test::GuiSession;
+using ps::test::waitFor;
+
+namespace {
+
+// Red and green: where the left button is, over the image; blue: held.
+const char* const kMouseShader = R"glsl(#version 330 core
+uniform vec2 resolution;
+uniform vec4 mouse;
+out vec4 fragColor;
+void main() { fragColor = vec4(mouse.xy / resolution, mouse.z > 0.0 ? 1.0 : 0.0, 1.0); }
+)glsl";
+
+ps::Image load(const fs::path& p) {
+  auto image = ps::io::loadImage(p);
+  EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error());
+  return image.ok() ? std::move(*image) : ps::Image{};
+}
+
+// The mean difference over RGB, in [0, 1]; 1 for images of different sizes.
+double meanDifference(const ps::Image& a, const ps::Image& b) {
+  if (a.width != b.width || a.height != b.height || a.empty()) return 1.0;
+  double sum = 0.0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c) sum += std::abs(double(a.at(x, y)[c]) - double(b.at(x, y)[c]));
+  return sum / (3.0 * a.width * a.height);
+}
+
+class MeshWindow : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    PS_REQUIRE_GUI();
+    dir_ = fs::temp_directory_path() / ("ps-gui-mesh-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!HasFailure()) fs::remove_all(dir_, ec);
+  }
+  void renderReference(const std::string& args, const fs::path& out) {
+    const std::string cmd = "cd '" + dir_.string() + "' && '" + PS_BINARY + "' render " + args +
+                            " --size 1024x768 --out '" + out.string() + "'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  // Copies a capture to PS_CAPTURE_DIR, when it is set.
+  static void keep(const fs::path& png) {
+    const char* out = std::getenv("PS_CAPTURE_DIR");
+    if (out == nullptr || *out == '\0') return;
+    std::error_code ec;
+    fs::copy_file(png, fs::path(out) / ("mesh_window_" + png.filename().string()), fs::copy_options::overwrite_existing,
+                  ec);
+  }
+  fs::path dir_;
+};
+
+TEST_F(MeshWindow, TheMeshMenuSwitchesToTheTorus) {
+  renderReference("--mesh torus", dir_ / "ref_torus.png");
+  renderReference("--mesh plane", dir_ / "ref_plane.png");
+  GuiSession app(dir_, {});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  ASSERT_TRUE(app.clickItem("Mesh")) << app.log();
+  ASSERT_TRUE(waitFor([&] { return app.findItem("Open OBJ...").has_value(); }, std::chrono::seconds(20))) << app.log();
+  if (app.capture(dir_ / "menu.png")) keep(dir_ / "menu.png");
+  ASSERT_TRUE(app.clickItem("Torus")) << app.log();
+  ASSERT_TRUE(app.screenshot(dir_ / "torus.jpg")) << app.log();
+  const ps::Image shot = load(dir_ / "torus.jpg");
+  EXPECT_LT(meanDifference(shot, load(dir_ / "ref_torus.png")), 0.01) << "the screenshot is not the torus";
+  EXPECT_GT(meanDifference(shot, load(dir_ / "ref_plane.png")), 0.02) << "the menu did not change the mesh";
+}
+
+TEST_F(MeshWindow, AFragmentShaderAloneSeesTheMouseOverTheViewport) {
+  std::ofstream(dir_ / "mouse.frag") << kMouseShader;
+  GuiSession app(dir_, {(dir_ / "mouse.frag").string()});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  std::optional<ps::test::ScreenRect> viewport;
+  ASSERT_TRUE(waitFor([&] { return (viewport = app.findWindow("Viewport")).has_value(); }, std::chrono::seconds(20)));
+  // Hold the left button a quarter of the way in from the viewport's
+  // bottom-left corner, and look at the viewport while it is held.
+  const int x = int(viewport->x0 + 0.25f * (viewport->x1 - viewport->x0));
+  const int y = int(viewport->y1 - 0.25f * (viewport->y1 - viewport->y0));
+  app.moveMouse(x, y);
+  app.mouseDown(1);
+  const fs::path png = dir_ / "held.png";
+  const auto middle = [&](const ps::Image& image) {
+    return image.at(viewport->centreX(), viewport->centreY() + 20);
+  };
+  ps::Image held;
+  const bool seen = waitFor(
+      [&] {
+        if (!app.capture(png)) return false;
+        held = load(png);
+        return !held.empty() && middle(held)[2] > 0.9f;
+      },
+      std::chrono::seconds(20));
+  app.mouseUp(1);
+  keep(png);
+  ASSERT_TRUE(seen) << "the shader never saw the button held; log:\n" << app.log();
+  // The whole quad shows one colour: the cursor's place over the image.
+  EXPECT_NEAR(middle(held)[0], 0.25f, 0.05f);
+  EXPECT_NEAR(middle(held)[1], 0.25f, 0.05f);
+}
+
+}  // namespace
