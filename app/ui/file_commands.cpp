@@ -162,6 +162,7 @@ void FileCommands::handleDrops(Workspace& ws, const DropTargets& targets) {
       switch (step.what) {
         case DropStep::What::OpenInEditor: openInEditor(ws, step.file); break;
         case DropStep::What::SetTexture: loadTextureField(ws, step.textureField, step.file.string()); break;
+        case DropStep::What::SetMesh: useAsMesh(ws, step.file); break;
         case DropStep::What::Message: addMessage(step.message); break;
       }
     }

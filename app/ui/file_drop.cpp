@@ -12,6 +12,7 @@ DropKind classifyDrop(const std::filesystem::path& file) {
   const auto filters = standardFilters();
   if (filters[kShaderFilter].accepts(file)) return DropKind::Shader;
   if (filters[kImageFilter].accepts(file)) return DropKind::Image;
+  if (filters[kMeshFilter].accepts(file)) return DropKind::Mesh;
   return DropKind::Other;
 }
 
@@ -49,10 +50,11 @@ std::vector<DropStep> routeDrop(const std::vector<std::filesystem::path>& files,
                                         "panel, Textures) to use it there"));
         }
         break;
-      case DropKind::Folder: steps.push_back(message(file, "is a folder; drop shader or image files instead")); break;
+      case DropKind::Mesh: steps.push_back({DropStep::What::SetMesh, file, 0, {}}); break;
+      case DropKind::Folder: steps.push_back(message(file, "is a folder; drop shader, image or OBJ files instead")); break;
       case DropKind::Other:
-        steps.push_back(message(file, "was not opened: it is neither a shader (.vert .frag .glsl) nor an image "
-                                      "(.png .jpg .jpeg .exr .hdr .tif .tiff)"));
+        steps.push_back(message(file, "was not opened: it is neither a shader (.vert .frag .glsl), an image "
+                                      "(.png .jpg .jpeg .exr .hdr .tif .tiff) nor a mesh (.obj)"));
         break;
     }
   }

@@ -11,7 +11,7 @@
 
 namespace ps::ui {
 
-enum class DropKind { Shader, Image, Folder, Other };
+enum class DropKind { Shader, Image, Mesh, Folder, Other };
 DropKind classifyDrop(const std::filesystem::path& file);
 
 struct ScreenRect {
@@ -26,7 +26,7 @@ struct DropTargets {
 };
 
 struct DropStep {
-  enum class What { OpenInEditor, SetTexture, Message } what = What::Message;
+  enum class What { OpenInEditor, SetTexture, SetMesh, Message } what = What::Message;
   std::filesystem::path file;
   std::size_t textureField = 0;  // SetTexture: 0 normal map, 1 light probe
   std::string message;           // Message: what happened to file, in words
@@ -34,7 +34,8 @@ struct DropStep {
 
 // x, y: where the pointer was, in window coordinates. Shaders open in the
 // editor wherever they land; an image over a texture field is loaded there
-// (one per field); everything else becomes a message that says why not.
+// (one per field); an OBJ file becomes the mesh drawn (the last one dropped,
+// if several); everything else becomes a message that says why not.
 std::vector<DropStep> routeDrop(const std::vector<std::filesystem::path>& files, float x, float y,
                                 const DropTargets& targets);
 

@@ -20,6 +20,7 @@ TEST(FileDrop, ClassifiesByExtensionIgnoringCase) {
   EXPECT_EQ(classifyDrop("n.png"), DropKind::Image);
   EXPECT_EQ(classifyDrop("p.Hdr"), DropKind::Image);
   EXPECT_EQ(classifyDrop("p.tif"), DropKind::Image);
+  EXPECT_EQ(classifyDrop("boat.OBJ"), DropKind::Mesh);
   EXPECT_EQ(classifyDrop("notes.txt"), DropKind::Other);
   EXPECT_EQ(classifyDrop("Makefile"), DropKind::Other);
   ps::test::TempDir dir("file_drop");
@@ -46,6 +47,11 @@ TEST(FileDrop, ShadersOpenAnywhereImagesOnlyOnATextureField) {
   EXPECT_EQ(elsewhere[0].what, DropStep::What::OpenInEditor);
   EXPECT_EQ(elsewhere[1].what, DropStep::What::Message);
   EXPECT_NE(elsewhere[1].message.find("normal map or light probe"), std::string::npos) << elsewhere[1].message;
+  // An OBJ file is drawn wherever it lands.
+  const auto mesh = routeDrop({"/m/boat.obj"}, 150, 230, targets);
+  ASSERT_EQ(mesh.size(), 1u);
+  EXPECT_EQ(mesh[0].what, DropStep::What::SetMesh);
+  EXPECT_EQ(mesh[0].file, "/m/boat.obj");
   // The field's rectangle is half open: its right edge is outside.
   EXPECT_EQ(routeDrop({"/i/n.png"}, 300, 230, targets)[0].what, DropStep::What::Message);
 }
