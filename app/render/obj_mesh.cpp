@@ -22,13 +22,28 @@ std::string firstLine(const std::string& message) {
   return out;
 }
 
+// A corner's (position, uv, normal) indices; -1 where the corner has none.
+struct CornerKey {
+  int v, vt, vn;
+  bool operator==(const CornerKey&) const = default;
+};
+
+struct CornerHash {
+  std::size_t operator()(const CornerKey& k) const {
+    std::uint64_t h = std::uint32_t(k.v);
+    h = h * 0x9E3779B97F4A7C15ull ^ std::uint32_t(k.vt);
+    h = h * 0x9E3779B97F4A7C15ull ^ std::uint32_t(k.vn);
+    return std::size_t(h ^ (h >> 29));
+  }
+};
+
 struct Builder {
   explicit Builder(const tinyobj::attrib_t& a) : attrib(a) {}
   const tinyobj::attrib_t& attrib;
   MeshData mesh;
   std::vector<std::size_t> positionOf;  // the OBJ position each vertex sits at
   std::vector<bool> needsNormal;
-  std::unordered_map<std::uint64_t, std::uint32_t> seen;  // (v, vt, vn) -> vertex
+  std::unordered_map<CornerKey, std::uint32_t, CornerHash> seen;  // (v, vt, vn) -> vertex
   bool anyUv = false;
 
   // A corner's vertex, made once per distinct (position, uv, normal).
@@ -39,9 +54,7 @@ struct Builder {
     if (!in(i.vertex_index, attrib.vertices.size(), 3)) return false;
     const bool hasUv = in(i.texcoord_index, attrib.texcoords.size(), 2);
     const bool hasNormal = in(i.normal_index, attrib.normals.size(), 3);
-    const std::uint64_t key = (std::uint64_t(std::uint32_t(i.vertex_index)) << 42) ^
-                              (std::uint64_t(hasUv ? std::uint32_t(i.texcoord_index) + 1 : 0) << 21) ^
-                              std::uint64_t(hasNormal ? std::uint32_t(i.normal_index) + 1 : 0);
+    const CornerKey key{i.vertex_index, hasUv ? i.texcoord_index : -1, hasNormal ? i.normal_index : -1};
     if (const auto it = seen.find(key); it != seen.end()) {
       out = it->second;
       return true;

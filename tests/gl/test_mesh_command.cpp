@@ -125,14 +125,24 @@ TEST_F(MeshCommandTest, TheBuiltInMeshesDrawDifferentPictures) {
 
 TEST_F(MeshCommandTest, AnObjMeshDrawsAndFromImageDrawsItAgain) {
   PS_REQUIRE_GL_CONTEXT();
+  // Every file beside the image, so that --from-image may read them all
+  // wherever the test runs (a record's files outside the image's folder and
+  // the current one are not read).
   fs::copy_file(test::sourcePath("assets/meshes/boat.obj"), dir_ / "boat.obj");
+  std::vector<std::string> files;
+  for (const char* name : {"shaders/default.vert", "shaders/phong.frag", "images/lightprobe.jpg", "images/normalmap.png"}) {
+    files.push_back((dir_ / fs::path(name).filename()).string());
+    fs::copy_file(test::sourcePath(name), files.back());
+  }
   const fs::path shot = dir_ / "boat.png";
-  const RunResult first = runProgram({"render", "--mesh", (dir_ / "boat.obj").string(), "--size", "80x60", "--out",
-                                      shot.string()});
+  const RunResult first = runProgram({"render", files[0], files[1], files[2], files[3], "--mesh",
+                                      (dir_ / "boat.obj").string(), "--size", "80x60", "--out", shot.string()});
   ASSERT_EQ(first.exitCode, 0) << first.output;
   EXPECT_EQ(first.output.find("warning"), std::string::npos) << first.output;
   const fs::path plane = dir_ / "plane.png";
-  ASSERT_EQ(runProgram({"render", "--size", "80x60", "--out", plane.string()}).exitCode, 0);
+  ASSERT_EQ(runProgram({"render", files[0], files[1], files[2], files[3], "--size", "80x60", "--out", plane.string()})
+                .exitCode,
+            0);
   EXPECT_GT(maxDifference(load(shot), load(plane)), 0.1) << "the boat draws as the plane";
 
   auto metadata = io::readImageMetadata(shot);
