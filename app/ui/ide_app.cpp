@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "base/mesh_kind.h"
 #include "watch/text_file.h"
 #include "render/scene_renderer.h"
 #include "render/window_frame.h"
@@ -210,6 +211,9 @@ void IdeApp::writeItemMap() {
                         " revision=" + std::to_string(tab.buffer.diskRevision()) + " line=" + std::to_string(at.line) +
                         " column=" + std::to_string(at.column));
   }
+  itemMap_->state("mesh", std::string("kind=") + std::string(meshName(ws_.mesh)) +
+                             " revision=" + std::to_string(scene_.meshRevision()) +
+                             " failed=" + std::to_string(ws_.meshFailed));
   itemMap_->endFrame();
 }
 

@@ -121,4 +121,36 @@ TEST_F(MeshWindow, AFragmentShaderAloneSeesTheMouseOverTheViewport) {
   EXPECT_NEAR(middle(held)[1], 0.25f, 0.05f);
 }
 
+// An OBJ file from the command line is watched: a save draws the new mesh, a
+// save that does not load keeps it (the item map's "mesh" state says the
+// load failed, and the picture stays).
+TEST_F(MeshWindow, AnObjMeshReloadsWhenSavedAndABrokenSaveKeepsIt) {
+  const fs::path obj = dir_ / "shape.obj";
+  const auto save = [&](const std::string& text) {
+    std::ofstream(dir_ / "shape.obj.tmp") << text;
+    fs::rename(dir_ / "shape.obj.tmp", obj);
+  };
+  save("v -1 0 1\nv 1 0 1\nv 0 0 -1\nvt 0 0\nvt 1 0\nvt 0.5 1\nf 1/1 2/2 3/3\n");
+  GuiSession app(dir_, {"--mesh", obj.string()});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  const auto state = [&] { return app.state("mesh").value_or(""); };
+  ASSERT_TRUE(waitFor([&] { return state().find("kind=obj revision=1 failed=0") == 0; }, std::chrono::seconds(20)))
+      << state();
+  ASSERT_TRUE(app.screenshot(dir_ / "triangle.jpg")) << app.log();
+
+  // A square where the triangle was.
+  save("v -1 0 1\nv 1 0 1\nv 1 0 -1\nv -1 0 -1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
+  ASSERT_TRUE(waitFor([&] { return state().find("revision=2 failed=0") != std::string::npos; }, std::chrono::seconds(20)))
+      << state();
+  ASSERT_TRUE(app.screenshot(dir_ / "square.jpg")) << app.log();
+  const ps::Image triangle = load(dir_ / "triangle.jpg"), square = load(dir_ / "square.jpg");
+  EXPECT_GT(meanDifference(triangle, square), 0.01) << "the saved mesh is not drawn";
+
+  save("v 0 0 0\nf 1 2 3\n");
+  ASSERT_TRUE(waitFor([&] { return state().find("revision=2 failed=1") != std::string::npos; }, std::chrono::seconds(20)))
+      << state();
+  ASSERT_TRUE(app.screenshot(dir_ / "kept.jpg")) << app.log();
+  EXPECT_LT(meanDifference(load(dir_ / "kept.jpg"), square), 0.005) << "a broken save changed the picture";
+}
+
 }  // namespace
