@@ -26,6 +26,9 @@ bool isFragmentShaderFile(const std::string& path) {
   const std::string extension = std::filesystem::path(path).extension().string();
   if (hasExtension(extension, {".frag", ".fs", ".fsh"})) return true;
   if (hasExtension(extension, {".vert", ".vs", ".vsh"})) return false;
+  // Not a pipe or a device, which reading could block on.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   std::string text(kSniffBytes, '\0');
