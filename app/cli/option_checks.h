@@ -1,9 +1,9 @@
 #pragma once
 // Option checks that say what is wrong in words. CLI11's own checks speak in
-// their internals: a CheckedTransformer's "--mesh: Check cube value in
-// {plane->0,teapot->1} OR {0,1} FAILED", IsMember's bare "--samples: many",
+// their internals: a CheckedTransformer's "--readback: Check fast value in
+// {async->0,sync->1} OR {0,1} FAILED", IsMember's bare "--samples: many",
 // PositiveNumber's range up to 1.8e308 written out in full. These say
-// "--mesh: unknown mesh 'cube' (plane, teapot)", "--samples: 'many' is not one
+// "--readback: unknown readback 'fast' (async, sync)", "--samples: 'many' is not one
 // of 0, 1, 2, 4, 8, 16", "--fps: must be above 0, got '0'".
 #include <CLI/CLI.hpp>
 
@@ -17,8 +17,8 @@ namespace ps::cli {
 template <class T>
 using NamedChoices = std::vector<std::pair<std::string, T>>;  // lower-case names, in the order help lists them
 
-// An option that takes one of a few names, case ignored: --mesh plane|teapot.
-// `noun` names what is chosen, for the message ("mesh").
+// An option that takes one of a few names, case ignored: --readback async|sync.
+// `noun` names what is chosen, for the message ("readback").
 template <class T>
 CLI::Option* addNamedChoice(CLI::App& app, const std::string& name, T& target, NamedChoices<T> choices,
                             const std::string& noun, const std::string& help) {
