@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   # the design card's libraries
   libglfw3-dev libglew-dev libglm-dev libopenimageio-dev libegl-dev libgl-dev
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
   # PNG and JPEG linked in (app/io); OpenImageIO only in the plugin loaded for other formats
   libpng-dev libjpeg62-turbo-dev
   # OpenImageIO's CMake config names Imath's Python module; without it CMake warns

@@ -24,6 +24,7 @@ Result<live::SceneFiles> resolveSceneFiles(const cli::SceneFiles& names, StreamC
   resolve(names.fragment, files.fragment, "fragment shader", ".frag");
   resolve(names.lightProbe, files.lightProbe, "light probe", "");
   resolve(names.normalMap, files.normalMap, "normal map", "");
+  if (!names.mesh.empty()) resolve(names.mesh, files.mesh, "mesh", ".obj");
   if (!problems.empty()) return fail(problems);
   return files;
 }

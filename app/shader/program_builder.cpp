@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "shader/shader_source.h"
+#include "shader/tile_origin.h"
 #include "watch/text_file.h"
 #include "render/shader_contract.h"
 
@@ -50,6 +51,12 @@ void addDependencies(std::vector<std::filesystem::path>& into, const std::vector
   }
 }
 
+// What the driver compiles: a fragment shader's gl_FragCoord counts from the
+// whole image's corner in the tiles of a large still (tile_origin.h).
+std::vector<std::string> stageText(GLenum stage, const ExpandedSource& source) {
+  return stage == GL_FRAGMENT_SHADER ? withTileOrigin(source) : source.strings;
+}
+
 // The stage with the loop guard, when it applies and the guarded text
 // compiles; nullopt otherwise (with a note when a guard was asked for).
 // Its diagnostics are those of the text as the user wrote it.
@@ -62,7 +69,9 @@ std::optional<gl::Shader> compileGuarded(GLenum stage, const ExpandedSource& sou
     if (guarded.why != "no loop to guard") out.guardNotes.push_back(name + ": no loop guard: " + guarded.why);
     return std::nullopt;
   }
-  auto compiled = gl::Shader::compile(stage, guarded.strings);
+  ExpandedSource rewritten = source;
+  rewritten.strings = guarded.strings;
+  auto compiled = gl::Shader::compile(stage, stageText(stage, rewritten));
   if (!compiled.ok()) {
     // Most often the user's own error; the unguarded build that follows
     // reports it exactly. The note matters only if that build succeeds.
@@ -77,7 +86,7 @@ std::optional<gl::Shader> compileGuarded(GLenum stage, const ExpandedSource& sou
   if (std::any_of(raw.begin(), raw.end(), [&](const Diagnostic& d) { return hasGuardOnLine(guarded, d.line); })) {
     // The driver's columns on a guarded line are not the user's; the text
     // as written says where (its program is not used).
-    log = gl::Shader::compile(stage, source.strings).log;
+    log = gl::Shader::compile(stage, stageText(stage, source)).log;
   }
   for (auto& d : parseExpandedLog(log, source)) out.diagnostics.push_back(std::move(d));
   out.guardedLoops.insert(out.guardedLoops.end(), guarded.loops.begin(), guarded.loops.end());
@@ -91,7 +100,7 @@ std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& sourc
   if (guard) {
     if (auto shader = compileGuarded(stage, source, name, *guard, out)) return shader;
   }
-  auto compiled = gl::Shader::compile(stage, source.strings);
+  auto compiled = gl::Shader::compile(stage, stageText(stage, source));
   if (!compiled.log.empty()) {
     out.rawLog += std::string(gl::stageName(stage)) + " shader " + name + ":\n" + compiled.log + "\n";
   }

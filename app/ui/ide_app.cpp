@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "base/mesh_kind.h"
 #include "watch/text_file.h"
 #include "render/scene_renderer.h"
 #include "render/window_frame.h"
@@ -31,6 +32,8 @@ IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::Fi
       samples_(samples),
       sceneView_(frames.redraw),
       frameLog_(std::move(frames.log)) {
+  ws_.mesh = frames.mesh;
+  ws_.meshMessages = scene.meshWarnings();
   // Start with the fragment shader open: that is what people edit first.
   ws_.open(scene.shaders().sources().fragment);
   window_.setInputHandler(this);
@@ -168,6 +171,14 @@ void IdeApp::frame() {
     framesPending_ = std::max(framesPending_, 2);
   }
   for (const auto& e : step.textureErrors) ws_.imageErrors.push_back(e);
+  if (step.meshReloaded) {
+    ws_.meshMessages = step.meshWarnings;
+    ws_.meshFailed = false;
+  }
+  if (!step.meshError.empty()) {
+    ws_.meshMessages = {step.meshError + " (the last good mesh stays)"};
+    ws_.meshFailed = true;
+  }
   if (!step.texturesReloaded.empty() && step.textureErrors.empty()) ws_.imageErrors.clear();
 
   stepSequence();
@@ -203,6 +214,9 @@ void IdeApp::writeItemMap() {
                         " revision=" + std::to_string(tab.buffer.diskRevision()) + " line=" + std::to_string(at.line) +
                         " column=" + std::to_string(at.column));
   }
+  itemMap_->state("mesh", std::string("kind=") + std::string(meshName(ws_.mesh)) +
+                             " revision=" + std::to_string(scene_.meshRevision()) +
+                             " failed=" + std::to_string(ws_.meshFailed));
   itemMap_->endFrame();
 }
 
@@ -229,7 +243,7 @@ bool IdeApp::drawScene() {
   // shows the last image again, and the UI frame costs only the UI.
   const live::ScenePlan plan = sceneView_.plan(inputs, controls_.dragging() || uniformDrag_);
   if (!plan.draw) return false;
-  render::FrameInputs in{scene_.shaders().program(), scene_.mesh(mesh_), camera_, params_, scene_.textures()};
+  render::FrameInputs in{scene_.shaders().program(), scene_.mesh(ws_.mesh), camera_, params_, scene_.textures()};
   in.frame = scene_.shaders().nextFrame();
   in.mouse = shaderMouse_.value();
   return sceneView_.draw(in, userUniforms(), inputs, plan);
@@ -240,7 +254,8 @@ live::SceneInputs IdeApp::sceneInputs() const {
   const bool readsTime = shaders.program().has("time");
   live::SceneInputs in;
   in.camera = camera_.pose();
-  in.mesh = mesh_;
+  in.mesh = ws_.mesh;
+  in.meshRevision = scene_.meshRevision();
   in.uniformsRevision = shaders.uniforms().revision();
   in.programBuilds = shaders.history().size();
   in.texturesRevision = scene_.texturesRevision();
@@ -362,7 +377,8 @@ void IdeApp::apply(ViewerAction action) {
     case ViewerAction::None: break;
     case ViewerAction::Redraw: framesPending_ = std::max(framesPending_, 1); break;
     case ViewerAction::ToggleMesh:
-      mesh_ = mesh_ == live::MeshKind::Plane ? live::MeshKind::Teapot : live::MeshKind::Plane;
+      // The handout's key: the plane and the teapot (the Mesh menu has the rest).
+      ws_.mesh = ws_.mesh == live::MeshKind::Plane ? live::MeshKind::Teapot : live::MeshKind::Plane;
       framesPending_ = std::max(framesPending_, 1);
       break;
     case ViewerAction::Screenshot: screenshotPending_ = true; break;
@@ -386,7 +402,7 @@ void IdeApp::saveScreenshot() {
             << std::endl;
 }
 
-ExportScene IdeApp::exportScene() const { return {scene_, mesh_, camera_, params_, userUniforms(), samples_}; }
+ExportScene IdeApp::exportScene() const { return {scene_, ws_.mesh, camera_, params_, userUniforms(), samples_}; }
 
 void IdeApp::drawRightColumnTabs() {
   // drawUniformsPanel opens the "Uniforms" window itself; ImGui appends a
