@@ -10,6 +10,7 @@ set(PS_FUZZ_TARGETS
   "preset:ps_uniforms"
   "record:ps_export"
   "bpt:ps_render"
+  "obj:ps_render"
   "text:ps_watch")
 add_custom_target(fuzzers)
 foreach(entry IN LISTS PS_FUZZ_TARGETS)

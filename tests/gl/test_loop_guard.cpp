@@ -120,6 +120,17 @@ TEST_F(LoopGuardTest, EndlessLoopsStopAtTheGuardAndAreNamed) {
                             "there is cut short");
   // Read once: the next call has nothing new.
   EXPECT_TRUE(s.takeLoopGuardReports().empty());
+  // The Log's rows: one warning at each loop that fired, once.
+  int warnings = 0;
+  for (const auto& d : s.lastOutcome().diagnostics) {
+    if (d.severity != live::Severity::Warning) continue;
+    ++warnings;
+    EXPECT_EQ(d.file, (dir_ / "shader.frag").string());
+    EXPECT_GE(d.line, 6);
+    EXPECT_LE(d.line, 9);
+    EXPECT_NE(d.message.find("the loop guard stopped this loop"), std::string::npos) << d.message;
+  }
+  EXPECT_EQ(warnings, 4);
 }
 
 TEST_F(LoopGuardTest, LoopsThatEndDrawTheSamePixelsGuardedOrNot) {
