@@ -62,4 +62,12 @@ std::string spaceHint(const fs::path& dir, const ps::Image& image) {
   return " (the disk is full: " + std::to_string(space.available / 1024) + " KiB free in " + dir.string() + ")";
 }
 
+Status closeWritten(std::FILE* file) {
+  const bool flushed = std::fflush(file) == 0 && std::ferror(file) == 0;
+  const int error = errno;
+  if (std::fclose(file) != 0 || !flushed)
+    return fail(std::string("write error: ") + std::strerror(flushed ? errno : error));
+  return {};
+}
+
 }  // namespace ps::io::detail

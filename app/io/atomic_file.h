@@ -2,6 +2,7 @@
 // How writeImage makes a file appear complete or not at all: the data goes
 // to a hidden temporary file in the target's directory, which is then
 // renamed over the target.
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -14,6 +15,10 @@ namespace ps::io::detail {
 // final rename cannot cross file systems), ending in the real extension so
 // a writer that goes by the name picks the right format.
 std::filesystem::path temporaryPath(const std::filesystem::path& target);
+
+// Flushes and closes a file a codec wrote; a failure of either (a full
+// disk shows only here, at the flush) is "write error: <why>".
+Status closeWritten(std::FILE* file);
 
 // Moves the finished temporary file to its name. Without overwrite the
 // kernel refuses, in the same step, a name that is taken.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/exif_text.h"
+#include "io/atomic_file.h"
 #include "io/header_limits.h"
 
 namespace ps::io::detail {
@@ -186,10 +187,7 @@ Status writeJpeg(const fs::path& file, const PackedPixels& p, int quality, const
   if (!encode(w, p, quality, exif)) return fail(w.error.message);
   std::FILE* f = w.file;
   w.file = nullptr;
-  const bool flushed = std::fflush(f) == 0 && std::ferror(f) == 0;
-  const int error = errno;
-  if (std::fclose(f) != 0 || !flushed) return fail(std::string("write error: ") + std::strerror(flushed ? errno : error));
-  return {};
+  return closeWritten(f);
 }
 
 }  // namespace ps::io::detail

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "io/atomic_file.h"
 #include "io/header_limits.h"
 
 namespace ps::io::detail {
@@ -215,10 +216,7 @@ Status writePng(const fs::path& file, const PackedPixels& p, const Metadata& met
   if (!writeAll(w, p, texts.data(), int(texts.size()), rows.data())) return fail(w.error);
   std::FILE* f = w.file;
   w.file = nullptr;
-  const bool flushed = std::fflush(f) == 0 && std::ferror(f) == 0;
-  const int error = errno;
-  if (std::fclose(f) != 0 || !flushed) return fail(std::string("write error: ") + std::strerror(flushed ? errno : error));
-  return {};
+  return closeWritten(f);
 }
 
 }  // namespace ps::io::detail

@@ -54,6 +54,13 @@ class GlTest : public ::testing::Test {
   void SetUp() override;
 };
 
+// The plane (-1..1 in x and z) laid flat over clip space: every pixel is
+// drawn, whatever the camera.
+inline constexpr const char* kFullScreenVertex = R"(#version 330 core
+in vec3 position;
+void main() { gl_Position = vec4(position.x, position.z, 0.0, 1.0); }
+)";
+
 // PS_SOURCE_DIR / relative.
 std::filesystem::path sourcePath(const std::string& relative);
 // The whole file, or an empty string with a test failure recorded.

@@ -25,10 +25,7 @@ namespace fs = std::filesystem;
 using namespace ps;
 using test::GlTest;
 
-constexpr const char* kFullScreenVertex = R"(#version 330 core
-in vec3 position;
-void main() { gl_Position = vec4(position.x, position.z, 0.0, 1.0); }
-)";
+using test::kFullScreenVertex;
 
 // `zero` is 0 at run time, which the compiler cannot know: each loop steps
 // by nothing and never ends.

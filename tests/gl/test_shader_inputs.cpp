@@ -31,12 +31,7 @@ namespace fs = std::filesystem;
 using namespace ps;
 using test::GlTest;
 
-// The plane (-1..1 in x and z) laid flat over clip space: every pixel is
-// drawn, whatever the camera.
-constexpr const char* kFullScreenVertex = R"(#version 330 core
-in vec3 position;
-void main() { gl_Position = vec4(position.x, position.z, 0.0, 1.0); }
-)";
+using test::kFullScreenVertex;
 
 constexpr const char* kResolutionAndFrame = R"(#version 330 core
 uniform vec2 resolution;
