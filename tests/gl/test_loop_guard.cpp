@@ -5,7 +5,7 @@
 //
 // llvmpipe bounds a loop's run time by itself, and what makes many endless
 // loops in a row slow there is the compile (16 of them: 22 s unguarded, 5 s
-// guarded; bench/README.md), which no rewrite of the source bounds. So these
+// guarded; README.md, Reliability), which no rewrite of the source bounds. So these
 // tests check what the guard does, not how long a frame takes.
 #include <gtest/gtest.h>
 
