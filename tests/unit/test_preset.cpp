@@ -115,6 +115,17 @@ TEST_F(PresetTest, AOneElementArrayStaysAnArray) {
   EXPECT_EQ(fresh.find("weights")->value, std::vector<double>{0.5});
 }
 
+// Hostile JSON: nesting 100,000 deep is refused in words, without running
+// out of stack while parsing or destroying it.
+TEST_F(PresetTest, NestingAHundredThousandDeepIsRefusedInWords) {
+  auto t = sampleTable();
+  const std::string deep = "{\"shininess\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  const auto load = applyPresetJson(deep, "deep.json", t);
+  EXPECT_FALSE(load.ok());
+  EXPECT_EQ(problems(load),
+            "deep.json: shininess: expected a number, true/false or an array of them, got an array holding array\n");
+}
+
 TEST_F(PresetTest, FloatsAreWrittenAsTheirShortestText) {
   UniformTable t;
   t.update({U("g", GL_FLOAT)}, {});

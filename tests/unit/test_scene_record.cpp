@@ -70,6 +70,15 @@ std::string errorFor(const json& j) {
   return r.ok() ? std::string("(accepted)") : r.error();
 }
 
+// A record is a stranger's text: nesting 100,000 deep fails in words,
+// without running out of stack.
+TEST(SceneRecordJson, NestingAHundredThousandDeepFailsInWords) {
+  const std::string deep = "{\"format\": 2, \"files\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  auto r = sceneRecordFromJson(deep);
+  ASSERT_FALSE(r);
+  EXPECT_FALSE(r.error().empty());
+}
+
 TEST(SceneRecord, JsonRoundTripKeepsEveryField) {
   const SceneRecord a = sampleRecord();
   auto parsed = sceneRecordFromJson(toJson(a));
