@@ -48,6 +48,9 @@ Result<Kind> kindOf(const fs::path& file) {
   unsigned char head[8] = {};
   const std::size_t n = std::fread(head, 1, sizeof head, f);
   std::fclose(f);
+  // A save in progress or a failed download: say so, instead of letting a
+  // decoder call it "not a PNG file".
+  if (n == 0) return fail("cannot read " + name + ": the file is empty (0 bytes)");
   if (detail::hasPngSignature(head, n)) return Kind{Kind::Png, "PNG"};
   if (detail::hasJpegSignature(head, n)) return Kind{Kind::Jpeg, "JPEG"};
   return Kind{Kind::Other, nameByContent(head, n, file)};

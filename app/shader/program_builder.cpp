@@ -114,9 +114,15 @@ std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& sourc
   // says the fault is the user's, and its diagnostics say where.
   if (guard && !out.guardNotes.empty() && out.guardNotes.back().starts_with(name + ":")) out.guardNotes.pop_back();
   if (!located) {
-    out.diagnostics.push_back({Severity::Error, name, 0, 0,
-                               std::string(gl::stageName(stage)) + " shader failed to compile" +
-                                   (compiled.log.empty() ? " (the driver gave no log)" : "")});
+    // Mesa says nothing at all about an empty shader; say what is wrong.
+    const bool empty = std::all_of(source.strings.begin(), source.strings.end(), [](const std::string& text) {
+      return text.find_first_not_of(" \t\r\n\f\v") == std::string::npos;
+    });
+    out.diagnostics.push_back(
+        {Severity::Error, name, 0, 0,
+         empty ? std::string("the ") + gl::stageName(stage) + " shader is empty; it needs at least a main()"
+               : std::string(gl::stageName(stage)) + " shader failed to compile" +
+                     (compiled.log.empty() ? " (the driver gave no log)" : "")});
   }
   return std::nullopt;
 }

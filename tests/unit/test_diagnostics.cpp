@@ -397,3 +397,18 @@ TEST(DiagnosticsMesa, UnindentedErrorsAtOnePlaceStaySeparate) {
   const auto d = ps::live::parseDriverLog("0:5(1): error: first\n0:5(1): error: second\n", {"a.frag"});
   EXPECT_EQ(d.size(), 2u);
 }
+
+// Mesa 22.3's link log for a varying the vertex shader does not write, as
+// it is (tests/corpus/shaders/unmatched_varying.frag): one warning three
+// times, each period at the start of the next line.
+TEST(DiagnosticsMesa, ARepeatedLinkWarningIsOneWarningWithoutItsStrayPeriods) {
+  const auto d = parseDriverLog(
+      "warning: fragment shader varying v not written by vertex shader\n"
+      ".warning: fragment shader varying v not written by vertex shader\n"
+      ".warning: fragment shader varying v not written by vertex shader\n"
+      ".\n",
+      {});
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].severity, Severity::Warning);
+  EXPECT_EQ(d[0].message, "fragment shader varying v not written by vertex shader");
+}
