@@ -217,6 +217,13 @@ void IdeApp::writeItemMap() {
   itemMap_->state("mesh", std::string("kind=") + std::string(meshName(ws_.mesh)) +
                              " revision=" + std::to_string(scene_.meshRevision()) +
                              " failed=" + std::to_string(ws_.meshFailed));
+  const auto& shaders = scene_.shaders();
+  int errors = 0;
+  for (const auto& d : shaders.lastOutcome().diagnostics) errors += d.severity == live::Severity::Error;
+  itemMap_->state("shaders", "builds=" + std::to_string(shaders.history().size()) +
+                                 " ok=" + std::to_string(shaders.history().empty() ? 0 : shaders.history().back().ok) +
+                                 " errors=" + std::to_string(errors) +
+                                 " fallback=" + std::to_string(shaders.state() == live::ProgramState::Fallback));
   itemMap_->endFrame();
 }
 

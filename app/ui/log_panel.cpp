@@ -1,9 +1,11 @@
 #include "ui/log_panel.h"
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
-
-#include <string>
 
 #include "ui/dock_layout.h"
 
@@ -18,6 +20,24 @@ ImVec4 severityColour(live::Severity s) {
     case live::Severity::Note: return ImVec4(0.7f, 0.7f, 0.7f, 1.0f);
   }
   return ImVec4(1, 1, 1, 1);
+}
+
+// A log of 20,000 errors (one mistake early in a long file) must not make
+// every frame lay out 20,000 wrapped rows; the first ones are what to fix.
+constexpr std::size_t kMaxRows = 500;
+
+// "3 errors, 1 warning" for the latest build, or "" when it was clean.
+std::string counts(const std::vector<live::Diagnostic>& diagnostics) {
+  std::size_t errors = 0, warnings = 0;
+  for (const auto& d : diagnostics) {
+    errors += d.severity == live::Severity::Error;
+    warnings += d.severity == live::Severity::Warning;
+  }
+  if (errors + warnings == 0) return {};
+  const auto say = [](std::size_t n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  return say(errors, "error") + ", " + say(warnings, "warning");
 }
 
 void drawDiagnostics(Workspace& ws) {
@@ -36,7 +56,8 @@ void drawDiagnostics(Workspace& ws) {
   ImGui::TableSetupColumn("col", ImGuiTableColumnFlags_WidthFixed, 32.0f);
   ImGui::TableSetupColumn("message", ImGuiTableColumnFlags_WidthStretch, 6.0f);
   ImGui::TableHeadersRow();
-  for (std::size_t i = 0; i < diagnostics.size(); ++i) {
+  const std::size_t shown = std::min(diagnostics.size(), kMaxRows);
+  for (std::size_t i = 0; i < shown; ++i) {
     const auto& d = diagnostics[i];
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
@@ -57,6 +78,11 @@ void drawDiagnostics(Workspace& ws) {
     ImGui::TableNextColumn();
     ImGui::TextWrapped("%s", d.message.c_str());
     ImGui::PopID();
+  }
+  if (shown < diagnostics.size()) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(4);
+    ImGui::TextDisabled("... and %zu more (the driver's raw text has them all)", diagnostics.size() - shown);
   }
   for (const auto& e : ws.imageErrors) {
     ImGui::TableNextRow();
@@ -81,6 +107,10 @@ void drawDiagnostics(Workspace& ws) {
 void drawLogPanel(Workspace& ws, bool& showRaw) {
   if (ImGui::Begin(panel::kLog, nullptr, ImGuiWindowFlags_NoCollapse)) {
     ImGui::Checkbox("Driver's raw text", &showRaw);
+    if (const std::string n = counts(ws.scene.shaders().lastOutcome().diagnostics); !n.empty()) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("%s", n.c_str());
+    }
     std::string raw = ws.scene.shaders().lastOutcome().rawLog;
     if (showRaw) {
       ImGui::SameLine();
