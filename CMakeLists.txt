@@ -45,6 +45,12 @@ option(PS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(PS_SANITIZE OR PS_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12's flow analysis misreads the sanitizers' instrumentation and warns
+  # of uninitialised members deep in libstdc++ (std::regex's std::function);
+  # the plain build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(PS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
