@@ -233,7 +233,7 @@ TEST_F(ShaderInputs, InASequenceFrameIsTheFramesIndex) {
   ASSERT_EQ(run.exitCode, 0) << run.output;
   for (int i = 0; i < 4; ++i) {
     SCOPED_TRACE("frame " + std::to_string(i));
-    char name[16];
+    char name[32];
     std::snprintf(name, sizeof name, "f_%02d.exr", i);
     auto image = io::loadImage(dir / name);
     ASSERT_TRUE(image) << image.error();
