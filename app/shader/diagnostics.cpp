@@ -129,21 +129,8 @@ std::vector<Diagnostic> parseDriverLog(std::string_view log, const std::vector<s
     std::string_view line = log.substr(0, end);
     log.remove_prefix(end == std::string_view::npos ? log.size() : end + 1);
     if (trimmed(line).empty()) continue;
-    // Mesa 22.3's linker ends a warning with a period at the start of the
-    // next line (".warning: ..." or a lone "."): it belongs to the message
-    // before, which is whole without it.
-    if (line.front() == '.') {
-      line.remove_prefix(1);
-      if (trimmed(line).empty()) continue;
-    }
     if (auto parsed = parseLine(line, sourceNames)) {
       Diagnostic& d = parsed->diagnostic;
-      // The same linker repeats a warning once per pass over the stages.
-      const auto same = [&d](const Diagnostic& e) {
-        return e.severity == d.severity && e.file == d.file && e.line == d.line && e.column == d.column &&
-               e.message == d.message;
-      };
-      if (std::any_of(out.begin(), out.end(), same)) continue;
       const bool joins = parsed->continuation && !out.empty() && out.back().file == d.file &&
                          out.back().line == d.line && out.back().severity == d.severity;
       if (joins) {
@@ -181,6 +168,27 @@ std::string formatDiagnostic(const Diagnostic& d) {
   out += severityName(d.severity);
   out += ": ";
   out += d.message;
+  return out;
+}
+
+std::vector<Diagnostic> parseLinkLog(std::string_view log) {
+  std::vector<Diagnostic> out;
+  for (Diagnostic& d : parseDriverLog(log, {})) {
+    // Mesa 22.3's linker ends a warning with a period at the start of the
+    // next line (".warning: ..." or a lone "."), which belongs to the
+    // message before, whole without it.
+    if (d.severity == Severity::Note && d.line == 0 && d.message.starts_with(".")) {
+      if (d.message == ".") continue;
+      auto again = parseDriverLog(std::string_view(d.message).substr(1), {});
+      if (again.size() == 1) d = std::move(again.front());
+    }
+    // The same linker repeats a warning once per pass over the stages.
+    const auto same = [&d](const Diagnostic& e) {
+      return e.severity == d.severity && e.file == d.file && e.line == d.line && e.column == d.column &&
+             e.message == d.message;
+    };
+    if (std::none_of(out.begin(), out.end(), same)) out.push_back(std::move(d));
+  }
   return out;
 }
 

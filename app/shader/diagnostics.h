@@ -26,6 +26,11 @@ struct Diagnostic {
 // driver said is ever dropped.
 std::vector<Diagnostic> parseDriverLog(std::string_view log, const std::vector<std::string>& sourceNames);
 
+// A link log: parseDriverLog without source names, and without the
+// repetition Mesa 22.3's linker adds (the same warning once per pass, each
+// followed by a line that starts with its period).
+std::vector<Diagnostic> parseLinkLog(std::string_view log);
+
 // "shaders/phong.frag:12:3: error: syntax error", the form editors and
 // terminals recognise as a location.
 std::string formatDiagnostic(const Diagnostic& d);

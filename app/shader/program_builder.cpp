@@ -131,7 +131,7 @@ void link(const gl::Shader& vertex, const gl::Shader& fragment, const std::strin
           const gl::LinkOptions& extra, BuildOutcome& out) {
   auto linked = gl::Program::link({&vertex, &fragment}, withContractAttributes(extra));
   if (!linked.log.empty()) out.rawLog += "link " + pairName + ":\n" + linked.log + "\n";
-  for (auto& d : parseDriverLog(linked.log, {})) {
+  for (auto& d : parseLinkLog(linked.log)) {
     // Link messages belong to the pair, not to one file.
     if (d.file.empty()) d.file = pairName;
     out.diagnostics.push_back(std::move(d));

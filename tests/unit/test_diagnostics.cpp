@@ -402,12 +402,11 @@ TEST(DiagnosticsMesa, UnindentedErrorsAtOnePlaceStaySeparate) {
 // it is (tests/corpus/shaders/unmatched_varying.frag): one warning three
 // times, each period at the start of the next line.
 TEST(DiagnosticsMesa, ARepeatedLinkWarningIsOneWarningWithoutItsStrayPeriods) {
-  const auto d = parseDriverLog(
+  const auto d = ps::live::parseLinkLog(
       "warning: fragment shader varying v not written by vertex shader\n"
       ".warning: fragment shader varying v not written by vertex shader\n"
       ".warning: fragment shader varying v not written by vertex shader\n"
-      ".\n",
-      {});
+      ".\n");
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].severity, Severity::Warning);
   EXPECT_EQ(d[0].message, "fragment shader varying v not written by vertex shader");
