@@ -7,18 +7,20 @@
 namespace ps::render {
 
 bool fitToPlane(std::vector<Vertex>& vertices) {
-  glm::vec3 lo(std::numeric_limits<float>::max());
-  glm::vec3 hi(std::numeric_limits<float>::lowest());
+  // In double: the extent of positions near the float limit (-3e38 to 3e38)
+  // overflows a float, and an infinite extent scales everything to NaN.
+  glm::dvec3 lo(std::numeric_limits<double>::max());
+  glm::dvec3 hi(std::numeric_limits<double>::lowest());
   for (const Vertex& vertex : vertices) {
-    lo = glm::min(lo, vertex.position);
-    hi = glm::max(hi, vertex.position);
+    lo = glm::min(lo, glm::dvec3(vertex.position));
+    hi = glm::max(hi, glm::dvec3(vertex.position));
   }
-  const glm::vec3 size = hi - lo;
-  const float largest = glm::max(size.x, glm::max(size.y, size.z));
-  if (vertices.empty() || !(largest > 0.0f)) return false;
-  const glm::vec3 centre = 0.5f * (lo + hi);
-  const float scale = 2.0f * kPlaneHalfSize / largest;
-  for (Vertex& vertex : vertices) vertex.position = (vertex.position - centre) * scale;
+  const glm::dvec3 size = hi - lo;
+  const double largest = glm::max(size.x, glm::max(size.y, size.z));
+  if (vertices.empty() || !(largest > 0.0)) return false;
+  const glm::dvec3 centre = 0.5 * (lo + hi);
+  const double scale = 2.0 * double(kPlaneHalfSize) / largest;
+  for (Vertex& vertex : vertices) vertex.position = glm::vec3((glm::dvec3(vertex.position) - centre) * scale);
   return true;
 }
 

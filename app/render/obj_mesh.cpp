@@ -2,6 +2,8 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <sstream>
 #include <unordered_map>
@@ -98,6 +100,14 @@ Result<ObjMesh> parseObj(std::string_view text, const std::string& name, const O
   // No material reader: an mtllib line opens no file.
   const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, nullptr, true, false);
   if (!ok || !err.empty()) return fail(name + ": " + (err.empty() ? "tinyobjloader could not read it" : firstLine(err)));
+
+  // The scan checked every number, but tinyobjloader tokenises on its own;
+  // should the two ever read a line differently, no infinity gets through.
+  const auto finite = [](const std::vector<tinyobj::real_t>& values) {
+    return std::all_of(values.begin(), values.end(), [](tinyobj::real_t x) { return std::isfinite(x); });
+  };
+  if (!finite(attrib.vertices) || !finite(attrib.normals) || !finite(attrib.texcoords))
+    return fail(name + ": tinyobjloader read a number that is not finite; check the v, vt and vn lines");
 
   Builder b(attrib);
   b.mesh.vertices.reserve(std::min<std::size_t>(counts->triangles * 3, counts->positions * 4 + 16));

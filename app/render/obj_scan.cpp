@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace ps::render {
@@ -24,11 +25,16 @@ std::vector<std::string_view> words(std::string_view line) {
   return out;
 }
 
-bool isNumber(std::string_view word) {
+enum class Number { Ok, NotFinite, BeyondFloat };
+
+// The mesh keeps floats, so a number a double holds but a float does not
+// (1e39) would come back from tinyobjloader as an infinity.
+Number readNumber(std::string_view word) {
   double value = 0.0;
   const char* begin = word.data() + (!word.empty() && word.front() == '+' ? 1 : 0);
   const auto [end, ec] = std::from_chars(begin, word.data() + word.size(), value);
-  return ec == std::errc() && end == word.data() + word.size() && std::isfinite(value);
+  if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(value)) return Number::NotFinite;
+  return std::abs(value) > double(std::numeric_limits<float>::max()) ? Number::BeyondFloat : Number::Ok;
 }
 
 struct Scan {
@@ -46,8 +52,12 @@ struct Scan {
 
   bool numbers(const std::vector<std::string_view>& w, std::size_t least, const char* what, std::size_t& count) {
     if (w.size() < least + 1) return bad(std::string(what) + " needs " + std::to_string(least) + " numbers");
-    for (std::size_t i = 1; i < w.size(); ++i)
-      if (!isNumber(w[i])) return bad("'" + std::string(w[i].substr(0, 32)) + "' is not a finite number");
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      const Number number = readNumber(w[i]);
+      const std::string quoted = "'" + std::string(w[i].substr(0, 32)) + "'";
+      if (number == Number::NotFinite) return bad(quoted + " is not a finite number");
+      if (number == Number::BeyondFloat) return bad(quoted + " is beyond a float's range (3.4e38)");
+    }
     if (++count > limits.maxElements)
       return bad("more than " + std::to_string(limits.maxElements) + " " + what + " elements, the most this program reads");
     return true;
@@ -102,7 +112,11 @@ struct Scan {
     for (std::size_t at = 0; at <= text.size();) {
       const std::size_t end = std::min(text.find('\n', at), text.size());
       ++line;
-      const auto w = words(text.substr(at, end - at));
+      const std::string_view lineText = text.substr(at, end - at);
+      // tinyobjloader reads a line as a C string, so past a NUL it would see
+      // other numbers than the ones checked here.
+      if (lineText.find('\0') != std::string_view::npos) return bad("holds a NUL byte; is it a Wavefront OBJ text?");
+      const auto w = words(lineText);
       at = end + 1;
       if (w.empty()) continue;
       if (!faces) {

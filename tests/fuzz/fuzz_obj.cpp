@@ -20,7 +20,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto& m = mesh->mesh;
   for (std::uint32_t i : m.indices)
     if (i >= m.vertices.size()) __builtin_trap();
+  const auto finite = [](const auto& vector) {
+    for (int k = 0; k < vector.length(); ++k)
+      if (!std::isfinite(vector[k])) return false;
+    return true;
+  };
   for (const auto& v : m.vertices)
-    if (!std::isfinite(v.position.x) || !std::isfinite(v.normal.y) || !std::isfinite(v.tangent.w)) __builtin_trap();
+    if (!finite(v.position) || !finite(v.normal) || !finite(v.tangent) || !finite(v.uv)) __builtin_trap();
   return 0;
 }

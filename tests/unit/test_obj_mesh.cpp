@@ -199,6 +199,25 @@ TEST(ObjMesh, BadFilesAreRefusedWithTheirNameAndLine) {
             "bad.obj: all its positions are in one place; there is nothing to scale to the plane's size");
 }
 
+// Found by fuzz_obj: numbers a double holds but a float does not came back
+// as infinities, and positions near the float limit overflowed the fit's
+// extent, so the mesh held NaN.
+TEST(ObjMesh, NumbersBeyondAFloatAreRefusedAndTheFitDoesNotOverflow) {
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 1e39\n"), "bad.obj:2: '1e39' is beyond a float's range (3.4e38)");
+  EXPECT_EQ(errorOf("v 0 0 0\nvn 1 0 -4e38\n"), "bad.obj:2: '-4e38' is beyond a float's range (3.4e38)");
+  EXPECT_EQ(errorOf("vt 0 5e38\n"), "bad.obj:1: '5e38' is beyond a float's range (3.4e38)");
+  EXPECT_EQ(errorOf(std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n#\0\n", 35)),
+            "bad.obj:5: holds a NUL byte; is it a Wavefront OBJ text?");
+  const MeshData wide = load("v -3e38 0 0\nv 3e38 0 0\nv 0 3e38 0\nf 1 2 3\n");
+  for (const auto& v : wide.vertices) {
+    EXPECT_TRUE(std::isfinite(v.position.x) && std::isfinite(v.position.y) && std::isfinite(v.position.z));
+    EXPECT_TRUE(std::isfinite(v.normal.x) && std::isfinite(v.normal.y) && std::isfinite(v.normal.z));
+  }
+  EXPECT_FLOAT_EQ(wide.vertices[0].position.x, -1.0f);
+  EXPECT_FLOAT_EQ(wide.vertices[1].position.x, 1.0f);
+  EXPECT_FLOAT_EQ(wide.vertices[2].position.y, 0.5f);
+}
+
 TEST(ObjMesh, FilesThatAreGoneBinaryOrHugeAreNamed) {
   ps::test::TempDir dir("ps_obj");
   const auto gone = ps::live::loadObjFile(dir / "gone.obj");
