@@ -7,9 +7,15 @@ void deleteShader(GLuint id) { glDeleteShader(id); }
 }  // namespace detail
 
 Shader::Compiled Shader::compile(GLenum stage, const std::vector<std::string>& sources) {
-  std::vector<const GLchar*> pointers;
-  std::vector<GLint> lengths;
-  for (const auto& s : sources) {
+  // An empty file expands to no strings at all, and glShaderSource with a
+  // null array is GL_INVALID_VALUE, an error left for whoever checks next.
+  std::vector<const GLchar*> pointers{""};
+  std::vector<GLint> lengths{0};
+  if (!sources.empty()) {
+    pointers.clear();
+    lengths.clear();
+  }
+  for (const std::string& s : sources) {
     pointers.push_back(s.data());
     lengths.push_back(GLint(s.size()));
   }

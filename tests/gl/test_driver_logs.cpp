@@ -295,6 +295,17 @@ TEST_P(DriverLogIncludes, CrlfFiles) {
         {{Severity::Error, "shaders/main.frag", 6}, {Severity::Error, "shaders/lib/nested.glsl", 3}});
 }
 
+// An empty file expands to no strings. Compiling that fails as any empty
+// shader does, and leaves no GL error behind (the soak found one: a null
+// string array is GL_INVALID_VALUE, which the next frame's check reported).
+TEST_F(DriverLog, NoStringsAtAllFailWithoutAGlError) {
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  const auto compiled = compileFragment({});
+  EXPECT_FALSE(compiled.ok());
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 // Why expandIncludes numbers lines across the whole expanded text instead of
 // trusting the source string number: compare the file parseDriverLog takes
 // from the driver's "S:" with the one the line gives. Mesa 22.3.6 reports 0
