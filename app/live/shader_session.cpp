@@ -59,6 +59,8 @@ const ReloadRecord& ShaderSession::reload(const std::string& trigger, Clock::tim
   awaitingPresent_ = true;
   triggerTime_ = triggerTime;
   history_.push_back(std::move(record));
+  if (history_.size() > kHistoryKept) history_.pop_front();
+  ++builds_;
   return history_.back();
 }
 

@@ -4,6 +4,8 @@
 // normal outcome that keeps the last good program and records the log. Until
 // the first success the built-in fallback program draws instead.
 #include <chrono>
+#include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -75,7 +77,12 @@ class ShaderSession {
   // The latest build's diagnostics and raw log; its program, when there was
   // one, has moved into the session (see history().back().ok).
   const BuildOutcome& lastOutcome() const { return last_; }
-  const std::vector<ReloadRecord>& history() const { return history_; }
+  // The latest builds, oldest first: at most kHistoryKept, so that a session
+  // of many thousand saves does not grow with each one (the soak test holds
+  // its memory flat). buildCount() counts them all.
+  static constexpr std::size_t kHistoryKept = 256;
+  const std::deque<ReloadRecord>& history() const { return history_; }
+  std::uint64_t buildCount() const { return builds_; }
 
   const ProgramSources& sources() const { return sources_; }
   void setSources(ProgramSources sources) { sources_ = std::move(sources); }
@@ -105,7 +112,8 @@ class ShaderSession {
   std::optional<gl::Buffer> guardCounters_;
   gl::Program fallback_;
   BuildOutcome last_;
-  std::vector<ReloadRecord> history_;
+  std::deque<ReloadRecord> history_;
+  std::uint64_t builds_ = 0;
   std::vector<std::filesystem::path> dependencies_;
   UniformTable uniforms_;
   int framesDrawn_ = 0;

@@ -220,7 +220,7 @@ void IdeApp::writeItemMap() {
   const auto& shaders = scene_.shaders();
   int errors = 0;
   for (const auto& d : shaders.lastOutcome().diagnostics) errors += d.severity == live::Severity::Error;
-  itemMap_->state("shaders", "builds=" + std::to_string(shaders.history().size()) +
+  itemMap_->state("shaders", "builds=" + std::to_string(shaders.buildCount()) +
                                  " ok=" + std::to_string(shaders.history().empty() ? 0 : shaders.history().back().ok) +
                                  " errors=" + std::to_string(errors) +
                                  " fallback=" + std::to_string(shaders.state() == live::ProgramState::Fallback));
@@ -264,7 +264,7 @@ live::SceneInputs IdeApp::sceneInputs() const {
   in.mesh = ws_.mesh;
   in.meshRevision = scene_.meshRevision();
   in.uniformsRevision = shaders.uniforms().revision();
-  in.programBuilds = shaders.history().size();
+  in.programBuilds = shaders.buildCount();
   in.texturesRevision = scene_.texturesRevision();
   in.width = std::max(1, viewportWidth_);
   in.height = std::max(1, viewportHeight_);

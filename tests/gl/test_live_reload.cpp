@@ -320,7 +320,7 @@ TEST_F(LiveReload, RewrittenNormalMapReloadsInPlaceAndACorruptOneKeepsTheOld) {
   ASSERT_NO_FATAL_FAILURE(start());
   ASSERT_EQ(shaders().state(), ProgramState::Good) << shaders().lastOutcome().report();
   expectPlaneColour(kBlue, "at start");
-  const std::size_t builds = shaders().history().size();
+  const std::uint64_t builds = shaders().buildCount();
 
   auto reloadedNormalMap = [&](const ReloadStep& s) {
     return std::find(s.texturesReloaded.begin(), s.texturesReloaded.end(), files_.normalMap) !=
@@ -330,7 +330,7 @@ TEST_F(LiveReload, RewrittenNormalMapReloadsInPlaceAndACorruptOneKeepsTheOld) {
   const ReloadStep reloaded = pumpUntil(reloadedNormalMap, "normal-map reload");
   EXPECT_TRUE(reloaded.textureErrors.empty());
   EXPECT_FALSE(reloaded.shadersRebuilt);
-  EXPECT_EQ(shaders().history().size(), builds) << "an image change rebuilt the program";
+  EXPECT_EQ(shaders().buildCount(), builds) << "an image change rebuilt the program";
   expectPlaneColour({1, 1, 0}, "after rewriting the normal map");
 
   // Not an image any more: the old texture stays, and the step says why.
