@@ -34,7 +34,7 @@ std::optional<WatcherCore::Request> request(const fs::path& file) {
 
 struct FileWatcher::Impl {
   explicit Impl(WatcherOptions options)
-      : wake(std::move(options.wake)), core(options.debounce, options.pollInterval) {
+      : wake(std::move(options.wake)), core(options.debounce, options.pollInterval, options.coalesceBursts) {
     signalFd = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
   }
 

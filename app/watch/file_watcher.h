@@ -42,6 +42,11 @@ struct WatcherOptions {
   // Quiet time after the last raw event before the file is read: coalesces
   // truncate-then-write-in-pieces and rename dances into one event.
   std::chrono::milliseconds debounce{8};
+  // The burst rule of watched_file.h (a change soon after the last event
+  // waits longer, so a script's 50 writes give one event). False: every
+  // change waits the debounce alone, for a caller that saves back to back on
+  // purpose and must see each save (the soak test).
+  bool coalesceBursts = true;
   // Set (the app's --poll-ms N): never use inotify, read every watched file at
   // this interval. For network and FUSE file systems where inotify is silent
   // about changes made elsewhere; the watcher cannot detect that by itself.

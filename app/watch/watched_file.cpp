@@ -88,9 +88,9 @@ void WatchedFile::notePolled(const FileSnapshot& seen, Clock::time_point now) {
   probe_ = seen;
 }
 
-WatchedFile::Clock::time_point WatchedFile::deadline(std::chrono::milliseconds debounce) const {
+WatchedFile::Clock::time_point WatchedFile::deadline(std::chrono::milliseconds debounce, bool coalesceBursts) const {
   std::chrono::milliseconds quiet = debounce;
-  if (lastEventAt_ && firstSeen_ - *lastEventAt_ < kBurstWindow) {
+  if (coalesceBursts && lastEventAt_ && firstSeen_ - *lastEventAt_ < kBurstWindow) {
     for (int i = 0; i < burstLevel_ && quiet < kMaxBurstQuiet; ++i) quiet *= kBurstQuietFactor;
     quiet = std::max(debounce, std::min<std::chrono::milliseconds>(quiet, kMaxBurstQuiet));
   }

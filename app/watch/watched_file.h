@@ -77,7 +77,8 @@ class WatchedFile {
 
   bool pending() const { return pending_; }
   // When settle() should run, given the quiet the rules above ask for.
-  Clock::time_point deadline(std::chrono::milliseconds debounce) const;
+  // coalesceBursts false leaves the burst rule out.
+  Clock::time_point deadline(std::chrono::milliseconds debounce, bool coalesceBursts = true) const;
   Clock::time_point lastActivity() const { return lastActivity_; }
   // Takes `seen`, a snapshotFile() read after deadline(): returns an event if
   // its content differs from the last one reported, nothing if it is unchanged

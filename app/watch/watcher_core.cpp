@@ -18,8 +18,11 @@ std::string describePolling(std::chrono::milliseconds every, const std::string& 
 
 }  // namespace
 
-WatcherCore::WatcherCore(std::chrono::milliseconds debounce, std::optional<std::chrono::milliseconds> pollInterval)
-    : debounce_(std::max<std::chrono::milliseconds>(debounce, 0ms)), pollEvery_(kFallbackPoll) {
+WatcherCore::WatcherCore(std::chrono::milliseconds debounce, std::optional<std::chrono::milliseconds> pollInterval,
+                         bool coalesceBursts)
+    : debounce_(std::max<std::chrono::milliseconds>(debounce, 0ms)),
+      coalesceBursts_(coalesceBursts),
+      pollEvery_(kFallbackPoll) {
   if (pollInterval) {
     pollEvery_ = std::max<std::chrono::milliseconds>(*pollInterval, 1ms);
     mode_ = WatchMode::Polling;
@@ -150,7 +153,7 @@ void WatcherCore::settleDue(Clock::time_point now) {
   };
   std::vector<Read> reads;
   for (auto& entry : files_) {
-    if (!entry.file.pending() || entry.file.deadline(debounce_) > now) continue;
+    if (!entry.file.pending() || entry.file.deadline(debounce_, coalesceBursts_) > now) continue;
     reads.push_back({&entry, snapshotFile(entry.file.absolute()), entry.file.lastActivity()});
   }
   if (reads.empty()) return;
@@ -177,7 +180,7 @@ int WatcherCore::timeoutMs(Clock::time_point now) const {
   std::optional<Clock::time_point> next;
   const auto consider = [&](Clock::time_point t) { next = next ? std::min(*next, t) : t; };
   for (const auto& entry : files_) {
-    if (entry.file.pending()) consider(entry.file.deadline(debounce_));
+    if (entry.file.pending()) consider(entry.file.deadline(debounce_, coalesceBursts_));
     if (needsPolling(entry)) consider(nextPoll_);
   }
   if (!next) return -1;

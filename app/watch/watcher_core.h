@@ -22,7 +22,8 @@ class WatcherCore {
   // A path as the caller gave it, and made absolute.
   using Request = std::pair<std::filesystem::path, std::filesystem::path>;
 
-  WatcherCore(std::chrono::milliseconds debounce, std::optional<std::chrono::milliseconds> pollInterval);
+  WatcherCore(std::chrono::milliseconds debounce, std::optional<std::chrono::milliseconds> pollInterval,
+              bool coalesceBursts = true);
 
   // Adds the files not watched yet: their directories are watched first and
   // their content recorded second, so no change falls between the two.
@@ -62,6 +63,7 @@ class WatcherCore {
   void settleDue(Clock::time_point now);
 
   std::chrono::milliseconds debounce_;
+  bool coalesceBursts_;
   InotifyBackend inotify_;
   WatchMode mode_ = WatchMode::Inotify;
   std::string description_ = "inotify";

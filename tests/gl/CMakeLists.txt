@@ -15,5 +15,9 @@ target_link_libraries(gl_tests PRIVATE ps_live ps_render ps_platform_egl ps_io p
 add_dependencies(gl_tests ProgrammableShading)
 # One process for the whole binary: every process makes an EGL context,
 # which costs far more than most tests themselves.
-add_test(NAME gl_tests COMMAND gl_tests)
+add_test(NAME gl_tests COMMAND gl_tests --gtest_filter=-Soak.*)
 set_tests_properties(gl_tests PROPERTIES LABELS gl TIMEOUT 600)
+# The soak (test_soak.cpp) is minutes of reloads on its own, so it is a test
+# of its own that ctest -j runs beside the others.
+add_test(NAME gl_soak COMMAND gl_tests --gtest_filter=Soak.*)
+set_tests_properties(gl_soak PROPERTIES LABELS "gl;soak" TIMEOUT 900)

@@ -279,6 +279,25 @@ TEST(FileWatcherDebounce, BurstsNeedLongerQuietEachTime) {
   EXPECT_EQ(toMs(file.deadline(8ms) - t), 8);
 }
 
+// WatcherOptions::coalesceBursts false: the same burst waits the plain
+// debounce every time.
+TEST(FileWatcherDebounce, WithoutBurstCoalescingEveryChangeWaitsTheDebounceAlone) {
+  WatchedFile file = watchedWith(readable("0"));
+  Clock::time_point t = t0;
+  for (int i = 0; i < 4; ++i) {
+    t += 10ms;
+    file.noteActivity(t);
+    EXPECT_EQ(toMs(file.deadline(8ms, false) - t), 8) << "event " << i;
+    EXPECT_GE(toMs(file.deadline(8ms, true) - t), 8) << "event " << i;
+    t = file.deadline(8ms, false);
+    ASSERT_TRUE(file.settle(readable(std::to_string(i + 1)), t).has_value());
+  }
+  t += 10ms;
+  file.noteActivity(t);
+  EXPECT_EQ(toMs(file.deadline(8ms, false) - t), 8);
+  EXPECT_EQ(toMs(file.deadline(8ms, true) - t), 250) << "with the rule, the same burst would wait 250 ms by now";
+}
+
 TEST(FileWatcherDebounce, PollsMustAgreeTwice) {
   WatchedFile file = watchedWith(readable("a"));
   file.notePolled(readable("a"), t0);
