@@ -32,4 +32,14 @@ CLI::Validator aboveZero() {
   return CLI::Validator(std::move(check), "POSITIVE");
 }
 
+CLI::Validator within(double lo, double hi) {
+  auto check = [lo, hi](std::string& input) -> std::string {
+    double value = 0.0;
+    if (CLI::detail::lexical_cast(input, value) && std::isfinite(value) && value >= lo && value <= hi) return {};
+    return "must be a number from " + CLI::detail::to_string(lo) + " to " + CLI::detail::to_string(hi) + ", got '" +
+           input + "'";
+  };
+  return CLI::Validator(std::move(check), "FROM " + CLI::detail::to_string(lo) + " TO " + CLI::detail::to_string(hi));
+}
+
 }  // namespace ps::cli

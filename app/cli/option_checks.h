@@ -47,4 +47,9 @@ CLI::Validator oneOf(const std::vector<int>& allowed);
 // A number above zero: --fps.
 CLI::Validator aboveZero();
 
+// A finite number from lo to hi: --time, --exposure. CLI11 reads "nan",
+// "inf" and 1e40 (infinite as a float) as numbers, and a render at such a
+// time quietly draws garbage.
+CLI::Validator within(double lo, double hi);
+
 }  // namespace ps::cli

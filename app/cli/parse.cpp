@@ -187,7 +187,10 @@ struct Parser {
         ->required();
     addMesh(*renderCmd, render.mesh, render.files.mesh, render.fitMesh);
     addSize(*renderCmd, "--size", render.size, "image size (default 1024x768)");
-    renderCmd->add_option("--time", render.time, "the 'time' uniform, in seconds")->capture_default_str();
+    // Past 1e5 s a float's step is over 7 ms, so an animation judders.
+    renderCmd->add_option("--time", render.time, "the 'time' uniform, in seconds")
+        ->check(within(-1e5, 1e5))
+        ->capture_default_str();
     addRenderQuality(*renderCmd, render.samples, render.planeQuads);
     addUniformOverrides(*renderCmd, render.uniforms);
     addExportOptions(*renderCmd, render);
@@ -199,7 +202,9 @@ struct Parser {
     probeCmd->add_option("--size", probe.size, "probe width and height in pixels")
         ->check(CLI::Range(8, kMaxImageSide))
         ->capture_default_str();
-    probeCmd->add_option("--exposure", probe.exposure, "exposure in stops")->capture_default_str();
+    probeCmd->add_option("--exposure", probe.exposure, "exposure in stops")
+        ->check(within(-64, 64))
+        ->capture_default_str();
 
     normalMapCmd = app.add_subcommand("normalmap", "write the ripple normal map that ships as images/normalmap.png");
     normalMapCmd->add_option("OUT", normalMap.out, "output image")->required();

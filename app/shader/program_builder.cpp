@@ -97,6 +97,12 @@ std::optional<gl::Shader> compileGuarded(GLenum stage, const ExpandedSource& sou
 // a log the parser could not place still yields one error naming the file.
 std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& source, const std::string& name,
                                        BuildOutcome& out, const std::optional<LoopGuardOptions>& guard) {
+  if (source.strings.empty()) {
+    // An empty file: Mesa's only word for it is a syntax error at line 1.
+    out.diagnostics.push_back({Severity::Error, name, 0, 0,
+                               std::string("the ") + gl::stageName(stage) + " shader is empty; it needs at least a main()"});
+    return std::nullopt;
+  }
   if (guard) {
     if (auto shader = compileGuarded(stage, source, name, *guard, out)) return shader;
   }
@@ -114,15 +120,9 @@ std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& sourc
   // says the fault is the user's, and its diagnostics say where.
   if (guard && !out.guardNotes.empty() && out.guardNotes.back().starts_with(name + ":")) out.guardNotes.pop_back();
   if (!located) {
-    // Mesa says nothing at all about an empty shader; say what is wrong.
-    const bool empty = std::all_of(source.strings.begin(), source.strings.end(), [](const std::string& text) {
-      return text.find_first_not_of(" \t\r\n\f\v") == std::string::npos;
-    });
-    out.diagnostics.push_back(
-        {Severity::Error, name, 0, 0,
-         empty ? std::string("the ") + gl::stageName(stage) + " shader is empty; it needs at least a main()"
-               : std::string(gl::stageName(stage)) + " shader failed to compile" +
-                     (compiled.log.empty() ? " (the driver gave no log)" : "")});
+    out.diagnostics.push_back({Severity::Error, name, 0, 0,
+                               std::string(gl::stageName(stage)) + " shader failed to compile" +
+                                   (compiled.log.empty() ? " (the driver gave no log)" : "")});
   }
   return std::nullopt;
 }

@@ -35,8 +35,10 @@ RunResult runCommand(const std::string& command) {
 
 }  // namespace
 
-RunResult runProgram(const std::vector<std::string>& args) {
-  std::string command = shellQuote(PS_APP_BINARY);
+RunResult runProgram(const std::vector<std::string>& args) { return runProgramWrapped("", args); }
+
+RunResult runProgramWrapped(const std::string& wrapper, const std::vector<std::string>& args) {
+  std::string command = (wrapper.empty() ? "" : wrapper + " ") + shellQuote(PS_APP_BINARY);
   for (const auto& a : args) command += " " + shellQuote(a);
   return runCommand(command + " 2>&1");
 }

@@ -14,6 +14,10 @@ struct RunResult {
 // Each argument is quoted for the shell, so paths with spaces pass whole.
 RunResult runProgram(const std::vector<std::string>& args);
 
+// The same, behind a command that changes how it runs ("setpriv --reuid=...
+// --", say); `wrapper` is shell text, the arguments are quoted.
+RunResult runProgramWrapped(const std::string& wrapper, const std::vector<std::string>& args);
+
 // Runs "PS_APP_BINARY <arguments>" through bash, for what only a shell makes:
 // process substitution (<(cat x)), pipes into /dev/stdin. The arguments are
 // bash text, not quoted here.

@@ -164,4 +164,90 @@ TEST_F(HostileCorpus, GeneratedCasesFailInWords) {
              2, "huge.json: materialDiffuse takes 3 values, got 300001");
 }
 
+// The command line's corpus: every option with a value out of its range, in
+// each command. Each is a usage error (exit 2) that names the option and the
+// value before anything is read or drawn, and no image is written.
+struct OptionCase {
+  std::vector<std::string> args;
+  const char* says;
+};
+
+std::vector<OptionCase> optionCases(const std::string& out) {
+  const std::string seq = fs::path(out).replace_filename("seq%04d.png").string();
+  return {
+      {{"render", "--out", out, "--size", "0x10"}, "--size: each side must be between 1 and 8192, got 0x10"},
+      {{"render", "--out", out, "--size", "8193x10"}, "--size: each side must be between 1 and 8192, got 8193x10"},
+      {{"render", "--out", out, "--size", "-5x10"}, "--size: expected WIDTHxHEIGHT, such as 1280x720, got '-5x10'"},
+      {{"render", "--out", out, "--time", "nan"}, "--time: must be a number from -100000 to 100000, got 'nan'"},
+      {{"render", "--out", out, "--time", "inf"}, "--time: must be a number from -100000 to 100000, got 'inf'"},
+      {{"render", "--out", out, "--time", "1e40"}, "--time: must be a number from -100000 to 100000, got '1e40'"},
+      {{"render", "--out", out, "--samples", "3"}, "--samples: '3' is not one of 0, 1, 2, 4, 8, 16"},
+      {{"render", "--out", out, "--samples", "-1"}, "--samples: '-1' is not one of 0, 1, 2, 4, 8, 16"},
+      {{"render", "--out", out, "--plane-quads", "0"}, "--plane-quads: Value 0 not in range 1 to 2048"},
+      {{"render", "--out", out, "--plane-quads", "2049"}, "--plane-quads: Value 2049 not in range 1 to 2048"},
+      {{"render", "--out", out, "--supersample", "3"}, "--supersample: '3' is not one of 1, 2, 4"},
+      {{"render", "--out", out, "--bits", "12"}, "--bits: '12' is not one of 8, 16, 32"},
+      {{"render", "--out", out, "--quality", "0"}, "--quality: Value 0 not in range 1 to 100"},
+      {{"render", "--out", out, "--quality", "101"}, "--quality: Value 101 not in range 1 to 100"},
+      {{"render", "--out", seq, "--frames", "0"}, "--frames: Value 0 not in range 1 to 1000000"},
+      {{"render", "--out", seq, "--frames", "1000001"}, "--frames: Value 1000001 not in range 1 to 1000000"},
+      {{"render", "--out", seq, "--frames", "2", "--fps", "0"}, "--fps: must be above 0, got '0'"},
+      {{"render", "--out", seq, "--frames", "2", "--fps", "nan"}, "--fps: must be above 0, got 'nan'"},
+      {{"render", "--out", out, "--readback", "maybe"}, "--readback: unknown readback 'maybe' (async, sync)"},
+      {{"render", "--out", out, "--record", "partial"}, "--record: unknown record level 'partial' (relative, full, none)"},
+      {{"render", "--out", out, "--mesh", "dodecahedron"}, "--mesh: unknown mesh 'dodecahedron' (plane, teapot, quad"},
+      {{"render", "--out", out, "--set", "=1"}, "--set =1: the uniform name before '=' is missing"},
+      {{"--window-size", "0x0"}, "--window-size: each side must be between 1 and 8192, got 0x0"},
+      {{"--window-size", "100000x100"}, "--window-size: each side must be between 1 and 8192, got 100000x100"},
+      {{"--samples", "5"}, "--samples: '5' is not one of 0, 1, 2, 4, 8, 16"},
+      {{"--plane-quads", "0"}, "--plane-quads: Value 0 not in range 1 to 2048"},
+      {{"--poll-ms", "0"}, "--poll-ms: Value 0 not in range 1 to 60000"},
+      {{"--poll-ms", "100000000"}, "--poll-ms: Value 100000000 not in range 1 to 60000"},
+      {{"--redraw-scene", "sometimes"}, "--redraw-scene: unknown redraw policy 'sometimes' (on-change, always)"},
+      {{"--edit", "shaders/phong.frag:0"}, "--edit shaders/phong.frag:0: lines and columns count from 1"},
+      {{"--edit", "shaders/phong.frag:1:0"}, "--edit shaders/phong.frag:1:0: lines and columns count from 1"},
+      {{"probe", "in.exr", out, "--size", "7"}, "--size: Value 7 not in range 8 to 8192"},
+      {{"probe", "in.exr", out, "--exposure", "inf"}, "--exposure: must be a number from -64 to 64, got 'inf'"},
+      {{"normalmap", out, "--size", "8193"}, "--size: Value 8193 not in range 8 to 8192"},
+  };
+}
+
+TEST_F(HostileCorpus, EveryOptionOutOfItsRangeIsAUsageErrorInWords) {
+  const fs::path out = dir_ / "out.png";
+  for (const OptionCase& c : optionCases(out.string())) {
+    std::string line;
+    for (const auto& a : c.args) line += " " + a;
+    const auto r = test::runProgram(c.args);
+    EXPECT_EQ(r.exitCode, 2) << line << ":\n" << r.output;
+    EXPECT_NE(r.output.find(c.says), std::string::npos) << line << ": expected\n  " << c.says << "\nin\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << line << ": an image was written";
+  }
+}
+
+// Permissions do not bite root, and CI runs as root: the case runs the
+// program as nobody (setpriv, from util-linux, which every Debian has).
+TEST_F(HostileCorpus, AShaderWithoutReadPermissionIsNamedAndNothingIsWritten) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to run the program as another user";
+  const fs::path frag = dir_ / "secret.frag";
+  { std::ofstream(frag) << "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"; }
+  fs::permissions(frag, fs::perms::none);
+  fs::permissions(dir_, fs::perms::all);
+  const fs::path out = dir_ / "out.png";
+  std::vector<std::string> args = pair(shipped("shaders/default.vert"), frag.string());
+  args.insert(args.begin(), "render");
+  for (const char* option : {"--size", "16x16", "--samples", "0", "--out"}) args.push_back(option);
+  args.push_back(out.string());
+  const auto r = test::runProgramWrapped("setpriv --reuid=65534 --regid=65534 --clear-groups --", args);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot read " + frag.string() + ": Permission denied"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A shader path that names a folder, as when a file was replaced by one.
+TEST_F(HostileCorpus, AShaderThatIsAFolderIsNamed) {
+  fs::create_directories(dir_ / "shader.frag");
+  expectCase("a folder as the fragment shader", pair(shipped("shaders/default.vert"), (dir_ / "shader.frag").string()),
+             2, "shader.frag is a directory, not a file");
+}
+
 }  // namespace
