@@ -53,6 +53,7 @@ struct WindowOptions {
   std::vector<TextLocation> edits;
   RedrawChoice redrawScene = RedrawChoice::OnChange;
   std::string frameLog;  // empty: none; else one line per UI frame (ui/frame_log.h)
+  std::optional<int> watchdogMs;  // empty: the window's default (ui/ide_app.h)
 };
 
 enum class ReadbackChoice { Async, Sync };

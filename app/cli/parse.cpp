@@ -178,6 +178,9 @@ struct Parser {
     addNamedChoice(app, "--redraw-scene", window.redrawScene,
                    {{"on-change", RedrawChoice::OnChange}, {"always", RedrawChoice::Always}}, "redraw policy",
                    "draw the scene only when it changes (on-change, the default) or every UI frame (always)");
+    app.add_option("--watchdog-ms", window.watchdogMs,
+                   "drop the shaders for the fallback when one full scene frame takes over N ms (default 4000)")
+        ->check(CLI::Range(50, 600000));
     app.add_option("--frame-log", window.frameLog,
                    "write one line per UI frame to FILE: its wall time and whether it drew the scene");
 

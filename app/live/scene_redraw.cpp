@@ -6,7 +6,7 @@ bool operator==(const SceneInputs& a, const SceneInputs& b) {
   const CameraPose &p = a.camera, &q = b.camera;
   const bool samePose = p.target == q.target && p.distance == q.distance && p.yaw == q.yaw && p.pitch == q.pitch;
   return samePose && a.mesh == b.mesh && a.uniformsRevision == b.uniformsRevision &&
-         a.programBuilds == b.programBuilds && a.texturesRevision == b.texturesRevision &&
+         a.programRevision == b.programRevision && a.texturesRevision == b.texturesRevision &&
          a.meshRevision == b.meshRevision && a.width == b.width &&
          a.height == b.height && a.samples == b.samples && a.mouse == b.mouse && a.time == b.time &&
          a.animated == b.animated;

@@ -27,7 +27,7 @@ struct SceneInputs {
   CameraPose camera;
   MeshKind mesh = MeshKind::Plane;
   std::uint64_t uniformsRevision = 0;  // UniformTable::revision(): every value change, preset, reset
-  std::uint64_t programBuilds = 0;     // ShaderSession::buildCount(): every rebuild, good or not
+  std::uint64_t programRevision = 0;   // ShaderSession::programRevision(): every rebuild or drop
   std::uint64_t texturesRevision = 0;  // SceneSession::texturesRevision(): every image (re)loaded
   std::uint64_t meshRevision = 0;      // SceneSession::meshRevision(): every OBJ file (re)loaded
   int width = 0;                       // the viewport, in framebuffer pixels

@@ -49,6 +49,7 @@ const ReloadRecord& ShaderSession::reload(const std::string& trigger, Clock::tim
   record.when = Clock::now();
   if (last_.ok()) {
     good_ = std::move(*last_.program);
+    dropped_.clear();
     framesDrawn_ = 0;
     goodLoops_ = sources.loopGuard && sources.loopGuard->report ? last_.guardedLoops : std::vector<GuardedLoop>{};
     loopsInLog_.assign(goodLoops_.size(), false);
@@ -103,6 +104,8 @@ std::vector<std::string> ShaderSession::takeLoopGuardReports() {
 
 void ShaderSession::dropProgram(const std::string& why) {
   good_.reset();
+  ++drops_;
+  dropped_ = why;
   goodLoops_.clear();
   last_.diagnostics.push_back({Severity::Warning, "", 0, 0, why});
 }

@@ -64,6 +64,8 @@ class ShaderSession {
   // fallback draws until the next successful build. `why` goes into the
   // latest build's diagnostics as a warning.
   void dropProgram(const std::string& why);
+  // Why the program was dropped; empty when it was not, or has built since.
+  const std::string& droppedWhy() const { return dropped_; }
   // The first frame using the latest reload's result has been presented.
   void markPresented(Clock::time_point presented = Clock::now());
 
@@ -83,6 +85,8 @@ class ShaderSession {
   static constexpr std::size_t kHistoryKept = 256;
   const std::deque<ReloadRecord>& history() const { return history_; }
   std::uint64_t buildCount() const { return builds_; }
+  // Grows whenever the program drawn changes: every build, and every drop.
+  std::uint64_t programRevision() const { return builds_ + drops_; }
 
   const ProgramSources& sources() const { return sources_; }
   void setSources(ProgramSources sources) { sources_ = std::move(sources); }
@@ -114,6 +118,8 @@ class ShaderSession {
   BuildOutcome last_;
   std::deque<ReloadRecord> history_;
   std::uint64_t builds_ = 0;
+  std::uint64_t drops_ = 0;
+  std::string dropped_;
   std::vector<std::filesystem::path> dependencies_;
   UniformTable uniforms_;
   int framesDrawn_ = 0;

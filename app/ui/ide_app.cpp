@@ -31,6 +31,7 @@ IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::Fi
       itemMap_(ItemMap::fromEnvironment()),
       samples_(samples),
       sceneView_(frames.redraw),
+      watchdogMs_(frames.watchdogMs),
       frameLog_(std::move(frames.log)) {
   ws_.mesh = frames.mesh;
   ws_.meshMessages = scene.meshWarnings();
@@ -234,12 +235,11 @@ void IdeApp::watchOverScene() {
   if (shaders.state() == live::ProgramState::Fallback) return;
   shaders.takeLoopGuardReports();
   const std::optional<double> ms = sceneView_.timedJustNow();
-  if (ms && *ms > kWatchdogMs) {
-    char took[32];
-    std::snprintf(took, sizeof took, "%.1f", *ms / 1000.0);
-    shaders.dropProgram(std::string("the watchdog: a frame of these shaders took ") + took + " s, more than its " +
-                        std::to_string(int(kWatchdogMs / 1000)) +
-                        " s, so the fallback draws until the shaders build again (save to retry)");
+  if (ms && *ms > watchdogMs_) {
+    char took[96];
+    std::snprintf(took, sizeof took, "%.1f s, more than its %.1f s", *ms / 1000.0, watchdogMs_ / 1000.0);
+    shaders.dropProgram(std::string("the watchdog: a frame of these shaders took ") + took +
+                        ", so the fallback draws until the shaders build again (save to retry)");
   }
 }
 
@@ -264,7 +264,7 @@ live::SceneInputs IdeApp::sceneInputs() const {
   in.mesh = ws_.mesh;
   in.meshRevision = scene_.meshRevision();
   in.uniformsRevision = shaders.uniforms().revision();
-  in.programBuilds = shaders.buildCount();
+  in.programRevision = shaders.programRevision();
   in.texturesRevision = scene_.texturesRevision();
   in.width = std::max(1, viewportWidth_);
   in.height = std::max(1, viewportHeight_);
@@ -290,13 +290,17 @@ std::string IdeApp::bannerText() const {
       break;
     }
   }
-  if (failed.empty()) failed = "the shaders";
+  const bool named = !failed.empty();
+  if (!named) failed = "the shaders";
   switch (shaders.state()) {
     case live::ProgramState::Good: return {};
     case live::ProgramState::StaleAfterError:
       return failed + " failed to build: showing the last good version. See the Log.";
     case live::ProgramState::Fallback:
-      return failed + " has never built: showing the error pattern. See the Log.";
+      if (!shaders.droppedWhy().empty())
+        return "the watchdog stopped these shaders (a frame took too long): showing the error pattern until they "
+               "build again. See the Log.";
+      return failed + (named ? " has" : " have") + " never built: showing the error pattern. See the Log.";
   }
   return {};
 }

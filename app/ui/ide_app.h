@@ -40,6 +40,11 @@ struct FrameOptions {
   RedrawPolicy redraw = RedrawPolicy::OnChange;
   std::optional<FrameLog> log;
   live::MeshKind mesh = live::MeshKind::Plane;  // the mesh shown first (--mesh)
+  // The watchdog's limit for one full scene frame (--watchdog-ms). Over ten
+  // times what a frame of the shipped shaders takes on llvmpipe at 1600x1000
+  // (about 0.3 s), short enough that a stuck one is noticed.
+  double watchdogMs = kDefaultWatchdogMs;
+  static constexpr double kDefaultWatchdogMs = 4000.0;
 };
 
 class IdeApp final : public platform::InputHandler {
@@ -94,12 +99,8 @@ class IdeApp final : public platform::InputHandler {
   ExportScene exportScene() const;
   void drawQuitDialog();
   // After a scene frame: the loop guard's reports into the Log, and the
-  // watchdog, which drops a program whose timed frame took over kWatchdogMs.
+  // watchdog, which drops a program whose timed frame took over watchdogMs_.
   void watchOverScene();
-  // Over ten times what a scene frame of the shipped shaders takes on
-  // llvmpipe at 1600x1000 (about 0.3 s), short enough that a stuck one is
-  // noticed.
-  static constexpr double kWatchdogMs = 4000.0;
   void apply(ViewerAction action);
   void saveScreenshot();
   std::string bannerText() const;
@@ -119,6 +120,7 @@ class IdeApp final : public platform::InputHandler {
   // The contract's mouse: the left button over the viewport.
   render::ShaderMouse shaderMouse_;
   SceneView sceneView_;
+  double watchdogMs_;
   std::optional<FrameLog> frameLog_;
   // A uniform's widget changed with the left button held: a drag, until release.
   bool uniformDrag_ = false;

@@ -51,6 +51,7 @@ int runWindow(const cli::WindowOptions& options) {
   }
   FrameOptions frames;
   frames.mesh = options.mesh;
+  if (options.watchdogMs) frames.watchdogMs = *options.watchdogMs;
   frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
   if (!options.frameLog.empty()) {
     auto log = FrameLog::open(options.frameLog);

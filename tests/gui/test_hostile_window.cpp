@@ -125,4 +125,42 @@ TEST_F(HostileWindow, EveryBrokenSaveFailsInTheLogAndTheNextGoodSaveShows) {
   EXPECT_GT(green, 0.9f) << "the good shader saved after the broken ones does not show";
 }
 
+// The watchdog (ui/ide_app.h): a shader whose full frame takes longer than
+// --watchdog-ms is dropped for the fallback, and the next good save shows
+// again. The slow shader is a few seconds a frame on llvmpipe (a thousand
+// sines a pixel), well over the 2.5 s limit here and far under the wait;
+// the solid colours around it cost almost nothing.
+TEST_F(HostileWindow, AFrameOverTheWatchdogsLimitSwitchesToTheFallbackUntilTheNextGoodSave) {
+  const fs::path src(PS_SOURCE_DIR);
+  GuiSession app(dir_, {(dir_ / "default.vert").string(), (dir_ / "shader.frag").string(),
+                        (src / "images/lightprobe.jpg").string(), (src / "images/normalmap.png").string(),
+                        "--watchdog-ms", "2500"});
+  ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
+  std::string state = nextBuild(app, 0);
+  ASSERT_EQ(field(state, "ok"), 1) << state << "\n" << app.log();
+  ASSERT_EQ(field(state, "fallback"), 0) << state;
+
+  writeFile(dir_ / "shader.frag",
+            "#version 330 core\nout vec4 fragColor;\nvoid main() {\n    float a = 0.0;\n"
+            "    for (int i = 0; i < 1000; ++i) a += sin(a + float(i) * 0.001 + gl_FragCoord.x * 0.01);\n"
+            "    fragColor = vec4(fract(a), 0.0, 0.0, 1.0);\n}\n");
+  state = nextBuild(app, field(state, "builds"));
+  EXPECT_EQ(field(state, "ok"), 1) << "the slow shader should build: " << state;
+  ps::test::waitFor(
+      [&] {
+        state = app.state("shaders").value_or("");
+        return field(state, "fallback") == 1;
+      },
+      std::chrono::seconds(120));
+  ASSERT_EQ(field(state, "fallback"), 1) << "the watchdog did not drop the slow shader: " << state << "\n"
+                                         << app.log();
+  const fs::path dropped = dir_ / "dropped.png";
+  ASSERT_TRUE(app.capture(dropped));
+
+  writeFile(dir_ / "shader.frag", solid("0.0, 1.0, 0.0"));
+  state = nextBuild(app, field(state, "builds"));
+  EXPECT_EQ(field(state, "ok"), 1) << state;
+  EXPECT_EQ(field(state, "fallback"), 0) << "the good save after the watchdog should show: " << state;
+}
+
 }  // namespace

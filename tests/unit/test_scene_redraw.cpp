@@ -50,7 +50,7 @@ TEST(SceneRedraw, EachInputWhenChangedAsksForARedraw) {
       {"camera target", [](SceneInputs& in) { in.camera.target.x += 0.1f; }},
       {"mesh", [](SceneInputs& in) { in.mesh = ps::MeshKind::Teapot; }},
       {"uniform values", [](SceneInputs& in) { ++in.uniformsRevision; }},
-      {"program rebuilt", [](SceneInputs& in) { ++in.programBuilds; }},
+      {"program rebuilt or dropped", [](SceneInputs& in) { ++in.programRevision; }},
       {"textures reloaded", [](SceneInputs& in) { ++in.texturesRevision; }},
       {"OBJ mesh reloaded", [](SceneInputs& in) { ++in.meshRevision; }},
       {"viewport width", [](SceneInputs& in) { in.width += 1; }},
