@@ -21,6 +21,10 @@ struct Image {
   int height = 0;
   int channels = 0;  // 1..4
   std::vector<float> pixels;
+  // The file stored floating-point values (EXR, HDR, a float TIFF): linear
+  // light, possibly beyond 1. False for integer files (PNG, JPEG), whose
+  // values were scaled to [0,1].
+  bool floats = false;
 
   Image() = default;
   Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c, 0.0f) {

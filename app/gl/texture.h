@@ -16,6 +16,9 @@ struct TextureDesc {
   GLenum internalFormat = GL_RGBA8;
   bool mipmaps = true;
   GLenum wrap = GL_REPEAT;
+  // Nearest texel for both magnification and minification (and no
+  // mip-maps); otherwise linear, trilinear where there are mip-maps.
+  bool nearest = false;
 };
 
 class Texture2D {

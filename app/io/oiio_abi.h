@@ -20,7 +20,8 @@
 
 namespace ps::io::plugin {
 
-inline constexpr int kOiioAbiVersion = 1;
+// 2: ps::Image says whether the file stored floats.
+inline constexpr int kOiioAbiVersion = 2;
 // The symbol the module exports, extern "C" so dlsym finds it by this name.
 inline constexpr const char* kOiioEntryPoint = "ps_oiio_backend";
 

@@ -38,6 +38,7 @@ Result<ps::Image> load(const fs::path& file) {
   if (spec.depth > 1) return fail("volume images are not supported");
   const int channels = std::min(spec.nchannels, 4);
   ps::Image image(spec.width, spec.height, channels);
+  image.floats = spec.format.is_floating_point();
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, image.pixels.data())) return fail(tidy(in->geterror()));
   in->close();
   return image;
