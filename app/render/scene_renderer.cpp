@@ -44,6 +44,13 @@ void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformH
   }
   in.textures.normalMap.bind(kNormalMapUnit);
   in.textures.lightProbe.bind(kLightProbeUnit);
+  // After the user's values, so that a sampler always reads its own slot.
+  for (std::size_t i = 0; i < in.textures.user.size(); ++i) {
+    const BoundTexture& slot = in.textures.user[i];
+    const int unit = kFirstUserTextureUnit + int(i);
+    if (slot.texture != nullptr) slot.texture->bind(unit);
+    in.program.set(slot.uniform, unit);
+  }
   in.mesh.draw();
   glUseProgram(0);
   target.resolve();

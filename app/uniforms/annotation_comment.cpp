@@ -5,6 +5,8 @@
 #include <set>
 #include <string_view>
 
+#include "uniforms/texture_annotations.h"
+
 namespace ps::live::glsl {
 
 namespace {
@@ -144,6 +146,11 @@ void applyNumbers(const RawAnnotation& a, LineAnnotations& out, const Warnings& 
 
 void apply(const RawAnnotation& a, LineAnnotations& out, const Warnings& warn) {
   UniformAnnotation& h = out.hints;
+  if (isTextureAnnotation(a.name)) {
+    if (out.textureColumn == 0) out.textureColumn = a.column;
+    if (auto problem = applyTextureAnnotation(a.name, a.hasArgs, a.args, h); !problem.empty()) warn.at(a.column, problem);
+    return;
+  }
   const bool flag = a.name == "log" || a.name == "color" || a.name == "drag" || a.name == "hidden";
   if (flag) {
     if (a.hasArgs) warn.at(a.column, "@" + a.name + " takes no arguments; (" + a.args + ") ignored");

@@ -17,6 +17,7 @@ struct LineAnnotations {
   // Columns of @default, @color, for the checks that need the declaration.
   int defaultColumn = 0;
   int colorColumn = 0;
+  int textureColumn = 0;  // of the first of @texture, @filter, @wrap, @srgb
   bool anyKnown = false;  // a known annotation name appeared, valid or not
   int firstKnownColumn = 0;
   std::string firstKnownName;

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "uniforms/preset_textures.h"
 #include "watch/atomic_write.h"
 #include "watch/text_file.h"
 
@@ -126,10 +127,16 @@ std::string parseErrorDetail(std::string detail) {
 
 }  // namespace
 
-std::string presetJson(const UniformTable& table) {
+std::string presetJson(const UniformTable& table, const std::vector<TextureChoice>& textures) {
   ordered_json out = ordered_json::object();
   for (const auto& e : table.entries()) {
     if (e.appFed || e.components == 0 || e.value.empty()) continue;
+    if (e.widget == WidgetKind::Texture) {
+      // Its unit is the app's choice; what the user chose is the image.
+      const auto it = std::find_if(textures.begin(), textures.end(), [&](const auto& t) { return t.uniform == e.name; });
+      if (it != textures.end()) out[e.name] = textureJson(*it);
+      continue;
+    }
     const bool sampler = e.widget == WidgetKind::Sampler;
     if (e.value.size() == 1 && !e.isArray) {
       out[e.name] = component(e.value[0], e.kind, sampler);
@@ -142,8 +149,11 @@ std::string presetJson(const UniformTable& table) {
   return out.dump(2);
 }
 
-Status savePreset(const std::filesystem::path& path, const UniformTable& table) {
-  return writeFileAtomically(path, presetJson(table) + "\n");
+Status savePreset(const std::filesystem::path& path, const UniformTable& table,
+                  const std::vector<TextureChoice>& textures) {
+  std::vector<TextureChoice> relative = textures;
+  for (auto& t : relative) t.file = relativeTo(t.file, path.parent_path());
+  return writeFileAtomically(path, presetJson(table, relative) + "\n");
 }
 
 PresetLoad applyPresetJson(std::string_view text, std::string_view where, UniformTable& table) {
@@ -170,6 +180,12 @@ PresetLoad applyPresetJson(std::string_view text, std::string_view where, Unifor
   load.readable = true;
   // ordered_json keeps the text's order, so problems are reported in it.
   for (const auto& [name, value] : j.items()) {
+    if (value.is_object()) {
+      auto texture = textureFromJson(name, value);
+      if (texture) load.textures.push_back(std::move(*texture));
+      else load.problems.push_back(prefix + ": " + texture.error());
+      continue;
+    }
     auto numbers = numbersOf(name, value);
     if (!numbers) {
       load.problems.push_back(prefix + ": " + numbers.error());
@@ -191,7 +207,10 @@ PresetLoad loadPreset(const std::filesystem::path& path, UniformTable& table) {
     load.problems.push_back(text.error());
     return load;
   }
-  return applyPresetJson(*text, path.string(), table);
+  PresetLoad load = applyPresetJson(*text, path.string(), table);
+  for (auto& t : load.textures)
+    if (t.file.is_relative()) t.file = (path.parent_path() / t.file).lexically_normal();
+  return load;
 }
 
 std::filesystem::path presetPathFor(const std::filesystem::path& fragmentShader) {

@@ -8,6 +8,11 @@
 //
 //   { "materialDiffuse": [0.1, 0.3, 0.8], "shininess": 32, "useNormalMap": true }
 //
+// A sampler2D's texture slot is an object with the image file (relative to
+// the preset's folder) and its content hash when it was saved:
+//
+//   { "wood": { "texture": "textures/wood.png", "hash": "fnv1a64:0123456789abcdef" } }
+//
 // The app keeps one next to the fragment shader: presetPathFor("phong.frag")
 // is "phong.frag.preset.json".
 #include <filesystem>
@@ -24,11 +29,20 @@ namespace ps::live {
 // Every value the user can set (not the app-fed ones), active or not, in the
 // table's order, as the JSON object text a preset file holds (without the
 // file's final newline). An image's scene record carries the same text.
-std::string presetJson(const UniformTable& table);
+// textures: the slots that show an image, written in their uniform's place
+// with the file as given; a slot without one is left out.
+struct TextureChoice {
+  std::string uniform;
+  std::filesystem::path file;
+  std::string hash;  // watch/content_hash.h's contentHashText; empty: not known
+};
+std::string presetJson(const UniformTable& table, const std::vector<TextureChoice>& textures = {});
 
-// Writes presetJson(table) to the file. Atomic: a temporary file in the same directory
-// renamed over the old one, so a reader never sees half a preset.
-Status savePreset(const std::filesystem::path& path, const UniformTable& table);
+// Writes presetJson(table, textures) to the file, each texture's path
+// relative to the preset's folder. Atomic: a temporary file in the same
+// directory renamed over the old one, so a reader never sees half a preset.
+Status savePreset(const std::filesystem::path& path, const UniformTable& table,
+                  const std::vector<TextureChoice>& textures = {});
 
 struct PresetLoad {
   // False when nothing could be applied at all: the file could not be read,
@@ -40,6 +54,10 @@ struct PresetLoad {
   //   presets/a.json: shinyness: no uniform named 'shinyness' in this shader; did you mean 'shininess'?
   //   presets/a.json: materialDiffuse takes 3 values, got 2
   std::vector<std::string> problems;
+  // The texture slots it names, for the caller to bind (the table holds no
+  // images): the file as written (loadPreset: made relative to the preset's
+  // folder) and the hash it had when saved.
+  std::vector<TextureChoice> textures;
   bool ok() const { return readable && problems.empty(); }
 };
 
@@ -61,5 +79,14 @@ std::filesystem::path presetPathFor(const std::filesystem::path& fragmentShader)
 // true/false (1/0); spaces around them are allowed. The result goes to
 // UniformTable::set, which checks the name and the count.
 Result<std::pair<std::string, std::vector<double>>> parseSetArgument(std::string_view argument);
+
+// The uniform name of a --set argument (before '=', trimmed); empty when
+// there is no '='. Whether the rest is numbers or a file depends on the
+// uniform's type, so the caller asks the table first.
+std::string setArgumentName(std::string_view argument);
+
+// `--set NAME=FILE` for a sampler2D: the name and the file as written.
+// Fails in words on a missing '=', name or file.
+Result<std::pair<std::string, std::filesystem::path>> parseTextureSetArgument(std::string_view argument);
 
 }  // namespace ps::live

@@ -19,7 +19,8 @@ namespace {
 
 bool sameHints(const UniformAnnotation& a, const UniformAnnotation& b) {
   return a.range == b.range && a.defaultValue == b.defaultValue && a.step == b.step && a.log == b.log &&
-         a.color == b.color && a.drag == b.drag && a.hidden == b.hidden && a.group == b.group && a.label == b.label;
+         a.color == b.color && a.drag == b.drag && a.hidden == b.hidden && a.group == b.group && a.label == b.label &&
+         a.texture == b.texture && a.filter == b.filter && a.wrap == b.wrap && a.srgb == b.srgb;
 }
 
 void copyHints(UniformAnnotation& to, const UniformAnnotation& from) {
@@ -32,6 +33,26 @@ void copyHints(UniformAnnotation& to, const UniformAnnotation& from) {
   to.hidden = from.hidden;
   to.group = from.group;
   to.label = from.label;
+  to.texture = from.texture;
+  to.filter = from.filter;
+  to.wrap = from.wrap;
+  to.srgb = from.srgb;
+}
+
+// The texture annotations belong to a user's sampler2D only: the app feeds
+// normalMap and lightProbe, and other types have no image to bind.
+void checkTextureHints(UniformAnnotation& u, const std::string& name, const LineRef& ref, int column,
+                       std::vector<Diagnostic>& warnings) {
+  if (u.texture.empty() && !u.filter && !u.wrap && !u.srgb) return;
+  std::string why;
+  if (u.declaredType != "sampler2D") why = "@texture, @filter, @wrap and @srgb need a sampler2D; " + name + " is " + u.declaredType;
+  else if (name == "normalMap" || name == "lightProbe") why = name + "'s image is the app's (the Textures section)";
+  if (why.empty()) return;
+  warnings.push_back(warning(ref.file, ref.line, column, why + "; ignored"));
+  u.texture.clear();
+  u.filter.reset();
+  u.wrap.reset();
+  u.srgb = false;
 }
 
 std::string where(const UniformAnnotation& a) { return a.file + ":" + std::to_string(a.line); }
@@ -92,6 +113,7 @@ AnnotationScan scanUnit(const std::vector<LineRef>& lines) {
                                       "@color needs a vec3 or vec4; " + d.name + " is " + d.type + "; ignored"));
       u.color = false;
     }
+    checkTextureHints(u, d.name, ref, p->second.textureColumn, scan.warnings);
     addUniform(scan, d.name, std::move(u));
   }
 
@@ -111,7 +133,16 @@ AnnotationScan scanUnit(const std::vector<LineRef>& lines) {
 }  // namespace
 
 bool UniformAnnotation::annotated() const {
-  return range || !defaultValue.empty() || step || log || color || drag || hidden || !group.empty() || !label.empty();
+  return range || !defaultValue.empty() || step || log || color || drag || hidden || !group.empty() || !label.empty() ||
+         !texture.empty() || filter || wrap || srgb;
+}
+
+TextureSampling UniformAnnotation::sampling() const {
+  TextureSampling s;
+  if (filter) s.filter = *filter;
+  if (wrap) s.wrap = *wrap;
+  s.srgb = srgb;
+  return s;
 }
 
 const UniformAnnotation* AnnotationScan::find(const std::string& name) const {
@@ -120,8 +151,9 @@ const UniformAnnotation* AnnotationScan::find(const std::string& name) const {
 }
 
 const std::vector<std::string>& knownAnnotations() {
-  static const std::vector<std::string> names = {"range", "default", "step",   "log",  "color",
-                                                 "drag",  "hidden",  "group", "label"};
+  static const std::vector<std::string> names = {"range", "default", "step",    "log",    "color",
+                                                 "drag",  "hidden",  "group",   "label",  "texture",
+                                                 "filter", "wrap",   "srgb"};
   return names;
 }
 

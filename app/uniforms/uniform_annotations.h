@@ -8,6 +8,7 @@
 //   uniform float heightAmplitude;  // @range(0, 0.2) @group(Height field) @label(Amplitude)
 //   uniform vec3 lights[4];         // @drag @step(0.01)
 //   uniform float a, b;             // the annotations apply to both
+//   uniform sampler2D wood;         // @texture("wood.png") @filter(nearest) @wrap(clamp) @srgb
 //
 // The scan also records every `uniform` declaration, annotated or not, with
 // the file and line it is in, so that uniforms the compiler removed can be
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "base/result.h"
+#include "base/texture_sampling.h"
 #include "shader/diagnostics.h"
 
 namespace ps::live {
@@ -44,6 +46,14 @@ struct UniformAnnotation {
   bool hidden = false;         // @hidden: not shown
   std::string group;           // @group(text): the panel section; empty: the default one
   std::string label;           // @label(text): shown instead of the name; empty: the name
+  // A sampler2D's texture slot: @texture("wood.png") names the image it
+  // starts with, relative to the file that declares the uniform;
+  // @filter(nearest|linear|mipmap), @wrap(repeat|clamp|mirror) and @srgb say
+  // how it is sampled. Unset: mipmap, repeat, values as stored.
+  std::string texture;
+  std::optional<TextureFilter> filter;
+  std::optional<TextureWrap> wrap;
+  bool srgb = false;
 
   // The declaration: where the uniform is declared (its first declaration
   // when several files declare it), its type as written ("vec3", or a
@@ -58,6 +68,8 @@ struct UniformAnnotation {
 
   // True when the declaration carried at least one valid annotation.
   bool annotated() const;
+  // @filter, @wrap and @srgb with the defaults where they are not given.
+  TextureSampling sampling() const;
 };
 
 struct AnnotationScan {

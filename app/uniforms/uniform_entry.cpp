@@ -31,6 +31,7 @@ const char* widgetKindName(WidgetKind kind) {
     case WidgetKind::Checkbox: return "checkbox";
     case WidgetKind::ReadOnly: return "read-only";
     case WidgetKind::Sampler: return "sampler";
+    case WidgetKind::Texture: return "texture";
     case WidgetKind::Hidden: return "hidden";
   }
   return "?";
@@ -40,6 +41,7 @@ WidgetKind widgetFor(const UniformEntry& e) {
   const auto& a = e.annotation;
   if (a.hidden) return WidgetKind::Hidden;
   if (e.appFed) return WidgetKind::ReadOnly;
+  if (e.typeName == "sampler2D" && !e.isArray) return WidgetKind::Texture;
   if (isSampler(e.type) || e.typeName.starts_with("sampler") || e.typeName.starts_with("isampler") ||
       e.typeName.starts_with("usampler")) {
     return WidgetKind::Sampler;

@@ -17,7 +17,8 @@ enum class WidgetKind {
   Drag,       // no @range, @drag, matrices, ints without a range
   Checkbox,   // bool and bvecN: one box per component
   ReadOnly,   // set by the app
-  Sampler,    // shows the texture unit
+  Sampler,    // shows the texture unit (a samplerCube, a sampler3D, ...)
+  Texture,    // a user's sampler2D: a texture slot that takes an image file
   Hidden,     // @hidden: not shown (still applied)
 };
 const char* widgetKindName(WidgetKind kind);

@@ -8,6 +8,7 @@
 #include <span>
 #include <utility>
 
+#include "render/scene_textures.h"
 #include "uniforms/name_suggestion.h"
 #include "uniforms/uniform_values.h"
 
@@ -121,6 +122,17 @@ void sortForDisplay(std::vector<UniformEntry>& entries, const Order& order) {
   });
 }
 
+// Each texture slot gets a unit of its own after the app's two, in display
+// order; the value is the unit, so apply() points the sampler at it.
+void assignTextureUnits(std::vector<UniformEntry>& entries) {
+  int unit = render::kFirstUserTextureUnit;
+  for (auto& e : entries) {
+    if (e.widget != WidgetKind::Texture || !e.active) continue;
+    e.defaultValue = {double(unit++)};
+    e.value = e.defaultValue;
+  }
+}
+
 }  // namespace
 
 void UniformTable::update(const std::vector<ReflectedUniform>& reflected, const AnnotationScan& scan,
@@ -174,6 +186,7 @@ void UniformTable::update(const std::vector<ReflectedUniform>& reflected, const 
     remembered_[name] = Remembered{e.typeName, e.arraySize, std::move(e.value), std::move(e.defaultValue), e.active};
   }
   sortForDisplay(entries_, order);
+  assignTextureUnits(entries_);
   ++revision_;
 }
 
@@ -220,6 +233,9 @@ Status UniformTable::set(std::string_view fullName, const std::vector<double>& g
   }
   if (e->appFed) return fail(e->name + " is set by the app every frame and cannot be set here");
   if (e->components == 0) return fail(e->name + " is a " + e->typeName + ", which has no values to set here");
+  if (e->widget == WidgetKind::Texture)
+    return fail(e->name + " is a sampler2D: it takes an image file (--set " + e->name +
+                "=FILE, or Open... in the Uniforms panel), not numbers");
   if (element && !e->isArray) return fail(e->name + " is a " + e->typeName + ", not an array");
   if (element && *element >= e->arraySize) {
     return fail(std::string(fullName) + " is out of range: " + e->name + " has " + std::to_string(e->arraySize) +

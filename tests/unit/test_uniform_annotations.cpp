@@ -215,7 +215,8 @@ TEST(AnnotationScan, UnknownAnnotationListsTheKnownOnes) {
   EXPECT_EQ(w.line, 12);
   EXPECT_EQ(w.column, 29);
   EXPECT_EQ(w.message,
-            "unknown annotation @rnage; known: @range @default @step @log @color @drag @hidden @group @label");
+            "unknown annotation @rnage; known: @range @default @step @log @color @drag @hidden @group @label @texture "
+            "@filter @wrap @srgb");
   EXPECT_EQ(formatDiagnostic(w).rfind("phong.frag:12:29: warning: unknown annotation @rnage", 0), 0u);
   EXPECT_FALSE(only(s, "shininess").range);
   EXPECT_EQ(only(s, "shininess").defaultValue, std::vector<double>{32.0});

@@ -248,7 +248,7 @@ TEST(UniformTable, WidgetKinds) {
   EXPECT_STREQ(kind("mvp"), "read-only");
   EXPECT_STREQ(kind("time"), "read-only");
   EXPECT_STREQ(kind("normalMap"), "read-only");
-  EXPECT_STREQ(kind("tex"), "sampler");
+  EXPECT_STREQ(kind("tex"), "texture");  // a user's sampler2D is a texture slot
   EXPECT_STREQ(kind("cube"), "sampler");
   EXPECT_STREQ(kind("secret"), "hidden");
   EXPECT_STREQ(kind("m"), "drag");
@@ -301,12 +301,12 @@ TEST(UniformTable, SetRejectsUnknownNamesAndSuggestsCloseOnes) {
 
 TEST(UniformTable, SetChecksTheKind) {
   UniformTable t;
-  t.update({U("n", GL_INT), U("u", GL_UNSIGNED_INT), U("b", GL_BOOL), U("tex", GL_SAMPLER_2D), U("time", GL_FLOAT)},
+  t.update({U("n", GL_INT), U("u", GL_UNSIGNED_INT), U("b", GL_BOOL), U("tex", GL_SAMPLER_CUBE), U("time", GL_FLOAT)},
            {});
   EXPECT_EQ(t.set("n", {1.5}).error(), "n (int) takes whole numbers, got 1.5");
   EXPECT_EQ(t.set("u", {-1}).error(), "u (uint) takes whole numbers >= 0, got -1");
   EXPECT_EQ(t.set("b", {2}).error(), "b (bool) takes true/false (1/0), got 2");
-  EXPECT_EQ(t.set("tex", {-1}).error(), "tex (sampler2D) takes a texture unit >= 0, got -1");
+  EXPECT_EQ(t.set("tex", {-1}).error(), "tex (samplerCube) takes a texture unit >= 0, got -1");
   EXPECT_EQ(t.set("time", {1}).error(), "time is set by the app every frame and cannot be set here");
   EXPECT_TRUE(t.set("n", {-3}));
   EXPECT_TRUE(t.set("u", {3}));

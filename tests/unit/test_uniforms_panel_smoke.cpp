@@ -213,7 +213,7 @@ TEST_F(UniformsPanelSmoke, TheSyntheticTableCoversEveryWidgetKind) {
   EXPECT_EQ(widget("warp"), live::WidgetKind::Drag);
   EXPECT_EQ(widget("offsets"), live::WidgetKind::Drag);
   EXPECT_EQ(widget("useNormalMap"), live::WidgetKind::Checkbox);
-  EXPECT_EQ(widget("noiseTex"), live::WidgetKind::Sampler);
+  EXPECT_EQ(widget("noiseTex"), live::WidgetKind::Texture);  // a sampler2D of the shader's own
   EXPECT_EQ(widget("mvp"), live::WidgetKind::ReadOnly);
   EXPECT_EQ(widget("secretKnob"), live::WidgetKind::Hidden);
   const auto* unused = table.find("unusedGain");
@@ -247,7 +247,9 @@ TEST_F(UniformsPanelSmoke, LabelsReadOnlyAndUnusedUniformsShowAsText) {
     EXPECT_NE(text.find(expected), std::string::npos) << "'" << expected << "' is not on the panel:\n" << text;
   }
   EXPECT_NE(text.find("mvp  set by the app"), std::string::npos) << "mvp should be shown read-only:\n" << text;
-  EXPECT_NE(text.find("noiseTex  unit 3"), std::string::npos) << "a sampler shows its texture unit:\n" << text;
+  // Without the window's slot drawer a texture slot shows the unit it has,
+  // the first one after the app's normal map and probe.
+  EXPECT_NE(text.find("noiseTex  unit 2"), std::string::npos) << "a sampler shows its texture unit:\n" << text;
   EXPECT_NE(text.find("unused: declared in test.frag:12"), std::string::npos)
       << "the unused uniform should say where it is declared:\n"
       << text;
