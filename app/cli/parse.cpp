@@ -80,8 +80,10 @@ void addSize(CLI::App& app, const std::string& name, Size& size, const std::stri
 
 void addUniformOverrides(CLI::App& app, UniformOverrides& u) {
   app.add_option("--preset", u.preset, "uniform values from a JSON preset (default: FRAG.preset.json if it exists)");
-  app.add_option("--set", u.sets, "set a uniform, e.g. --set materialDiffuse=1,0,0 (repeatable; after the preset)")
-      ->type_name("NAME=V[,V...]")
+  app.add_option("--set", u.sets,
+                 "set a uniform, e.g. --set materialDiffuse=1,0,0, or bind an image to a sampler2D, e.g. --set "
+                 "wood=wood.png (repeatable; after the preset)")
+      ->type_name("NAME=V[,V...]|NAME=FILE")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 

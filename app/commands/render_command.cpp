@@ -1,5 +1,6 @@
 #include "commands/render_command.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "cli/exit_codes.h"
@@ -26,12 +27,23 @@ void say(const std::string& message) {
 // The job's uniform values: from the record's JSON, or from --preset/--set
 // (and FRAG.preset.json beside the shader). Every problem is said; any one
 // of them means the picture would not be the one asked for.
-bool applyUniforms(const RenderJob& job, live::ShaderSession& shaders) {
-  const std::vector<std::string> problems =
-      job.uniformsWhere.empty() ? applyUniformOverrides(job.overrides, shaders)
-                                : live::applyPresetJson(job.uniforms, job.uniformsWhere, shaders.uniforms()).problems;
-  for (const auto& problem : problems) say(problem);
-  return problems.empty();
+bool applyUniforms(const RenderJob& job, live::SceneSession& session) {
+  OverrideOutcome outcome;
+  if (job.uniformsWhere.empty()) {
+    outcome = applyUniformOverrides(job.overrides, session);
+  } else {
+    outcome.problems = live::applyPresetJson(job.uniforms, job.uniformsWhere, session.shaders().uniforms()).problems;
+    bindTextureChoices(job.textures, job.uniformsWhere, session, outcome);
+  }
+  // A @texture default that did not load, and no --set replaced it.
+  for (const auto& error : session.userTextureErrors()) {
+    const bool said = std::any_of(outcome.problems.begin(), outcome.problems.end(),
+                                  [&](const std::string& p) { return p.ends_with(error); });
+    if (!said) outcome.problems.push_back(error);
+  }
+  for (const auto& warning : outcome.warnings) say("warning: " + warning);
+  for (const auto& problem : outcome.problems) say(problem);
+  return outcome.problems.empty();
 }
 
 int renderStill(const cli::RenderOptions& options, const exporting::ExportSource& source, const RenderJob& job) {
@@ -109,8 +121,8 @@ int runRender(const cli::RenderOptions& options) {
   }
   // A batch job must not make a wrong picture and succeed: a uniform value
   // that does not apply is exit 2 with no image, as a bad option is.
-  if (!applyUniforms(*job, shaders)) {
-    say("the uniform values above could not all be applied; no image written");
+  if (!applyUniforms(*job, *session)) {
+    say("the uniform values and images above could not all be applied; no image written");
     return cli::kExitInput;
   }
 

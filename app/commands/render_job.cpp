@@ -102,6 +102,9 @@ Result<RenderJob> jobFromImage(const cli::RenderOptions& options) {
   file("light probe", job.files.lightProbe);
   file("normal map", job.files.normalMap);
   if (record->scene.mesh == MeshKind::Obj) file("mesh", job.files.mesh);
+  for (const exporting::FileRecord& f : record->files)
+    if (const auto uniform = exporting::textureUniformOf(f.role); !uniform.empty())
+      job.textures.push_back({uniform, f.path, {}});  // changedSources already says when it changed
   if (!missing.empty()) return fail(missing);
   if (!outside.empty())
     return fail(image + " names files outside its own folder and the current folder; none was read:\n" + outside +

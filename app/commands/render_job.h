@@ -13,6 +13,7 @@
 #include "cli/options.h"
 #include "commands/stream_copies.h"
 #include "live/scene_session.h"
+#include "uniforms/preset.h"
 
 namespace ps::commands {
 
@@ -26,6 +27,9 @@ struct RenderJob {
   std::string uniforms;
   std::string uniformsWhere;
   cli::UniformOverrides overrides;
+  // From an image: the texture slots its record names (files with the role
+  // "texture NAME"), bound after the uniform values.
+  std::vector<live::TextureChoice> textures;
   // Sources that differ from what the image was made from: said, not fatal.
   std::vector<std::string> warnings;
   // From an image: where each file was found ("fragment shader

@@ -264,11 +264,12 @@ const FileRecord* SceneRecord::find(std::string_view role) const {
   return nullptr;
 }
 
-std::string hashText(std::string_view bytes) {
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(live::contentHash(bytes)));
-  return std::string("fnv1a64:") + hex;
+std::string textureUniformOf(std::string_view role) {
+  constexpr std::string_view prefix = "texture ";
+  return role.starts_with(prefix) ? std::string(role.substr(prefix.size())) : std::string();
 }
+
+std::string hashText(std::string_view bytes) { return live::contentHashText(bytes); }
 
 FileRecord recordFile(std::string role, const fs::path& file) {
   FileRecord out;
@@ -304,6 +305,12 @@ SceneRecord captureScene(const live::SceneSession& session, std::string program,
   // picture was made from.
   if (scene.mesh == MeshKind::Obj && !session.files().mesh.empty())
     record.files.push_back(recordFile("mesh", absoluteNormal(session.files().mesh)));
+  // The images in the shader's own texture slots, in the panel's order.
+  for (const live::UniformEntry& e : session.shaders().uniforms().entries()) {
+    const live::UserTexture* slot = e.widget == live::WidgetKind::Texture ? session.userTextures().find(e.name) : nullptr;
+    if (slot != nullptr && !slot->file.empty() && slot->texture)
+      record.files.push_back(recordFile("texture " + e.name, absoluteNormal(slot->file)));
+  }
   record.uniforms = live::presetJson(session.shaders().uniforms());
   record.scene = scene;
   // The plane drawn is the session's, whatever the caller thought it was.

@@ -23,7 +23,9 @@ namespace ps::exporting {
 inline constexpr const char* kSceneRecordKey = "ProgrammableShading:scene";
 
 struct FileRecord {
-  std::string role;  // "vertex shader", "fragment shader", "include", "light probe", "normal map", "mesh"
+  // "vertex shader", "fragment shader", "include", "light probe", "normal
+  // map", "mesh", or "texture NAME": the image in sampler2D NAME's slot.
+  std::string role;
   std::string path;  // absolute, or as stored in an image (record_paths.h)
   std::string hash;  // "fnv1a64:" + 16 lowercase hex digits of live::contentHash; empty if unreadable
 };
@@ -41,6 +43,9 @@ struct SceneRecord {
 
   const FileRecord* find(std::string_view role) const;
 };
+
+// "texture wood" -> "wood"; empty for any other role.
+std::string textureUniformOf(std::string_view role);
 
 // The hash FileRecord::hash holds for these bytes.
 std::string hashText(std::string_view bytes);

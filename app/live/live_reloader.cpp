@@ -28,6 +28,7 @@ void LiveReloader::updateWatchSet() {
   files.push_back(scene_.texturePath(TextureSlot::NormalMap));
   files.push_back(scene_.texturePath(TextureSlot::LightProbe));
   if (!scene_.files().mesh.empty()) files.push_back(scene_.files().mesh);
+  for (const UserTexture* slot : scene_.userTextures().withFiles()) files.push_back(slot->file);
   for (const auto& e : extra_) files.push_back(e);
   watcher_.setWatched(files);
 }
@@ -66,6 +67,7 @@ ReloadStep LiveReloader::poll() {
         step.textureErrors.push_back(loaded.error());
       }
     }
+    if (e.exists) reloadUserTextures(e.path, step);
   }
   // A mesh file is written in one go by most tools, but a burst may still
   // bring several events: it is read once, after all of them.
@@ -85,14 +87,50 @@ ReloadStep LiveReloader::poll() {
     scene_.shaders().reload(trigger, *firstShaderEvent, BuildCause::Edit);
     step.shadersRebuilt = true;
     if (scene_.shaders().dependencies() != before) updateWatchSet();
+    afterBuild(&step);
   }
   return step;
+}
+
+void LiveReloader::reloadUserTextures(const std::filesystem::path& changed, ReloadStep& step) {
+  std::vector<std::string> names;
+  for (const UserTexture* slot : scene_.userTextures().withFiles())
+    if (samePath(changed, slot->file)) names.push_back(slot->uniform);
+  for (const auto& name : names) {
+    if (auto loaded = scene_.reloadUserTexture(name); loaded) {
+      step.texturesReloaded.push_back(changed);
+    } else {
+      step.userTextureErrors.push_back(loaded.error());
+    }
+  }
+}
+
+void LiveReloader::afterBuild(ReloadStep* step) {
+  std::vector<std::filesystem::path> before;
+  for (const UserTexture* slot : scene_.userTextures().withFiles()) before.push_back(slot->file);
+  auto errors = scene_.syncUserTextures();
+  if (step != nullptr) step->userTextureErrors.insert(step->userTextureErrors.end(), errors.begin(), errors.end());
+  std::vector<std::filesystem::path> after;
+  for (const UserTexture* slot : scene_.userTextures().withFiles()) after.push_back(slot->file);
+  if (after != before) updateWatchSet();
+}
+
+Status LiveReloader::setUserTexture(const std::string& uniform, const std::filesystem::path& file) {
+  auto status = scene_.bindUserTexture(uniform, file);
+  if (status) updateWatchSet();
+  return status;
+}
+
+void LiveReloader::clearUserTexture(const std::string& uniform) {
+  scene_.clearUserTexture(uniform);
+  updateWatchSet();
 }
 
 void LiveReloader::setShaderSources(const ProgramSources& sources) {
   scene_.shaders().setSources(sources);
   scene_.shaders().reload("opened " + sources.vertex.filename().string() + " + " + sources.fragment.filename().string());
   updateWatchSet();
+  afterBuild(nullptr);
 }
 
 Status LiveReloader::setTextureFile(TextureSlot slot, const std::filesystem::path& file) {
@@ -110,6 +148,7 @@ Status LiveReloader::setMeshFile(const std::filesystem::path& file) {
 void LiveReloader::rebuildNow(const std::string& why) {
   scene_.shaders().reload(why);
   updateWatchSet();
+  afterBuild(nullptr);
 }
 
 }  // namespace ps::live

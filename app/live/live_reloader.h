@@ -19,6 +19,10 @@ struct ReloadStep {
   std::vector<std::filesystem::path> deletedFiles;     // watched files that are gone
   std::vector<std::string> textureErrors;              // an image that failed to reload (old one kept)
   std::vector<std::filesystem::path> texturesReloaded;
+  // A texture slot's image (a sampler2D of the shader's own) that failed to
+  // load, after a change or a build; SceneSession::userTextureErrors() keeps
+  // saying so until it loads.
+  std::vector<std::string> userTextureErrors;
   // The OBJ file changed: loaded again (meshReloaded, with what it lacks in
   // meshWarnings), or not, the old mesh kept and the reason in meshError.
   bool meshReloaded = false;
@@ -44,11 +48,19 @@ class LiveReloader {
   // Draws another OBJ file and watches it instead; on failure the old one
   // stays (SceneSession::setMeshFile).
   Status setMeshFile(const std::filesystem::path& file);
+  // Binds an image to a shader's sampler2D (its texture slot) and watches
+  // it; on failure the slot keeps what it showed (SceneSession::bindUserTexture).
+  Status setUserTexture(const std::string& uniform, const std::filesystem::path& file);
+  void clearUserTexture(const std::string& uniform);
   // Rebuilds now, as the reload button does.
   void rebuildNow(const std::string& why);
 
  private:
   void updateWatchSet();
+  // After a build: the texture slots follow the table; errors of their
+  // @texture defaults go into step (when given) and the watch set follows.
+  void afterBuild(ReloadStep* step);
+  void reloadUserTextures(const std::filesystem::path& changed, ReloadStep& step);
   bool isShaderDependency(const std::filesystem::path& p) const;
 
   SceneSession& scene_;

@@ -7,6 +7,7 @@
 #include "render/plane.h"
 #include "render/shapes.h"
 #include "render/teapot.h"
+#include "watch/content_hash.h"
 
 namespace ps::live {
 
@@ -26,7 +27,8 @@ GLenum wrapFor(TextureSlot slot) { return slot == TextureSlot::NormalMap ? GL_RE
 SceneSession::SceneSession(SceneFiles files, ImageLoader loadImage, FileReader shaderReader)
     : files_(std::move(files)),
       loadImage_(std::move(loadImage)),
-      shaders_({files_.vertex, files_.fragment, std::move(shaderReader)}) {}
+      shaders_({files_.vertex, files_.fragment, std::move(shaderReader)}),
+      userTextures_(loadImage_) {}
 
 Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader loadImage) {
   SceneSession s(config.files, std::move(loadImage), config.shaderReader);
@@ -50,6 +52,7 @@ Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader l
   if (!s.files_.mesh.empty())
     if (auto loaded = s.reloadMesh(); !loaded) return Error{loaded.error()};
   s.shaders_.reload("start");
+  (void)s.syncUserTextures();  // a default that did not load is in userTextureErrors()
   return s;
 }
 
@@ -97,6 +100,61 @@ Status SceneSession::setTextureFile(TextureSlot slot, const std::filesystem::pat
     return loaded;
   }
   return {};
+}
+
+void SceneSession::refreshUserBindings() {
+  textures_.user = userTextures_.bindings(shaders_.uniforms());
+  ++texturesRevision_;
+}
+
+std::vector<std::string> SceneSession::syncUserTextures() {
+  auto errors = userTextures_.sync(shaders_.uniforms());
+  refreshUserBindings();
+  return errors;
+}
+
+Status SceneSession::bindUserTexture(const std::string& uniform, const std::filesystem::path& file) {
+  const UniformEntry* e = shaders_.uniforms().find(uniform);
+  if (e == nullptr) return fail("no uniform named '" + uniform + "' in this shader");
+  if (e->appFed && e->typeName == "sampler2D")
+    return fail(uniform + " is the app's sampler: its image is the " +
+                (uniform == "normalMap" ? std::string("NORMALMAP argument") : std::string("LIGHTPROBE argument")) +
+                " (the Textures section in the window)");
+  if (e->widget != WidgetKind::Texture)
+    return fail(uniform + " is a " + describeType(*e) + ", not a sampler2D: only a sampler2D takes an image file");
+  auto bound = userTextures_.bind(uniform, file);
+  refreshUserBindings();
+  return bound;
+}
+
+void SceneSession::clearUserTexture(const std::string& uniform) {
+  userTextures_.clear(uniform);
+  refreshUserBindings();
+}
+
+Status SceneSession::reloadUserTexture(const std::string& uniform) {
+  auto loaded = userTextures_.reload(uniform);
+  refreshUserBindings();
+  return loaded;
+}
+
+std::vector<std::string> SceneSession::userTextureErrors() const {
+  std::vector<std::string> out;
+  for (const UniformEntry& e : shaders_.uniforms().entries()) {
+    if (e.widget != WidgetKind::Texture) continue;
+    const UserTexture* slot = userTextures_.find(e.name);
+    if (slot != nullptr && !slot->error.empty()) out.push_back(slot->error);
+  }
+  return out;
+}
+
+std::vector<TextureChoice> SceneSession::textureChoices() const {
+  std::vector<TextureChoice> out;
+  for (const UniformEntry& e : shaders_.uniforms().entries()) {
+    const UserTexture* slot = e.widget == WidgetKind::Texture ? userTextures_.find(e.name) : nullptr;
+    if (slot != nullptr && !slot->file.empty()) out.push_back({e.name, slot->file, fileHashText(slot->file)});
+  }
+  return out;
 }
 
 const std::filesystem::path& SceneSession::texturePath(TextureSlot slot) const {

@@ -12,6 +12,8 @@
 #include "base/result.h"
 #include "base/scene_state.h"
 #include "live/shader_session.h"
+#include "live/user_textures.h"
+#include "uniforms/preset.h"
 #include "render/gpu_mesh.h"
 #include "base/image.h"
 #include "render/scene_textures.h"
@@ -20,10 +22,6 @@ namespace ps::live {
 
 using MeshKind = ps::MeshKind;  // the scene value's (base/scene_state.h)
 enum class TextureSlot { NormalMap, LightProbe };
-
-// Decoding image files needs an image library, which this layer must not
-// link; the caller passes one in (app/io's loadImage).
-using ImageLoader = std::function<Result<ps::Image>(const std::filesystem::path&)>;
 
 struct SceneFiles {
   std::filesystem::path vertex;
@@ -77,7 +75,28 @@ class SceneSession {
   // the one it last drew (live/scene_redraw.h).
   std::uint64_t texturesRevision() const { return texturesRevision_; }
 
+  // The shader's own sampler2D slots (live/user_textures.h). After every
+  // build of shaders() the slots follow the uniform table: load() and the
+  // LiveReloader call syncUserTextures, which returns the errors of the
+  // @texture defaults it loaded.
+  std::vector<std::string> syncUserTextures();
+  // Binds an image to a sampler2D uniform; fails in words when the name is
+  // no texture slot of this shader or the file does not load (the slot then
+  // keeps what it showed).
+  Status bindUserTexture(const std::string& uniform, const std::filesystem::path& file);
+  void clearUserTexture(const std::string& uniform);
+  Status reloadUserTexture(const std::string& uniform);
+  const UserTextures& userTextures() const { return userTextures_; }
+  // Why each slot of the table that names a file has no good image now, one
+  // line each ("wood: cannot read wood.png: ..."); empty when all loaded.
+  std::vector<std::string> userTextureErrors() const;
+  // The slots of the table that show an image, with each file's hash now:
+  // what a preset saves.
+  std::vector<TextureChoice> textureChoices() const;
+
  private:
+  void refreshUserBindings();
+
   SceneSession(SceneFiles files, ImageLoader loadImage, FileReader shaderReader);
   SceneFiles files_;
   ImageLoader loadImage_;
@@ -89,6 +108,7 @@ class SceneSession {
   std::vector<std::string> meshWarnings_;
   std::uint64_t meshRevision_ = 0;
   render::SceneTextures textures_;
+  UserTextures userTextures_;
   int planeQuads_ = 0;
   std::uint64_t texturesRevision_ = 0;
 };

@@ -1,5 +1,6 @@
 #include "ui/window_command.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "cli/exit_codes.h"
@@ -46,9 +47,13 @@ int runWindow(const cli::WindowOptions& options) {
   // A shader being edited is the one likely to hold an endless loop for a
   // moment (shader/loop_guard.h); the opening build is left as written.
   session->shaders().setLoopGuardForEdits(live::LoopGuardOptions{});
-  for (const auto& problem : commands::applyUniformOverrides(options.uniforms, session->shaders())) {
-    std::cerr << "ProgrammableShading: " << problem << "\n";
-  }
+  // In the window a value or image that does not apply is a warning: the
+  // session goes on, and the Log says it again.
+  const commands::OverrideOutcome overrides = commands::applyUniformOverrides(options.uniforms, *session);
+  std::vector<std::string> startWarnings = overrides.problems;
+  startWarnings.insert(startWarnings.end(), overrides.warnings.begin(), overrides.warnings.end());
+  for (const auto& w : startWarnings) std::cerr << "ProgrammableShading: warning: " << w << "\n";
+  for (const auto& e : session->userTextureErrors()) std::cerr << "ProgrammableShading: warning: " << e << "\n";
   FrameOptions frames;
   frames.mesh = options.mesh;
   frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
@@ -61,6 +66,12 @@ int runWindow(const cli::WindowOptions& options) {
     frames.log = std::move(*log);
   }
   IdeApp app(*window, *session, watcher, options.samples, std::move(frames));
+  // A slot's own error is in the Log already (as "texture"); the rest is said there once.
+  const auto slotErrors = session->userTextureErrors();
+  for (auto& w : startWarnings) {
+    const bool slotSaysIt = std::any_of(slotErrors.begin(), slotErrors.end(), [&](const std::string& e) { return w.ends_with(e); });
+    if (!slotSaysIt) app.addWarning(std::move(w));
+  }
   for (const auto& place : options.edits) {
     if (auto opened = app.edit(place.file, place.line, place.column); !opened)
       std::cerr << "ProgrammableShading: --edit: " << opened.error() << "\n";
