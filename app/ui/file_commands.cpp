@@ -7,6 +7,7 @@
 
 #include "cli/data_paths.h"
 #include "ui/config_files.h"
+#include "ui/texture_slot.h"
 #include "ui/uniforms_panel.h"
 #include "watch/atomic_write.h"
 #include "watch/text_file.h"
@@ -162,6 +163,7 @@ void FileCommands::handleDrops(Workspace& ws, const DropTargets& targets) {
       switch (step.what) {
         case DropStep::What::OpenInEditor: openInEditor(ws, step.file); break;
         case DropStep::What::SetTexture: loadTextureField(ws, step.textureField, step.file.string()); break;
+        case DropStep::What::SetUserTexture: loadUserTexture(ws, step.uniform, step.file.string()); break;
         case DropStep::What::SetMesh: useAsMesh(ws, step.file); break;
         case DropStep::What::Message: addMessage(step.message); break;
       }
@@ -176,6 +178,15 @@ void FileCommands::browseForStage(const Workspace& ws, bool vertex) {
   dialog_.startOpen((vertex ? sources.vertex : sources.fragment).parent_path(), kShaderFilter);
 }
 
+void FileCommands::browseForTexture(const Workspace& ws, const std::string& uniform) {
+  purpose_ = Purpose::Texture;
+  textureUniform_ = uniform;
+  const live::UserTexture* slot = ws.scene.userTextures().find(uniform);
+  const fs::path now = slot != nullptr && !slot->file.empty() ? slot->file.parent_path()
+                                                              : ws.scene.shaders().sources().fragment.parent_path();
+  dialog_.startOpen(now.empty() ? startFolder(ws) : now, kImageFilter);
+}
+
 void FileCommands::chosen(Workspace& ws, const fs::path& file) {
   switch (purpose_) {
     case Purpose::Open: openInEditor(ws, file); break;
@@ -188,6 +199,7 @@ void FileCommands::chosen(Workspace& ws, const fs::path& file) {
       saveRecent();
       break;
     case Purpose::Mesh: useAsMesh(ws, file); break;
+    case Purpose::Texture: loadUserTexture(ws, textureUniform_, file.string()); break;
   }
 }
 

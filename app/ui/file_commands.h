@@ -28,6 +28,9 @@ class FileCommands {
   // The Shaders panel's "...": the Open dialog, whose choice becomes the
   // scene's vertex (or fragment) shader.
   void browseForStage(const Workspace& ws, bool vertex);
+  // A texture slot's Open...: the dialog, whose choice is bound to the
+  // sampler2D's slot.
+  void browseForTexture(const Workspace& ws, const std::string& uniform);
   // Draws the dialog and the messages; call once a frame after the panels.
   void draw(Workspace& ws);
 
@@ -45,7 +48,7 @@ class FileCommands {
   const RecentFiles& recent() const { return recent_; }
 
  private:
-  enum class Purpose { Open, NewVertex, NewFragment, StageVertex, StageFragment, Mesh };
+  enum class Purpose { Open, NewVertex, NewFragment, StageVertex, StageFragment, Mesh, Texture };
   struct QueuedDrop {
     std::vector<std::filesystem::path> files;
     float x = 0, y = 0;
@@ -62,6 +65,7 @@ class FileCommands {
 
   FileDialog dialog_;
   Purpose purpose_ = Purpose::Open;
+  std::string textureUniform_;  // Purpose::Texture: whose slot
   RecentFiles recent_;
   std::optional<std::filesystem::path> recentFile_;  // where the list is kept; unset: not kept
   std::vector<std::string> messages_;

@@ -18,10 +18,19 @@ DropKind classifyDrop(const std::filesystem::path& file) {
 
 namespace {
 
-std::optional<std::size_t> fieldUnder(float x, float y, const DropTargets& targets) {
+// Where an image dropped at x, y goes: a field (its index) or a slot (its
+// uniform's name).
+struct Target {
+  std::size_t field = 0;
+  std::string uniform;
+};
+
+std::optional<Target> targetUnder(float x, float y, const DropTargets& targets) {
   for (std::size_t i = 0; i < targets.textureFields.size(); ++i) {
-    if (targets.textureFields[i] && targets.textureFields[i]->contains(x, y)) return i;
+    if (targets.textureFields[i] && targets.textureFields[i]->contains(x, y)) return Target{i, {}};
   }
+  for (const auto& [uniform, rect] : targets.textureSlots)
+    if (rect.contains(x, y)) return Target{0, uniform};
   return std::nullopt;
 }
 
@@ -34,20 +43,21 @@ DropStep message(const std::filesystem::path& file, std::string why) {
 std::vector<DropStep> routeDrop(const std::vector<std::filesystem::path>& files, float x, float y,
                                 const DropTargets& targets) {
   std::vector<DropStep> steps;
-  const auto field = fieldUnder(x, y, targets);
+  const auto field = targetUnder(x, y, targets);
   bool fieldTaken = false;
   for (const auto& file : files) {
     switch (classifyDrop(file)) {
       case DropKind::Shader: steps.push_back({DropStep::What::OpenInEditor, file, 0, {}}); break;
       case DropKind::Image:
         if (field && !fieldTaken) {
-          steps.push_back({DropStep::What::SetTexture, file, *field, {}});
+          if (field->uniform.empty()) steps.push_back({DropStep::What::SetTexture, file, field->field, {}});
+          else steps.push_back({DropStep::What::SetUserTexture, file, 0, {}, field->uniform});
           fieldTaken = true;
         } else if (field) {
           steps.push_back(message(file, "not loaded: a texture field takes one image, and another was dropped first"));
         } else {
-          steps.push_back(message(file, "is an image; drop it on the normal map or light probe field (Uniforms "
-                                        "panel, Textures) to use it there"));
+          steps.push_back(message(file, "is an image; drop it on a sampler2D's texture slot, or on the normal map or "
+                                        "light probe field (Uniforms panel, Textures), to use it there"));
         }
         break;
       case DropKind::Mesh: steps.push_back({DropStep::What::SetMesh, file, 0, {}}); break;

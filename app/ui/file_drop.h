@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ps::ui {
@@ -19,22 +20,26 @@ struct ScreenRect {
   bool contains(float x, float y) const { return x >= minX && x < maxX && y >= minY && y < maxY; }
 };
 
-// Where the Uniforms panel drew its normal-map and light-probe fields this
-// frame (ui/uniforms_panel.cpp fills it); unset where they are not shown.
+// Where the Uniforms panel drew its normal-map and light-probe fields and
+// the texture slots of the shader's own sampler2D uniforms this frame
+// (ui/uniforms_panel.cpp, ui/texture_slot.cpp fill it); unset or absent
+// where they are not shown.
 struct DropTargets {
   std::array<std::optional<ScreenRect>, 2> textureFields;
+  std::vector<std::pair<std::string, ScreenRect>> textureSlots;  // uniform, where
 };
 
 struct DropStep {
-  enum class What { OpenInEditor, SetTexture, SetMesh, Message } what = What::Message;
+  enum class What { OpenInEditor, SetTexture, SetUserTexture, SetMesh, Message } what = What::Message;
   std::filesystem::path file;
   std::size_t textureField = 0;  // SetTexture: 0 normal map, 1 light probe
   std::string message;           // Message: what happened to file, in words
+  std::string uniform = {};      // SetUserTexture: the sampler2D whose slot takes it
 };
 
 // x, y: where the pointer was, in window coordinates. Shaders open in the
-// editor wherever they land; an image over a texture field is loaded there
-// (one per field); an OBJ file becomes the mesh drawn (the last one dropped,
+// editor wherever they land; an image over a texture field or slot is
+// loaded there (one per field); an OBJ file becomes the mesh drawn (the last one dropped,
 // if several); everything else becomes a message that says why not.
 std::vector<DropStep> routeDrop(const std::vector<std::filesystem::path>& files, float x, float y,
                                 const DropTargets& targets);

@@ -41,6 +41,8 @@ IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::Fi
 
 IdeApp::~IdeApp() { window_.setInputHandler(nullptr); }
 
+void IdeApp::addWarning(std::string text) { ws_.warnings.push_back(std::move(text)); }
+
 Status IdeApp::edit(const std::filesystem::path& file, int line, int column) {
   std::string why;
   if (ws_.open(file, &why) == nullptr) return fail(why);
@@ -217,6 +219,14 @@ void IdeApp::writeItemMap() {
   itemMap_->state("mesh", std::string("kind=") + std::string(meshName(ws_.mesh)) +
                              " revision=" + std::to_string(scene_.meshRevision()) +
                              " failed=" + std::to_string(ws_.meshFailed));
+  for (const auto& e : scene_.shaders().uniforms().entries()) {
+    if (e.widget != live::WidgetKind::Texture) continue;
+    const live::UserTexture* slot = scene_.userTextures().find(e.name);
+    itemMap_->state("texture " + e.name,
+                    "file=" + (slot != nullptr ? slot->file.filename().string() : std::string()) +
+                        " revision=" + std::to_string(scene_.texturesRevision()) +
+                        " error=" + std::to_string(slot != nullptr && !slot->error.empty()));
+  }
   const auto& shaders = scene_.shaders();
   int errors = 0;
   for (const auto& d : shaders.lastOutcome().diagnostics) errors += d.severity == live::Severity::Error;
@@ -346,6 +356,10 @@ void IdeApp::drawPanels() {
   if (const auto request = drawShadersPanel(ws_); request != ShadersPanelRequest::None)
     files_.browseForStage(ws_, request == ShadersPanelRequest::BrowseVertex);
   drawRightColumnTabs();
+  if (ws_.textureBrowse) {
+    files_.browseForTexture(ws_, *ws_.textureBrowse);
+    ws_.textureBrowse.reset();
+  }
   ws_.codeFont = imgui_.codeFont();
   drawEditorPanel(ws_);
   drawStatusBar(stats_, {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs()},

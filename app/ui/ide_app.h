@@ -53,6 +53,8 @@ class IdeApp final : public platform::InputHandler {
   // Opens a file in the editor with the keyboard at line:column (1-based;
   // 0: the start), as --edit asks.
   Status edit(const std::filesystem::path& file, int line, int column);
+  // A warning for the Log (a --set that did not apply, say).
+  void addWarning(std::string text);
   int run();
 
   // The window's raw events, ahead of ImGui's per-frame view of them.

@@ -42,7 +42,9 @@ std::string counts(const std::vector<live::Diagnostic>& diagnostics) {
 
 void drawDiagnostics(Workspace& ws) {
   const auto& diagnostics = ws.scene.shaders().lastOutcome().diagnostics;
-  if (diagnostics.empty() && ws.imageErrors.empty() && ws.meshMessages.empty()) {
+  const std::vector<std::string> textureErrors = ws.scene.userTextureErrors();
+  if (diagnostics.empty() && ws.imageErrors.empty() && ws.meshMessages.empty() && textureErrors.empty() &&
+      ws.warnings.empty()) {
     ImGui::TextDisabled("No messages: the last build was clean.");
     return;
   }
@@ -91,6 +93,17 @@ void drawDiagnostics(Workspace& ws) {
     ImGui::TableSetColumnIndex(4);
     ImGui::TextWrapped("%s", e.c_str());
   }
+  // A texture slot's image that does not load: the shader reads its last
+  // good image (or black) meanwhile, so it is a warning.
+  const auto warningRow = [](const char* what, const std::string& text) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextColored(severityColour(live::Severity::Warning), "%s", what);
+    ImGui::TableSetColumnIndex(4);
+    ImGui::TextWrapped("%s", text.c_str());
+  };
+  for (const auto& e : textureErrors) warningRow("texture", e);
+  for (const auto& w : ws.warnings) warningRow("warning", w);
   // The OBJ file's: an error (it did not load) or a warning (what it lacks).
   for (const auto& m : ws.meshMessages) {
     ImGui::TableNextRow();

@@ -4,11 +4,13 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <utility>
 
 #include "uniforms/preset.h"
 #include "ui/dock_layout.h"
+#include "ui/texture_slot.h"
 #include "ui/time_panel.h"
 #include "ui/uniform_widgets.h"
 
@@ -27,14 +29,17 @@ std::string valueText(const live::UniformEntry& e) {
 }
 
 // One uniform: its widget(s), a reset button, and why it is greyed out.
-bool drawEntry(live::UniformTable& table, const live::UniformEntry& e) {
+bool drawEntry(live::UniformTable& table, const live::UniformEntry& e, const TextureSlotDrawer& textureSlot) {
   if (e.widget == live::WidgetKind::Hidden) return false;
   ImGui::PushID(e.name.c_str());
   bool changed = false;
   if (!e.active) ImGui::BeginDisabled();
-  if (e.widget == live::WidgetKind::ReadOnly || e.widget == live::WidgetKind::Sampler) {
-    ImGui::Text("%s  %s", e.label.c_str(), e.widget == live::WidgetKind::Sampler ? ("unit " + valueText(e)).c_str()
-                                                                                 : "set by the app");
+  const bool slot = e.widget == live::WidgetKind::Texture;
+  if (slot && textureSlot) {
+    changed |= textureSlot(e);
+  } else if (e.widget == live::WidgetKind::ReadOnly || e.widget == live::WidgetKind::Sampler || slot) {
+    ImGui::Text("%s  %s", e.label.c_str(), e.widget != live::WidgetKind::ReadOnly ? ("unit " + valueText(e)).c_str()
+                                                                                  : "set by the app");
   } else {
     std::vector<double> values = e.value;
     const bool fold = e.isArray && e.arraySize > 1;
@@ -65,7 +70,7 @@ bool drawPresets(Workspace& ws) {
   ImGui::SameLine();
   bool changed = false;
   if (ImGui::Button("Save")) {
-    auto saved = live::savePreset(ws.presetField.text, shaders.uniforms());
+    auto saved = live::savePreset(ws.presetField.text, shaders.uniforms(), ws.scene.textureChoices());
     ws.presetField.error = saved ? "saved " + ws.presetField.text : saved.error();
   }
   ImGui::SameLine();
@@ -73,6 +78,9 @@ bool drawPresets(Workspace& ws) {
     const auto loaded = live::loadPreset(ws.presetField.text, shaders.uniforms());
     ws.presetField.error.clear();
     for (const auto& p : loaded.problems) ws.presetField.error += p + "\n";
+    for (const auto& t : loaded.textures)
+      if (auto bound = ws.reloader.setUserTexture(t.uniform, t.file); !bound)
+        ws.presetField.error += ws.presetField.text + ": " + bound.error() + "\n";
     if (ws.presetField.error.empty()) ws.presetField.error = "loaded " + std::to_string(loaded.applied.size()) + " values";
     changed = true;
   }
@@ -123,7 +131,8 @@ void drawTextures(Workspace& ws, DropTargets* drops) {
 
 }  // namespace
 
-bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, bool shaderUsesTime) {
+bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, bool shaderUsesTime,
+                         const TextureSlotDrawer& textureSlot) {
   bool changed = false;
   // Leave room for each widget's label and its reset button.
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
@@ -135,7 +144,7 @@ bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, boo
       timeShown = true;
     }
     for (const auto& e : table.entries()) {
-      if (e.group == group) changed |= drawEntry(table, e);
+      if (e.group == group) changed |= drawEntry(table, e, textureSlot);
     }
   }
   // The clock is there even for a shader that ignores it, so it can be
@@ -157,7 +166,12 @@ bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drop
   bool changed = false;
   if (ImGui::Begin(panel::kUniforms, nullptr, ImGuiWindowFlags_NoCollapse)) {
     auto& shaders = ws.scene.shaders();
-    changed |= drawUniformControls(shaders.uniforms(), time, shaders.program().has("time"));
+    const std::uint64_t before = ws.scene.texturesRevision();
+    changed |= drawUniformControls(shaders.uniforms(), time, shaders.program().has("time"),
+                                   [&](const live::UniformEntry& e) {
+                                     drawTextureSlot(ws, e, drops);
+                                     return ws.scene.texturesRevision() != before;
+                                   });
     if (ImGui::CollapsingHeader("Textures")) drawTextures(ws, drops);
     if (ImGui::CollapsingHeader("Presets")) changed |= drawPresets(ws);
   }

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <functional>
 #include <string>
 
 #include "live/time_control.h"
@@ -19,9 +20,13 @@ bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drop
 // it there and pressing Enter does; the field shows the outcome.
 void loadTextureField(Workspace& ws, std::size_t i, const std::string& file);
 
+// Draws a sampler2D's texture slot (ui/texture_slot.h); true when it changed.
+using TextureSlotDrawer = std::function<bool(const live::UniformEntry&)>;
+
 // The panel's body without the window or the presets: the groups of widgets
 // and the time controls. Needs only an ImGui frame, so it is testable with
-// ImGui's null backend.
-bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, bool shaderUsesTime);
+// ImGui's null backend. Without a drawer a texture slot shows its unit.
+bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, bool shaderUsesTime,
+                         const TextureSlotDrawer& textureSlot = {});
 
 }  // namespace ps::ui

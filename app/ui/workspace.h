@@ -48,6 +48,9 @@ struct Workspace {
   std::optional<std::size_t> activeTab;  // the tab the editor shows
   std::optional<std::size_t> closingTab;  // asked to close with unsaved edits: the panel asks first
   std::vector<std::string> imageErrors;
+  // What did not apply at the start (--set, --preset) or from the Uniforms
+  // panel's texture slots: Log warnings, the session goes on.
+  std::vector<std::string> warnings;
   live::MeshKind mesh = live::MeshKind::Plane;  // what the Viewport draws (Mesh menu, `t`, --mesh)
   // The OBJ file's problems: why it did not load, or what it lacks (a
   // warning); shown in the Log until it next loads.
@@ -57,6 +60,9 @@ struct Workspace {
   std::array<PathField, 2> stageFields;  // the Shaders panel's vertex and fragment paths
   PathField presetField;                 // the Uniforms panel's preset file
   std::array<PathField, 2> textureFields;  // normal map, light probe
+  // A texture slot's Open... was pressed: the File commands open the dialog
+  // for this sampler2D next.
+  std::optional<std::string> textureBrowse;
   ImFont* codeFont = nullptr;              // the editor's monospaced font (null: the UI's)
   std::string goToField;                   // the editor's Go to line box
   std::string goToError;
