@@ -66,7 +66,10 @@ void drawTextureSlot(Workspace& ws, const live::UniformEntry& e, DropTargets* dr
   ImGui::TextDisabled("%s%s%s", details.c_str(), details.empty() ? "" : "; ",
                       samplingText(e.annotation.sampling()).c_str());
   if (slot != nullptr && !slot->error.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
+    // At the visible edge: the column scrolls sideways, so its content edge
+    // would grow with the text instead of wrapping it.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    ImGui::PushTextWrapPos(ImGui::GetScrollX() + ImGui::GetWindowWidth() - style.WindowPadding.x - style.ScrollbarSize);
     ImGui::TextColored(kErrorColour, "%s", slot->error.c_str());
     ImGui::PopTextWrapPos();
   }

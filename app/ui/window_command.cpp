@@ -52,8 +52,16 @@ int runWindow(const cli::WindowOptions& options) {
   const commands::OverrideOutcome overrides = commands::applyUniformOverrides(options.uniforms, *session);
   std::vector<std::string> startWarnings = overrides.problems;
   startWarnings.insert(startWarnings.end(), overrides.warnings.begin(), overrides.warnings.end());
+  // A slot's own error (a @texture default that is missing, or what a --set
+  // above already said) is in the Log as "texture": said once here too.
+  const auto slotErrors = session->userTextureErrors();
+  const auto slotSays = [&](const std::string& w) {
+    return std::any_of(slotErrors.begin(), slotErrors.end(), [&](const std::string& e) { return w.ends_with(e); });
+  };
   for (const auto& w : startWarnings) std::cerr << "ProgrammableShading: warning: " << w << "\n";
-  for (const auto& e : session->userTextureErrors()) std::cerr << "ProgrammableShading: warning: " << e << "\n";
+  for (const auto& e : slotErrors)
+    if (std::none_of(startWarnings.begin(), startWarnings.end(), [&](const std::string& w) { return w.ends_with(e); }))
+      std::cerr << "ProgrammableShading: warning: " << e << "\n";
   FrameOptions frames;
   frames.mesh = options.mesh;
   frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
@@ -66,12 +74,8 @@ int runWindow(const cli::WindowOptions& options) {
     frames.log = std::move(*log);
   }
   IdeApp app(*window, *session, watcher, options.samples, std::move(frames));
-  // A slot's own error is in the Log already (as "texture"); the rest is said there once.
-  const auto slotErrors = session->userTextureErrors();
-  for (auto& w : startWarnings) {
-    const bool slotSaysIt = std::any_of(slotErrors.begin(), slotErrors.end(), [&](const std::string& e) { return w.ends_with(e); });
-    if (!slotSaysIt) app.addWarning(std::move(w));
-  }
+  for (auto& w : startWarnings)
+    if (!slotSays(w)) app.addWarning(std::move(w));
   for (const auto& place : options.edits) {
     if (auto opened = app.edit(place.file, place.line, place.column); !opened)
       std::cerr << "ProgrammableShading: --edit: " << opened.error() << "\n";
