@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "uniforms/preset.h"
+#include "watch/content_hash.h"
 #include "ui/dock_layout.h"
 #include "ui/texture_slot.h"
 #include "ui/time_panel.h"
@@ -78,10 +79,15 @@ bool drawPresets(Workspace& ws) {
     const auto loaded = live::loadPreset(ws.presetField.text, shaders.uniforms());
     ws.presetField.error.clear();
     for (const auto& p : loaded.problems) ws.presetField.error += p + "\n";
-    for (const auto& t : loaded.textures)
+    for (const auto& t : loaded.textures) {
       if (auto bound = ws.reloader.setUserTexture(t.uniform, t.file); !bound)
         ws.presetField.error += ws.presetField.text + ": " + bound.error() + "\n";
-    if (ws.presetField.error.empty()) ws.presetField.error = "loaded " + std::to_string(loaded.applied.size()) + " values";
+      else if (!t.hash.empty() && live::fileHashText(t.file) != t.hash)
+        ws.presetField.error += t.uniform + "'s image " + t.file.string() + " has changed since the preset was saved\n";
+    }
+    if (ws.presetField.error.empty())
+      ws.presetField.error = "loaded " + std::to_string(loaded.applied.size()) + " values" +
+                             (loaded.textures.empty() ? "" : " and " + std::to_string(loaded.textures.size()) + " images");
     changed = true;
   }
   if (!ws.presetField.error.empty()) ImGui::TextWrapped("%s", ws.presetField.error.c_str());

@@ -86,8 +86,9 @@ TEST_F(TextureCommand, SetBindsAnImageAndTheRecordDrawsItAgain) {
   EXPECT_NE(record.find("\"path\": \"four.png\""), std::string::npos) << "relative to the image:\n" << record;
   EXPECT_NE(record.find("fnv1a64:"), std::string::npos) << record;
 
+  // The shaders and images of the fragment-alone mode are the program's, outside the image's folder.
   const auto again = runProgram({"render", "--from-image", (dir_ / "out.png").string(), "--out",
-                                 (dir_ / "again.png").string()});
+                                 (dir_ / "again.png").string(), "--allow-outside-paths"});
   ASSERT_EQ(again.exitCode, 0) << again.output;
   expectQuadrants(dir_ / "again.png");
 }

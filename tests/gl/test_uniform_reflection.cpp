@@ -107,7 +107,8 @@ std::map<std::string, std::vector<double>> distinctValues(const UniformTable& ta
   std::map<std::string, std::vector<double>> out;
   int next = 1;
   for (const auto& e : table.entries()) {
-    if (!e.active || e.appFed) continue;
+    // A sampler2D's slot takes an image, and its unit is the table's choice.
+    if (!e.active || e.appFed || e.widget == WidgetKind::Texture) continue;
     std::vector<double> v;
     for (std::size_t i = 0; i < e.value.size(); ++i, ++next) {
       if (e.kind == ScalarKind::Bool) {
@@ -197,10 +198,17 @@ TEST_F(UniformReflection, SamplersReportTheirCurrentUnit) {
     }
   }
   UniformTable table;
+  program->use();
+  glUniform1i(program->uniformLocation("uCube"), 5);
+  glUseProgram(0);
   table.update(reflectUniforms(*program), scanOf(kFragment));
-  EXPECT_EQ(table.find("uTex")->value, std::vector<double>{5});
-  EXPECT_EQ(table.find("uTex")->defaultSource, DefaultSource::Program);
-  EXPECT_EQ(table.find("uTex")->widget, WidgetKind::Sampler);
+  EXPECT_EQ(table.find("uCube")->value, std::vector<double>{5});
+  EXPECT_EQ(table.find("uCube")->defaultSource, DefaultSource::Program);
+  EXPECT_EQ(table.find("uCube")->widget, WidgetKind::Sampler);
+  // A sampler2D of the shader's own is a texture slot, on the first unit
+  // after the app's, whatever the program had.
+  EXPECT_EQ(table.find("uTex")->value, std::vector<double>{double(render::kFirstUserTextureUnit)});
+  EXPECT_EQ(table.find("uTex")->widget, WidgetKind::Texture);
 }
 
 TEST_F(UniformReflection, TheUnusedUniformIsInactiveWithTheReason) {
@@ -231,13 +239,14 @@ TEST_F(UniformReflection, ApplySetsEveryValueInTheProgram) {
   UniformTable table;
   table.update(reflectUniforms(*program), scanOf(kFragment));
   const auto values = distinctValues(table);
-  ASSERT_EQ(values.size(), expectedUniforms().size());
+  ASSERT_EQ(values.size(), expectedUniforms().size() - 1);  // all but uTex, a texture slot
   for (const auto& [name, v] : values) ASSERT_TRUE(table.set(name, v)) << name;
   program->use();
   table.apply(*program);
   glUseProgram(0);
   EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
   expectProgramHolds(*program, table, values);
+  expectProgramHolds(*program, table, {{"uTex", {double(render::kFirstUserTextureUnit)}}});
 }
 
 TEST_F(UniformReflection, DefaultsReachTheProgram) {

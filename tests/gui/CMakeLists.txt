@@ -24,5 +24,6 @@ else()
   add_test(NAME gui_tests COMMAND gui_tests)
 endif()
 # Serial: the tests time what the user would see (a reload within a second,
-# an idle window using no CPU), which other tests' load would distort.
-set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 300 RUN_SERIAL TRUE)
+# an idle window using no CPU), which other tests' load would distort. The
+# whole tier takes about 300 s on a 2-core machine that is building too.
+set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 450 RUN_SERIAL TRUE)
