@@ -120,6 +120,7 @@ Result<RenderJob> jobFromImage(const cli::RenderOptions& options) {
   job.uniformsWhere = image + " (metadata)";
   job.shaderReader = recordShaderReader(imageDir, currentDir, options.allowOutsidePaths);
   job.untrustedSources = true;
+  job.textureDefaults = false;
   return job;
 }
 

@@ -41,6 +41,9 @@ struct RenderJob {
   // From an image: the compiler's messages are printed without the text
   // they quote, since the files are a stranger's choice.
   bool untrustedSources = false;
+  // False for a job from an image: its record names every image the picture
+  // had, and the shaders' @texture defaults are not read.
+  bool textureDefaults = true;
   // The copies of inputs that were pipes (stream_copies.h); they are
   // removed when the last holder of the job goes. notes() says where.
   std::shared_ptr<StreamCopies> streams;

@@ -49,6 +49,7 @@ Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader l
   upload(MeshKind::Cube, render::makeCube());
   upload(MeshKind::Torus, render::makeTorus());
   s.fitMesh_ = config.fitMesh;
+  s.userTextures_.useDefaults(config.textureDefaults);
   if (!s.files_.mesh.empty())
     if (auto loaded = s.reloadMesh(); !loaded) return Error{loaded.error()};
   s.shaders_.reload("start");

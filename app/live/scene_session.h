@@ -36,6 +36,10 @@ struct SceneConfig {
   int planeQuads = 256;
   FileReader shaderReader = {};  // empty: the usual one (ProgramSources::read)
   bool fitMesh = true;  // the OBJ file (files.mesh) is centred and scaled to the plane's size
+  // False: a texture slot starts empty instead of with its @texture default.
+  // A render from an image's record binds exactly the images the record
+  // names, and reads no file the record does not.
+  bool textureDefaults = true;
 };
 
 class SceneSession {

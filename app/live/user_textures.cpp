@@ -48,7 +48,7 @@ std::vector<std::string> UserTextures::sync(const UniformTable& table) {
     UserTexture& slot = slots_[e.name];
     slot.uniform = e.name;
     const TextureSampling sampling = e.annotation.sampling();
-    const std::filesystem::path annotated = annotatedTexture(e);
+    const std::filesystem::path annotated = useDefaults_ ? annotatedTexture(e) : std::filesystem::path();
     const bool samplingChanged = sampling != slot.sampling;
     slot.sampling = sampling;
     Status loaded;

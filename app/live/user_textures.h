@@ -45,6 +45,8 @@ struct UserTexture {
 class UserTextures {
  public:
   explicit UserTextures(ImageLoader load) : load_(std::move(load)) {}
+  // False: the @texture defaults are not loaded (slots start empty).
+  void useDefaults(bool on) { useDefaults_ = on; }
 
   // After a build: a slot for every texture entry of the table; a default
   // that changed is loaded, and a slot whose @filter, @wrap or @srgb changed
@@ -69,6 +71,7 @@ class UserTextures {
   Status load(UserTexture& slot, const std::filesystem::path& file);
 
   ImageLoader load_;
+  bool useDefaults_ = true;
   std::map<std::string, UserTexture> slots_;
   // For a slot without an image; made on first need. On the heap, so that
   // a frame's bindings stay good when the owner moves (as textures in the

@@ -93,6 +93,25 @@ TEST_F(TextureCommand, SetBindsAnImageAndTheRecordDrawsItAgain) {
   expectQuadrants(dir_ / "again.png");
 }
 
+// The record names the image each slot showed, and a render from it binds
+// exactly those: a shader whose default has since changed (to a file that
+// is not there) still draws the recorded image, with a warning that it changed.
+TEST_F(TextureCommand, TheRecordsImageWinsOverTheShadersDefault) {
+  std::string shader = kShader;
+  shader.replace(shader.find("@filter(nearest)"), 16, "@filter(nearest) @texture(\"four.png\")");
+  write("tex.frag", shader);
+  auto run = render({});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  shader.replace(shader.find("four.png"), 8, "gone.png");
+  write("tex.frag", shader);
+  run = runProgram({"render", "--from-image", (dir_ / "out.png").string(), "--out", (dir_ / "again.png").string(),
+                    "--allow-outside-paths"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("tex.frag has changed since the image was made"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("gone.png"), std::string::npos) << "the default was read:\n" << run.output;
+  expectQuadrants(dir_ / "again.png");
+}
+
 TEST_F(TextureCommand, APresetAndADefaultBindImagesToo) {
   write("p.json", R"({"tex": {"texture": "four.png"}, "gain": 1})");
   auto run = render({"--preset", (dir_ / "p.json").string()});
