@@ -10,7 +10,7 @@ namespace {
 void applySet(const std::string& argument, live::SceneSession& scene, OverrideOutcome& outcome) {
   auto& table = scene.shaders().uniforms();
   const live::UniformEntry* entry = table.find(live::setArgumentName(argument));
-  if (entry != nullptr && entry->widget == live::WidgetKind::Texture) {
+  if (entry != nullptr && live::isTextureSlot(*entry)) {
     auto parsed = live::parseTextureSetArgument(argument);
     if (!parsed) {
       outcome.problems.push_back(parsed.error());

@@ -307,7 +307,7 @@ SceneRecord captureScene(const live::SceneSession& session, std::string program,
     record.files.push_back(recordFile("mesh", absoluteNormal(session.files().mesh)));
   // The images in the shader's own texture slots, in the panel's order.
   for (const live::UniformEntry& e : session.shaders().uniforms().entries()) {
-    const live::UserTexture* slot = e.widget == live::WidgetKind::Texture ? session.userTextures().find(e.name) : nullptr;
+    const live::UserTexture* slot = live::isTextureSlot(e) ? session.userTextures().find(e.name) : nullptr;
     if (slot != nullptr && !slot->file.empty() && slot->texture)
       record.files.push_back(recordFile("texture " + e.name, absoluteNormal(slot->file)));
   }

@@ -121,7 +121,7 @@ Status SceneSession::bindUserTexture(const std::string& uniform, const std::file
     return fail(uniform + " is the app's sampler: its image is the " +
                 (uniform == "normalMap" ? std::string("NORMALMAP argument") : std::string("LIGHTPROBE argument")) +
                 " (the Textures section in the window)");
-  if (e->widget != WidgetKind::Texture)
+  if (!isTextureSlot(*e))
     return fail(uniform + " is a " + describeType(*e) + ", not a sampler2D: only a sampler2D takes an image file");
   auto bound = userTextures_.bind(uniform, file);
   refreshUserBindings();
@@ -142,7 +142,7 @@ Status SceneSession::reloadUserTexture(const std::string& uniform) {
 std::vector<std::string> SceneSession::userTextureErrors() const {
   std::vector<std::string> out;
   for (const UniformEntry& e : shaders_.uniforms().entries()) {
-    if (e.widget != WidgetKind::Texture) continue;
+    if (!isTextureSlot(e)) continue;
     const UserTexture* slot = userTextures_.find(e.name);
     if (slot != nullptr && !slot->error.empty()) out.push_back(slot->error);
   }
@@ -152,7 +152,7 @@ std::vector<std::string> SceneSession::userTextureErrors() const {
 std::vector<TextureChoice> SceneSession::textureChoices() const {
   std::vector<TextureChoice> out;
   for (const UniformEntry& e : shaders_.uniforms().entries()) {
-    const UserTexture* slot = e.widget == WidgetKind::Texture ? userTextures_.find(e.name) : nullptr;
+    const UserTexture* slot = isTextureSlot(e) ? userTextures_.find(e.name) : nullptr;
     if (slot != nullptr && !slot->file.empty()) out.push_back({e.name, slot->file, fileHashText(slot->file)});
   }
   return out;

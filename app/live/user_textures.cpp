@@ -44,7 +44,7 @@ Status UserTextures::load(UserTexture& slot, const std::filesystem::path& file) 
 std::vector<std::string> UserTextures::sync(const UniformTable& table) {
   std::vector<std::string> errors;
   for (const UniformEntry& e : table.entries()) {
-    if (e.widget != WidgetKind::Texture) continue;
+    if (!isTextureSlot(e)) continue;
     UserTexture& slot = slots_[e.name];
     slot.uniform = e.name;
     const TextureSampling sampling = e.annotation.sampling();
@@ -106,7 +106,7 @@ std::vector<const UserTexture*> UserTextures::withFiles() const {
 std::vector<render::BoundTexture> UserTextures::bindings(const UniformTable& table) {
   std::vector<render::BoundTexture> out;
   for (const UniformEntry& e : table.entries()) {
-    if (e.widget != WidgetKind::Texture || !e.active) continue;
+    if (!isTextureSlot(e) || !e.active) continue;
     const UserTexture* slot = find(e.name);
     const gl::Texture2D* texture = slot != nullptr && slot->texture ? &slot->texture : nullptr;
     if (texture == nullptr) {

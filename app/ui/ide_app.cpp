@@ -220,7 +220,7 @@ void IdeApp::writeItemMap() {
                              " revision=" + std::to_string(scene_.meshRevision()) +
                              " failed=" + std::to_string(ws_.meshFailed));
   for (const auto& e : scene_.shaders().uniforms().entries()) {
-    if (e.widget != live::WidgetKind::Texture) continue;
+    if (!live::isTextureSlot(e)) continue;
     const live::UserTexture* slot = scene_.userTextures().find(e.name);
     itemMap_->state("texture " + e.name,
                     "file=" + (slot != nullptr ? slot->file.filename().string() : std::string()) +

@@ -131,7 +131,7 @@ std::string presetJson(const UniformTable& table, const std::vector<TextureChoic
   ordered_json out = ordered_json::object();
   for (const auto& e : table.entries()) {
     if (e.appFed || e.components == 0 || e.value.empty()) continue;
-    if (e.widget == WidgetKind::Texture) {
+    if (isTextureSlot(e)) {
       // Its unit is the app's choice; what the user chose is the image.
       const auto it = std::find_if(textures.begin(), textures.end(), [&](const auto& t) { return t.uniform == e.name; });
       if (it != textures.end()) out[e.name] = textureJson(*it);

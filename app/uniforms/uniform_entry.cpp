@@ -37,11 +37,13 @@ const char* widgetKindName(WidgetKind kind) {
   return "?";
 }
 
+bool isTextureSlot(const UniformEntry& e) { return !e.appFed && !e.isArray && e.typeName == "sampler2D"; }
+
 WidgetKind widgetFor(const UniformEntry& e) {
   const auto& a = e.annotation;
   if (a.hidden) return WidgetKind::Hidden;
   if (e.appFed) return WidgetKind::ReadOnly;
-  if (e.typeName == "sampler2D" && !e.isArray) return WidgetKind::Texture;
+  if (isTextureSlot(e)) return WidgetKind::Texture;
   if (isSampler(e.type) || e.typeName.starts_with("sampler") || e.typeName.starts_with("isampler") ||
       e.typeName.starts_with("usampler")) {
     return WidgetKind::Sampler;

@@ -62,6 +62,11 @@ struct UniformEntry {
   bool hasRange() const { return annotation.range.has_value(); }
 };
 
+// A sampler2D of the shader's own (not an array, not the app's normalMap or
+// lightProbe): it has a texture slot, shown with the Texture widget unless
+// @hidden, and bound either way.
+bool isTextureSlot(const UniformEntry& entry);
+
 // The widget for an entry whose type, annotation and appFed are set.
 WidgetKind widgetFor(const UniformEntry& entry);
 

@@ -127,7 +127,7 @@ void sortForDisplay(std::vector<UniformEntry>& entries, const Order& order) {
 void assignTextureUnits(std::vector<UniformEntry>& entries) {
   int unit = render::kFirstUserTextureUnit;
   for (auto& e : entries) {
-    if (e.widget != WidgetKind::Texture || !e.active) continue;
+    if (!isTextureSlot(e) || !e.active) continue;
     e.defaultValue = {double(unit++)};
     e.value = e.defaultValue;
   }
@@ -233,7 +233,7 @@ Status UniformTable::set(std::string_view fullName, const std::vector<double>& g
   }
   if (e->appFed) return fail(e->name + " is set by the app every frame and cannot be set here");
   if (e->components == 0) return fail(e->name + " is a " + e->typeName + ", which has no values to set here");
-  if (e->widget == WidgetKind::Texture)
+  if (isTextureSlot(*e))
     return fail(e->name + " is a sampler2D: it takes an image file (--set " + e->name +
                 "=FILE, or Open... in the Uniforms panel), not numbers");
   if (element && !e->isArray) return fail(e->name + " is a " + e->typeName + ", not an array");

@@ -135,6 +135,13 @@ TEST(TextureSlotsInTheTable, EachSampler2DIsASlotWithItsOwnUnit) {
   EXPECT_EQ(t.find("sky")->widget, WidgetKind::Sampler);
   EXPECT_EQ(t.find("wood")->value, std::vector<double>{double(ps::render::kFirstUserTextureUnit)});
   EXPECT_EQ(t.find("noise")->value, std::vector<double>{double(ps::render::kFirstUserTextureUnit + 1)});
+  // @hidden hides the slot, not the image: it is still a slot with a unit.
+  UniformTable hidden;
+  hidden.update({U("wood", GL_SAMPLER_2D), U("grain", GL_SAMPLER_2D)},
+                scan("uniform sampler2D wood; // @hidden\nuniform sampler2D grain;\n"));
+  EXPECT_EQ(hidden.find("wood")->widget, WidgetKind::Hidden);
+  EXPECT_TRUE(isTextureSlot(*hidden.find("wood")));
+  EXPECT_EQ(hidden.find("grain")->value, std::vector<double>{double(ps::render::kFirstUserTextureUnit + 1)});
   EXPECT_EQ(t.set("wood", {5}).error(),
             "wood is a sampler2D: it takes an image file (--set wood=FILE, or Open... in the Uniforms panel), not numbers");
 }
