@@ -13,6 +13,7 @@
 #include "cli/options.h"
 #include "commands/stream_copies.h"
 #include "live/scene_session.h"
+#include "uniforms/preset.h"
 
 namespace ps::commands {
 
@@ -26,6 +27,9 @@ struct RenderJob {
   std::string uniforms;
   std::string uniformsWhere;
   cli::UniformOverrides overrides;
+  // From an image: the texture slots its record names (files with the role
+  // "texture NAME"), bound after the uniform values.
+  std::vector<live::TextureChoice> textures;
   // Sources that differ from what the image was made from: said, not fatal.
   std::vector<std::string> warnings;
   // From an image: where each file was found ("fragment shader
@@ -37,6 +41,9 @@ struct RenderJob {
   // From an image: the compiler's messages are printed without the text
   // they quote, since the files are a stranger's choice.
   bool untrustedSources = false;
+  // False for a job from an image: its record names every image the picture
+  // had, and the shaders' @texture defaults are not read.
+  bool textureDefaults = true;
   // The copies of inputs that were pipes (stream_copies.h); they are
   // removed when the last holder of the job goes. notes() says where.
   std::shared_ptr<StreamCopies> streams;

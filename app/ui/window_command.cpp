@@ -1,5 +1,6 @@
 #include "ui/window_command.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "cli/exit_codes.h"
@@ -46,9 +47,21 @@ int runWindow(const cli::WindowOptions& options) {
   // A shader being edited is the one likely to hold an endless loop for a
   // moment (shader/loop_guard.h); the opening build is left as written.
   session->shaders().setLoopGuardForEdits(live::LoopGuardOptions{});
-  for (const auto& problem : commands::applyUniformOverrides(options.uniforms, session->shaders())) {
-    std::cerr << "ProgrammableShading: " << problem << "\n";
-  }
+  // In the window a value or image that does not apply is a warning: the
+  // session goes on, and the Log says it again.
+  const commands::OverrideOutcome overrides = commands::applyUniformOverrides(options.uniforms, *session);
+  std::vector<std::string> startWarnings = overrides.problems;
+  startWarnings.insert(startWarnings.end(), overrides.warnings.begin(), overrides.warnings.end());
+  // A slot's own error (a @texture default that is missing, or what a --set
+  // above already said) is in the Log as "texture": said once here too.
+  const auto slotErrors = session->userTextureErrors();
+  const auto slotSays = [&](const std::string& w) {
+    return std::any_of(slotErrors.begin(), slotErrors.end(), [&](const std::string& e) { return w.ends_with(e); });
+  };
+  for (const auto& w : startWarnings) std::cerr << "ProgrammableShading: warning: " << w << "\n";
+  for (const auto& e : slotErrors)
+    if (std::none_of(startWarnings.begin(), startWarnings.end(), [&](const std::string& w) { return w.ends_with(e); }))
+      std::cerr << "ProgrammableShading: warning: " << e << "\n";
   FrameOptions frames;
   frames.mesh = options.mesh;
   if (options.watchdogMs) frames.watchdogMs = *options.watchdogMs;
@@ -62,6 +75,8 @@ int runWindow(const cli::WindowOptions& options) {
     frames.log = std::move(*log);
   }
   IdeApp app(*window, *session, watcher, options.samples, std::move(frames));
+  for (auto& w : startWarnings)
+    if (!slotSays(w)) app.addWarning(std::move(w));
   for (const auto& place : options.edits) {
     if (auto opened = app.edit(place.file, place.line, place.column); !opened)
       std::cerr << "ProgrammableShading: --edit: " << opened.error() << "\n";

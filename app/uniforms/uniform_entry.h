@@ -17,7 +17,8 @@ enum class WidgetKind {
   Drag,       // no @range, @drag, matrices, ints without a range
   Checkbox,   // bool and bvecN: one box per component
   ReadOnly,   // set by the app
-  Sampler,    // shows the texture unit
+  Sampler,    // shows the texture unit (a samplerCube, a sampler3D, ...)
+  Texture,    // a user's sampler2D: a texture slot that takes an image file
   Hidden,     // @hidden: not shown (still applied)
 };
 const char* widgetKindName(WidgetKind kind);
@@ -60,6 +61,11 @@ struct UniformEntry {
   // The widget's bounds: @range when there is one.
   bool hasRange() const { return annotation.range.has_value(); }
 };
+
+// A sampler2D of the shader's own (not an array, not the app's normalMap or
+// lightProbe): it has a texture slot, shown with the Texture widget unless
+// @hidden, and bound either way.
+bool isTextureSlot(const UniformEntry& entry);
 
 // The widget for an entry whose type, annotation and appFed are set.
 WidgetKind widgetFor(const UniformEntry& entry);
