@@ -139,6 +139,19 @@ Result<ps::Image> loadImage(const fs::path& file) {
   return image;
 }
 
+Status checkImage(const fs::path& file) {
+  auto kind = kindOf(file);
+  if (!kind) return fail(kind.error());
+  if (kind->codec == Kind::Other) {
+    auto image = loadImage(file);
+    if (!image) return fail(image.error());
+    return {};
+  }
+  Status header = kind->codec == Kind::Png ? detail::checkPngHeader(file) : detail::checkJpegHeader(file);
+  if (!header) return fail("cannot read " + file.string() + ": " + header.error());
+  return {};
+}
+
 Status writeImage(const fs::path& file, const ps::Image& image, const WriteOptions& options) {
   assert(image.pixels.size() == std::size_t(image.width) * image.height * image.channels);
   const std::string name = file.string();

@@ -26,6 +26,14 @@ namespace ps::io {
 // Errors read "cannot read <file>: <the decoder's explanation>".
 Result<ps::Image> loadImage(const std::filesystem::path& file);
 
+// The cheap half of loadImage, for a file that may never be drawn: the
+// file exists, can be opened, is not empty, and its header parses and
+// claims sizes within kMaxImageSide, in loadImage's words; no pixels are
+// decoded, so a damaged body passes. PNG and JPEG headers are read by the
+// small codecs; any other format is read whole through the plugin, which
+// offers no header-only read.
+Status checkImage(const std::filesystem::path& file);
+
 using Metadata = std::vector<std::pair<std::string, std::string>>;
 
 struct WriteOptions {

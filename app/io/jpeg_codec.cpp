@@ -111,6 +111,14 @@ Result<ps::Image> readJpeg(const fs::path& file) {
   return image;
 }
 
+Status checkJpegHeader(const fs::path& file) {
+  Reader r;
+  if (Status opened = open(r, file, false); !opened) return opened;
+  const int width = int(std::min<JDIMENSION>(r.info.image_width, 1u << 30));
+  const int height = int(std::min<JDIMENSION>(r.info.image_height, 1u << 30));
+  return checkHeaderSize(width, height, r.info.num_components);
+}
+
 Result<std::map<std::string, std::string>> readJpegText(const fs::path& file) {
   Reader r;
   if (Status opened = open(r, file, true); !opened) return fail(opened.error());

@@ -24,6 +24,10 @@ inline constexpr const char* kJpegNeedsPlugin = "CMYK JPEG";
 // Errors are what follows "cannot read <file>: ", or exactly
 // kJpegNeedsPlugin for a file the plugin must read.
 Result<ps::Image> readJpeg(const std::filesystem::path& file);
+// Reads the markers up to the scan and checks the sizes they claim
+// (header_limits.h), decoding no pixels; errors as readJpeg's, and a JPEG
+// that only the plugin decodes (CMYK) passes.
+Status checkJpegHeader(const std::filesystem::path& file);
 // Exif's text tags, a comment as ImageDescription when Exif has none, and
 // jpeg:subsampling and oiio:ColorSpace, as OpenImageIO reported them.
 Result<std::map<std::string, std::string>> readJpegText(const std::filesystem::path& file);

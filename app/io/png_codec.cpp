@@ -135,6 +135,14 @@ Result<ps::Image> readPng(const fs::path& file) {
   return image;
 }
 
+Status checkPngHeader(const fs::path& file) {
+  Reader r;
+  if (Status opened = open(r, file); !opened) return opened;
+  const int width = int(std::min<png_uint_32>(png_get_image_width(r.png, r.info), 1u << 30));
+  const int height = int(std::min<png_uint_32>(png_get_image_height(r.png, r.info), 1u << 30));
+  return checkHeaderSize(width, height, png_get_channels(r.png, r.info));
+}
+
 Result<std::map<std::string, std::string>> readPngText(const fs::path& file) {
   Reader r;
   if (Status opened = open(r, file); !opened) return fail(opened.error());

@@ -21,6 +21,9 @@ bool hasPngSignature(const unsigned char* bytes, std::size_t size);
 
 // Errors are what follows "cannot read <file>: ".
 Result<ps::Image> readPng(const std::filesystem::path& file);
+// Reads up to the pixel data and checks the sizes it claims (header_limits.h),
+// decoding no pixels; errors as readPng's.
+Status checkPngHeader(const std::filesystem::path& file);
 // The text chunks before the pixel data (where writers put them, and all
 // OpenImageIO looked at), and what the header says as text.
 Result<std::map<std::string, std::string>> readPngText(const std::filesystem::path& file);
