@@ -94,7 +94,7 @@ int runRender(const cli::RenderOptions& options) {
     return cli::kExitEnvironment;
   }
   auto session = live::SceneSession::load(
-      {job->files, job->scene.planeQuads, job->shaderReader, job->scene.fitMesh}, io::loadImage);
+      {job->files, job->scene.planeQuads, job->shaderReader, job->scene.fitMesh, io::checkImage}, io::loadImage);
   if (!session) {
     // A stranger's OBJ file is not quoted either.
     say(job->untrustedSources ? withoutQuotes(session.error()) : session.error());

@@ -43,6 +43,19 @@ void LiveReloader::watchExtra(const std::filesystem::path& file) {
 }
 
 ReloadStep LiveReloader::poll() {
+  ReloadStep step = pollFiles();
+  // After the files: a rebuild above may sample an image not read yet.
+  for (auto& e : scene_.updateTextures()) {
+    if (e.status) {
+      step.texturesReloaded.push_back(e.file);
+    } else {
+      step.textureErrors.push_back(e.status.error());
+    }
+  }
+  return step;
+}
+
+ReloadStep LiveReloader::pollFiles() {
   ReloadStep step;
   const auto events = watcher_.takeEvents();
   if (events.empty()) return step;

@@ -17,7 +17,11 @@ struct ReloadStep {
   bool shadersRebuilt = false;
   std::vector<std::filesystem::path> changedFiles;     // every event's path, in order, deduplicated
   std::vector<std::filesystem::path> deletedFiles;     // watched files that are gone
-  std::vector<std::string> textureErrors;              // an image that failed to reload (old one kept)
+  // An image that failed to reload (old one kept), and those read again.
+  // Streamed (the window), a read finishes in a later poll than the change
+  // that asked for it, and both are reported: the change when it was queued
+  // (or checked, for an image nothing samples), the read when it is done.
+  std::vector<std::string> textureErrors;
   std::vector<std::filesystem::path> texturesReloaded;
   // The OBJ file changed: loaded again (meshReloaded, with what it lacks in
   // meshWarnings), or not, the old mesh kept and the reason in meshError.
@@ -30,7 +34,9 @@ class LiveReloader {
  public:
   LiveReloader(SceneSession& scene, FileWatcher& watcher);
 
-  // Call once per frame on the render thread.
+  // Call once per frame on the render thread; it also reads the images a
+  // new program samples and uploads what was decoded meanwhile
+  // (SceneSession::updateTextures).
   ReloadStep poll();
 
   // More files to watch for the caller's own use (open editor buffers);
@@ -48,6 +54,7 @@ class LiveReloader {
   void rebuildNow(const std::string& why);
 
  private:
+  ReloadStep pollFiles();
   void updateWatchSet();
   bool isShaderDependency(const std::filesystem::path& p) const;
 

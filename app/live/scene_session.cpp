@@ -10,28 +10,15 @@
 
 namespace ps::live {
 
-namespace {
-
-Result<gl::Texture2D> loadTexture(const ImageLoader& loadImage, const std::filesystem::path& path, GLenum wrap) {
-  auto image = loadImage(path);
-  if (!image) return Error{image.error()};
-  if (image->empty()) return fail(path.string() + ": the image is empty");
-  return render::uploadTexture(*image, wrap);
-}
-
-GLenum wrapFor(TextureSlot slot) { return slot == TextureSlot::NormalMap ? GL_REPEAT : GL_CLAMP_TO_EDGE; }
-
-}  // namespace
-
-SceneSession::SceneSession(SceneFiles files, ImageLoader loadImage, FileReader shaderReader)
+SceneSession::SceneSession(SceneFiles files, TextureReaders readers, FileReader shaderReader)
     : files_(std::move(files)),
-      loadImage_(std::move(loadImage)),
-      shaders_({files_.vertex, files_.fragment, std::move(shaderReader)}) {}
+      shaders_({files_.vertex, files_.fragment, std::move(shaderReader)}),
+      textures_(std::move(readers)) {}
 
 Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader loadImage) {
-  SceneSession s(config.files, std::move(loadImage), config.shaderReader);
+  SceneSession s(config.files, {std::move(loadImage), config.checkImage, config.streamTextures}, config.shaderReader);
   for (TextureSlot slot : {TextureSlot::NormalMap, TextureSlot::LightProbe}) {
-    if (auto loaded = s.reloadTexture(slot); !loaded) return Error{loaded.error()};
+    if (auto checked = s.textures_.checkAtStart(slot, s.texturePath(slot)); !checked) return Error{checked.error()};
   }
   auto teapot = render::makeTeapot();
   if (!teapot) return Error{teapot.error()};
@@ -50,7 +37,32 @@ Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader l
   if (!s.files_.mesh.empty())
     if (auto loaded = s.reloadMesh(); !loaded) return Error{loaded.error()};
   s.shaders_.reload("start");
+  // Read at once, a sampled image that fails is as fatal as a missing one;
+  // streamed, its failure reaches updateTextures().
+  if (!s.textures_.streamed()) {
+    for (const auto& event : s.updateTextures())
+      if (!event.status) return Error{event.status.error()};
+  } else {
+    s.textures_.programChanged(s.shaders_.program(), s.texturePaths());
+    s.texturesFor_ = {s.shaders_.history().size(), s.shaders_.state() == ProgramState::Fallback};
+  }
   return s;
+}
+
+std::vector<TextureEvent> SceneSession::updateTextures() {
+  const std::pair<std::size_t, bool> build{shaders_.history().size(), shaders_.state() == ProgramState::Fallback};
+  if (build != texturesFor_) {
+    texturesFor_ = build;
+    textures_.programChanged(shaders_.program(), texturePaths());
+  }
+  return textures_.takeEvents();
+}
+
+std::vector<TextureEvent> SceneSession::finishTextures() {
+  auto events = updateTextures();
+  textures_.finishReads();
+  for (auto& e : textures_.takeEvents()) events.push_back(std::move(e));
+  return events;
 }
 
 Status SceneSession::reloadMesh() {
@@ -80,22 +92,11 @@ const render::GpuMesh& SceneSession::mesh(MeshKind kind) const {
   return it == kinds.end() ? builtIn_[0] : builtIn_[std::size_t(it - kinds.begin())];
 }
 
-Status SceneSession::reloadTexture(TextureSlot slot) {
-  auto texture = loadTexture(loadImage_, texturePath(slot), wrapFor(slot));
-  if (!texture) return Error{texture.error()};
-  (slot == TextureSlot::NormalMap ? textures_.normalMap : textures_.lightProbe) = std::move(*texture);
-  ++texturesRevision_;
-  return {};
-}
+Status SceneSession::reloadTexture(TextureSlot slot) { return textures_.fileChanged(slot, texturePath(slot)); }
 
 Status SceneSession::setTextureFile(TextureSlot slot, const std::filesystem::path& file) {
-  auto& path = slot == TextureSlot::NormalMap ? files_.normalMap : files_.lightProbe;
-  const auto previous = path;
-  path = file;
-  if (auto loaded = reloadTexture(slot); !loaded) {
-    path = previous;
-    return loaded;
-  }
+  if (auto replaced = textures_.replaceFile(slot, file); !replaced) return replaced;
+  (slot == TextureSlot::NormalMap ? files_.normalMap : files_.lightProbe) = file;
   return {};
 }
 

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -14,16 +16,12 @@
 #include "live/shader_session.h"
 #include "render/gpu_mesh.h"
 #include "base/image.h"
+#include "live/texture_loader.h"
 #include "render/scene_textures.h"
 
 namespace ps::live {
 
 using MeshKind = ps::MeshKind;  // the scene value's (base/scene_state.h)
-enum class TextureSlot { NormalMap, LightProbe };
-
-// Decoding image files needs an image library, which this layer must not
-// link; the caller passes one in (app/io's loadImage).
-using ImageLoader = std::function<Result<ps::Image>(const std::filesystem::path&)>;
 
 struct SceneFiles {
   std::filesystem::path vertex;
@@ -38,18 +36,37 @@ struct SceneConfig {
   int planeQuads = 256;
   FileReader shaderReader = {};  // empty: the usual one (ProgramSources::read)
   bool fitMesh = true;  // the OBJ file (files.mesh) is centred and scaled to the plane's size
+  // The cheap check of an image nothing samples (app/io's checkImage);
+  // empty: such a file is decoded to check it.
+  ImageChecker checkImage = {};
+  // Set: images are decoded on a worker thread and this runs there when one
+  // is ready (the window); unset: they are read when needed, on this thread.
+  std::optional<std::function<void()>> streamTextures = std::nullopt;
 };
 
 class SceneSession {
  public:
   // Fails, in words, when an image is missing or unreadable. The shaders are
   // built too, but a failed build is not a failure here: see shaders().
+  // Images are decoded only when the program samples them (TextureLoader);
+  // the others are checked (header, sizes). Streamed, the images are only
+  // looked for here, and every read and its failure comes later, through
+  // updateTextures().
   static Result<SceneSession> load(const SceneConfig& config, ImageLoader loadImage);
 
   // The built-in mesh of that kind; for MeshKind::Obj the OBJ file's (the
   // plane until one has loaded).
   const render::GpuMesh& mesh(MeshKind kind) const;
-  const render::SceneTextures& textures() const { return textures_; }
+  // The textures to bind: an image, or its slot's placeholder.
+  const render::SceneTextures& textures() const { return textures_.textures(); }
+  TextureState textureState(TextureSlot slot) const { return textures_.state(slot); }
+  // Call once per frame on the render thread (LiveReloader::poll does):
+  // reads what a newly built program samples, uploads what the worker
+  // decoded, and returns what finished since the last call.
+  std::vector<TextureEvent> updateTextures();
+  // Waits for the images being decoded and uploads them (an export does
+  // this first); returns as updateTextures().
+  std::vector<TextureEvent> finishTextures();
   ShaderSession& shaders() { return shaders_; }
   const ShaderSession& shaders() const { return shaders_; }
   const SceneFiles& files() const { return files_; }
@@ -67,20 +84,23 @@ class SceneSession {
   // Grows with every OBJ mesh loaded, like texturesRevision().
   std::uint64_t meshRevision() const { return meshRevision_; }
 
-  // Reads the image again; on failure the old texture stays and the message
-  // says why.
+  // The slot's file changed: read again if sampled (on failure the old
+  // texture stays and the message says why; streamed, the read is queued),
+  // else checked.
   Status reloadTexture(TextureSlot slot);
   const std::filesystem::path& texturePath(TextureSlot slot) const;
   // Loads another file into a slot; on failure the old file and texture stay.
+  // Streamed, only the check is done here: a decode that fails later keeps
+  // the old texture and the new file.
   Status setTextureFile(TextureSlot slot, const std::filesystem::path& file);
   // Grows with every image loaded into a slot: the window compares it with
   // the one it last drew (live/scene_redraw.h).
-  std::uint64_t texturesRevision() const { return texturesRevision_; }
+  std::uint64_t texturesRevision() const { return textures_.revision(); }
 
  private:
-  SceneSession(SceneFiles files, ImageLoader loadImage, FileReader shaderReader);
+  SceneSession(SceneFiles files, TextureReaders readers, FileReader shaderReader);
+  std::array<std::filesystem::path, 2> texturePaths() const { return {files_.normalMap, files_.lightProbe}; }
   SceneFiles files_;
-  ImageLoader loadImage_;
   ShaderSession shaders_;
   std::array<render::GpuMesh, 6> builtIn_;  // in builtInMeshes() order
   render::GpuMesh obj_;
@@ -88,9 +108,10 @@ class SceneSession {
   bool fitMesh_ = true;
   std::vector<std::string> meshWarnings_;
   std::uint64_t meshRevision_ = 0;
-  render::SceneTextures textures_;
+  TextureLoader textures_;
+  // The build the textures were last matched to (builds, fallback or not).
+  std::pair<std::size_t, bool> texturesFor_{0, false};
   int planeQuads_ = 0;
-  std::uint64_t texturesRevision_ = 0;
 };
 
 }  // namespace ps::live
