@@ -67,6 +67,9 @@ class SceneSession {
   // Waits for the images being decoded and uploads them (an export does
   // this first); returns as updateTextures().
   std::vector<TextureEvent> finishTextures();
+  // Streamed: decoded images wait, not uploaded, while held
+  // (TextureLoader::holdUploads).
+  void holdTextureUploads(bool hold) { textures_.holdUploads(hold); }
   ShaderSession& shaders() { return shaders_; }
   const ShaderSession& shaders() const { return shaders_; }
   const SceneFiles& files() const { return files_; }

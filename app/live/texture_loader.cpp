@@ -158,7 +158,7 @@ Status TextureLoader::upload(TextureSlot s, const fs::path& file, const ps::Imag
 }
 
 std::vector<TextureEvent> TextureLoader::takeEvents() {
-  if (worker_) {
+  if (worker_ && !held_) {
     for (auto& done : worker_->take()) {
       const TextureSlot s = done.job.slot;
       Slot& sl = slot(s);
@@ -180,6 +180,7 @@ std::vector<TextureEvent> TextureLoader::takeEvents() {
 }
 
 void TextureLoader::finishReads() {
+  held_ = false;
   if (worker_) worker_->drain();
 }
 

@@ -75,8 +75,12 @@ class TextureLoader {
   // since the last call.
   std::vector<TextureEvent> takeEvents();
   // Streamed: waits for every queued read and uploads it (an export must
-  // not draw a placeholder). At once: nothing to wait for.
+  // not draw a placeholder); ends a hold. At once: nothing to wait for.
   void finishReads();
+  // Streamed: while held, takeEvents() leaves the worker's results queued,
+  // so no upload delays the frames until the hold ends (the window holds
+  // them until its first scene frame is on screen).
+  void holdUploads(bool hold) { held_ = hold; }
 
   const render::SceneTextures& textures() const { return textures_; }
   TextureState state(TextureSlot slot) const;
@@ -104,6 +108,7 @@ class TextureLoader {
   render::SceneTextures textures_;
   std::vector<TextureEvent> events_;
   std::uint64_t revision_ = 0;
+  bool held_ = false;
   std::unique_ptr<ImageWorker> worker_;
 };
 

@@ -37,6 +37,10 @@ IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::Fi
   // Start with the fragment shader open: that is what people edit first.
   ws_.open(scene.shaders().sources().fragment);
   window_.setInputHandler(this);
+  // The first scene frames draw with the placeholders, whenever the images
+  // are decoded: uploading a large one costs a frame its time, and the
+  // window and its panels come first (see frame()).
+  scene_.holdTextureUploads(true);
 }
 
 IdeApp::~IdeApp() { window_.setInputHandler(nullptr); }
@@ -192,6 +196,7 @@ void IdeApp::frame() {
   window_.framebufferSize(width, height);
   render::clearWindowFramebuffer(width, height);
   imgui_.endFrame();
+  openUploadsOnceShown();
   if (itemMap_) writeItemMap();
   if (exportPending_) runPendingExport();
   if (screenshotPending_) saveScreenshot();
@@ -202,7 +207,34 @@ void IdeApp::frame() {
   stats_.frameDone(start, end);
   if (frameLog_)
     frameLog_->write({std::chrono::duration<double, std::milli>(end - start).count(), sceneDrawn,
-                      sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs()});
+                      sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs(),
+                      texturesLoading()});
+}
+
+void IdeApp::openUploadsOnceShown() {
+  ++uiFrames_;
+  // ImGui shows a new window from its second frame on: from then, a scene
+  // image drawn at the Viewport's laid-out size is on screen with the panels
+  // around it. Or after a few UI frames, for a layout whose Viewport draws
+  // nothing.
+  const bool sceneOnScreen = uiFrames_ >= 2 && sceneView_.framesDrawn() > 0 && sceneView_.shownDivisor() == 1 &&
+                             sceneSize_ == std::pair(viewportWidth_, viewportHeight_);
+  if (uploadsHeld_ && (sceneOnScreen || uiFrames_ >= kFramesBeforeUploads)) {
+    uploadsHeld_ = false;
+    scene_.holdTextureUploads(false);
+    framesPending_ = std::max(framesPending_, 1);  // the worker's wake-up may have come and gone: upload next frame
+  }
+}
+
+bool IdeApp::texturesLoading() const {
+  return scene_.textureState(live::TextureSlot::NormalMap) == live::TextureState::Loading ||
+         scene_.textureState(live::TextureSlot::LightProbe) == live::TextureState::Loading;
+}
+
+void IdeApp::finishTextures() {
+  // An export or a screenshot is the picture as it will be, not a placeholder.
+  for (const auto& e : scene_.finishTextures())
+    if (!e.status) ws_.imageErrors.push_back(e.status.error());
 }
 
 void IdeApp::writeItemMap() {
@@ -224,6 +256,11 @@ void IdeApp::writeItemMap() {
                                  " ok=" + std::to_string(shaders.history().empty() ? 0 : shaders.history().back().ok) +
                                  " errors=" + std::to_string(errors) +
                                  " fallback=" + std::to_string(shaders.state() == live::ProgramState::Fallback));
+  itemMap_->state("textures",
+                  std::string("normalMap=") + live::stateName(scene_.textureState(live::TextureSlot::NormalMap)) +
+                      " lightProbe=" + live::stateName(scene_.textureState(live::TextureSlot::LightProbe)) +
+                      " revision=" + std::to_string(scene_.texturesRevision()) +
+                      " uploads=" + (uploadsHeld_ ? "held" : "open"));
   itemMap_->endFrame();
 }
 
@@ -250,6 +287,7 @@ bool IdeApp::drawScene() {
   // shows the last image again, and the UI frame costs only the UI.
   const live::ScenePlan plan = sceneView_.plan(inputs, controls_.dragging() || uniformDrag_);
   if (!plan.draw) return false;
+  sceneSize_ = {inputs.width, inputs.height};
   render::FrameInputs in{scene_.shaders().program(), scene_.mesh(ws_.mesh), camera_, params_, scene_.textures()};
   in.frame = scene_.shaders().nextFrame();
   in.mouse = shaderMouse_.value();
@@ -400,6 +438,7 @@ void IdeApp::saveScreenshot() {
   // through the export path so that it carries the scene record too.
   int width = 0, height = 0;
   window_.framebufferSize(width, height);
+  finishTextures();
   auto written = exportScreenshot(exportScene(), {width, height});
   if (!written) {
     std::cerr << "ProgrammableShading: screenshot failed: " << written.error() << "\n";
@@ -452,6 +491,7 @@ void IdeApp::handleExport(ExportAction action) {
       exportPending_ = true;
       break;
     case ExportAction::StartSequence:
+      finishTextures();
       if (auto started = sequence_.start(exportScene(), exportPanel_.settings, {viewportWidth_, viewportHeight_}))
         exportPanel_.sequence = {};
       else
@@ -464,6 +504,7 @@ void IdeApp::handleExport(ExportAction action) {
 
 void IdeApp::runPendingExport() {
   exportPending_ = false;
+  finishTextures();
   const ExportSettings& settings = exportPanel_.settings;
   if (settings.source == SourceChoice::WindowWithUi) {
     int width = 0, height = 0;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "cli/options.h"
@@ -91,6 +92,11 @@ class IdeApp final : public platform::InputHandler {
   void handleExport(ExportAction action);
   void stepSequence();
   void runPendingExport();
+  // True while an image the program samples is being read (its placeholder draws).
+  bool texturesLoading() const;
+  void finishTextures();
+  // Ends the hold on image uploads once this frame puts the scene on screen.
+  void openUploadsOnceShown();
   ExportScene exportScene() const;
   void drawQuitDialog();
   // After a scene frame: the loop guard's reports into the Log, and the
@@ -130,6 +136,11 @@ class IdeApp final : public platform::InputHandler {
   // Export pressed: it runs after the UI is drawn, so With UI reads back
   // a finished window.
   bool exportPending_ = false;
+  // Image uploads wait until the scene is on screen (see frame()).
+  bool uploadsHeld_ = true;
+  static constexpr int kFramesBeforeUploads = 10;
+  int uiFrames_ = 0;
+  std::pair<int, int> sceneSize_{0, 0};  // of the latest scene draw, pixels
   bool showRawLog_ = false;
   bool quitConfirmed_ = false;
   bool askToQuit_ = false;

@@ -107,6 +107,10 @@ void drawTextures(Workspace& ws, DropTargets* drops) {
     ImGui::SameLine();
     if (ImGui::Button("Load") || entered) loadTextureField(ws, i, field.text);
     if (!field.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", field.error.c_str());
+    // The thumbnail is the placeholder in both of these cases; say why.
+    const live::TextureState state = ws.scene.textureState(slot);
+    if (state == live::TextureState::Loading) ImGui::TextDisabled("loading...");
+    if (state == live::TextureState::Unused) ImGui::TextDisabled("not sampled by these shaders; read when one is");
     ImGui::EndGroup();
     if (drops) {
       // Only the part on screen: a field scrolled out of view takes no drops.

@@ -36,7 +36,11 @@ int runWindow(const cli::WindowOptions& options) {
   watcherOptions.wake = [windowPtr] { windowPtr->postEmptyEvent(); };
   live::FileWatcher watcher(watcherOptions);
 
-  auto session = live::SceneSession::load({*files, options.planeQuads, {}, options.fitMesh}, io::loadImage);
+  // The window and its first frame wait for no image: they are decoded on
+  // a worker, and the worker's wake-up brings the loop round to upload them.
+  auto session = live::SceneSession::load(
+      {*files, options.planeQuads, {}, options.fitMesh, io::checkImage, [windowPtr] { windowPtr->postEmptyEvent(); }},
+      io::loadImage);
   if (!session) {
     std::cerr << "ProgrammableShading: " << session.error() << "\n";
     return cli::kExitInput;
