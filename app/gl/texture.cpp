@@ -1,6 +1,9 @@
 #include "gl/texture.h"
 
+#include <algorithm>
 #include <cassert>
+#include <cstddef>
+#include <vector>
 
 namespace ps::gl {
 
@@ -17,6 +20,43 @@ GLenum formatForChannels(int channels) {
     default: return GL_RGBA;
   }
 }
+// The next mipmap level down: each texel the mean of the 2x2 block above it
+// (an odd last row or column is averaged with the one before it), which is
+// what glGenerateMipmap's linear blit gives for even sizes.
+std::vector<float> halve(const float* src, int width, int height, int channels, int& outW, int& outH) {
+  outW = std::max(1, width / 2);
+  outH = std::max(1, height / 2);
+  std::vector<float> out(std::size_t(outW) * outH * channels);
+  const auto at = [&](int x, int y, int c) {
+    return src[(std::size_t(std::min(y, height - 1)) * width + std::min(x, width - 1)) * channels + c];
+  };
+  for (int y = 0; y < outH; ++y)
+    for (int x = 0; x < outW; ++x)
+      for (int c = 0; c < channels; ++c)
+        out[(std::size_t(y) * outW + x) * channels + c] =
+            0.25f * (at(2 * x, 2 * y, c) + at(2 * x + 1, 2 * y, c) + at(2 * x, 2 * y + 1, c) + at(2 * x + 1, 2 * y + 1, c));
+  return out;
+}
+
+// The levels below 0, made here rather than by glGenerateMipmap: a software
+// driver (llvmpipe) compiles a blit shader for that on first use, which cost
+// `render` a tenth of its start.
+void uploadMipmaps(const TextureDesc& desc, int channels, const float* pixels) {
+  std::vector<float> level;
+  const float* src = pixels;
+  int w = desc.width, h = desc.height, n = 0;
+  while (w > 1 || h > 1) {
+    int nw = 0, nh = 0;
+    level = halve(src, w, h, channels, nw, nh);
+    glTexImage2D(GL_TEXTURE_2D, ++n, GLint(desc.internalFormat), nw, nh, 0, formatForChannels(channels), GL_FLOAT,
+                 level.data());
+    src = level.data();
+    w = nw;
+    h = nh;
+  }
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, n);
+}
+
 }  // namespace
 
 Texture2D Texture2D::create(const TextureDesc& desc, int channels, const float* pixels) {
@@ -46,7 +86,7 @@ Texture2D Texture2D::create(const TextureDesc& desc, int channels, const float* 
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(desc.wrap));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   if (desc.mipmaps && pixels) {
-    glGenerateMipmap(GL_TEXTURE_2D);
+    uploadMipmaps(desc, channels, pixels);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   } else {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
