@@ -20,19 +20,10 @@ Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader l
   for (TextureSlot slot : {TextureSlot::NormalMap, TextureSlot::LightProbe}) {
     if (auto checked = s.textures_.checkAtStart(slot, s.texturePath(slot)); !checked) return Error{checked.error()};
   }
-  auto teapot = render::makeTeapot();
-  if (!teapot) return Error{teapot.error()};
-  const auto upload = [&](MeshKind kind, const render::MeshData& data) {
-    const auto& kinds = builtInMeshes();
-    s.builtIn_[std::size_t(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin())] = render::GpuMesh::upload(data);
-  };
-  upload(MeshKind::Plane, render::makePlane(config.planeQuads));
+  // The plane is what most scenes draw; the other meshes are built when
+  // first drawn (mesh()), so a start pays for none it does not draw.
+  s.builtIn_[0] = render::GpuMesh::upload(render::makePlane(config.planeQuads));
   s.planeQuads_ = config.planeQuads;
-  upload(MeshKind::Teapot, *teapot);
-  upload(MeshKind::Quad, render::makeQuad());
-  upload(MeshKind::Sphere, render::makeSphere());
-  upload(MeshKind::Cube, render::makeCube());
-  upload(MeshKind::Torus, render::makeTorus());
   s.fitMesh_ = config.fitMesh;
   if (!s.files_.mesh.empty())
     if (auto loaded = s.reloadMesh(); !loaded) return Error{loaded.error()};
@@ -86,10 +77,28 @@ Status SceneSession::setMeshFile(const std::filesystem::path& file) {
 }
 
 const render::GpuMesh& SceneSession::mesh(MeshKind kind) const {
-  if (kind == MeshKind::Obj) return objLoaded_ ? obj_ : builtIn_[0];
+  if (kind == MeshKind::Obj) return objLoaded_ ? obj_ : *builtIn_[0];
   const auto& kinds = builtInMeshes();
   const auto it = std::find(kinds.begin(), kinds.end(), kind);
-  return it == kinds.end() ? builtIn_[0] : builtIn_[std::size_t(it - kinds.begin())];
+  if (it == kinds.end()) return *builtIn_[0];
+  auto& slot = builtIn_[std::size_t(it - kinds.begin())];
+  if (!slot) slot = render::GpuMesh::upload(builtInData(kind));
+  return *slot;
+}
+
+render::MeshData SceneSession::builtInData(MeshKind kind) const {
+  switch (kind) {
+    case MeshKind::Teapot: {
+      // Compiled in and checked by the unit tests; the plane if it ever fails.
+      auto teapot = render::makeTeapot();
+      return teapot ? std::move(*teapot) : render::makePlane(planeQuads_);
+    }
+    case MeshKind::Quad: return render::makeQuad();
+    case MeshKind::Sphere: return render::makeSphere();
+    case MeshKind::Cube: return render::makeCube();
+    case MeshKind::Torus: return render::makeTorus();
+    default: return render::makePlane(planeQuads_);
+  }
 }
 
 Status SceneSession::reloadTexture(TextureSlot slot) { return textures_.fileChanged(slot, texturePath(slot)); }

@@ -54,8 +54,9 @@ class SceneSession {
   // updateTextures().
   static Result<SceneSession> load(const SceneConfig& config, ImageLoader loadImage);
 
-  // The built-in mesh of that kind; for MeshKind::Obj the OBJ file's (the
-  // plane until one has loaded).
+  // The built-in mesh of that kind, built on the first call for it (needs
+  // the context); for MeshKind::Obj the OBJ file's (the plane until one has
+  // loaded).
   const render::GpuMesh& mesh(MeshKind kind) const;
   // The textures to bind: an image, or its slot's placeholder.
   const render::SceneTextures& textures() const { return textures_.textures(); }
@@ -105,7 +106,9 @@ class SceneSession {
   std::array<std::filesystem::path, 2> texturePaths() const { return {files_.normalMap, files_.lightProbe}; }
   SceneFiles files_;
   ShaderSession shaders_;
-  std::array<render::GpuMesh, 6> builtIn_;  // in builtInMeshes() order
+  render::MeshData builtInData(MeshKind kind) const;
+  // In builtInMeshes() order, the plane first; the others made by mesh().
+  mutable std::array<std::optional<render::GpuMesh>, 6> builtIn_;
   render::GpuMesh obj_;
   bool objLoaded_ = false;
   bool fitMesh_ = true;
