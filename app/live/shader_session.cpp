@@ -23,11 +23,6 @@ int count(const BuildOutcome& outcome, Severity severity, const std::filesystem:
 }  // namespace
 
 ShaderSession::ShaderSession(ProgramSources sources) : sources_(std::move(sources)) {
-  auto fallback = buildProgramFromText(std::string(fallbackVertexShader()), "fallback.vert",
-                                       std::string(fallbackFragmentShader()), "fallback.frag");
-  // The fallback is our own code: if it fails, the build of the app is broken.
-  assert(fallback.ok() && "built-in fallback shaders must compile");
-  if (fallback.program) fallback_ = std::move(*fallback.program);
   dependencies_ = {sources_.vertex, sources_.fragment};
 }
 
@@ -121,7 +116,19 @@ void ShaderSession::markPresented(Clock::time_point presented) {
   history_.back().latencyMs = std::chrono::duration<double, std::milli>(presented - triggerTime_).count();
 }
 
-const gl::Program& ShaderSession::program() const { return good_ ? *good_ : fallback_; }
+const gl::Program& ShaderSession::program() const {
+  if (good_) return *good_;
+  // Built the first time it is needed: a start whose shaders build pays
+  // for no second compile.
+  if (!fallback_) {
+    auto fallback = buildProgramFromText(std::string(fallbackVertexShader()), "fallback.vert",
+                                         std::string(fallbackFragmentShader()), "fallback.frag");
+    // The fallback is our own code: if it fails, the build of the app is broken.
+    assert(fallback.ok() && "built-in fallback shaders must compile");
+    fallback_ = fallback.program ? std::move(*fallback.program) : gl::Program();
+  }
+  return *fallback_;
+}
 
 ProgramState ShaderSession::state() const {
   if (!good_) return ProgramState::Fallback;

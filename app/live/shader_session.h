@@ -103,7 +103,8 @@ class ShaderSession {
   std::vector<GuardedLoop> goodLoops_;  // the guarded loops of good_
   std::vector<bool> loopsInLog_;        // goodLoops_[i] already has its warning in last_
   std::optional<gl::Buffer> guardCounters_;
-  gl::Program fallback_;
+  // Made by program() on first need, which is why it is mutable.
+  mutable std::optional<gl::Program> fallback_;
   BuildOutcome last_;
   std::vector<ReloadRecord> history_;
   std::vector<std::filesystem::path> dependencies_;
