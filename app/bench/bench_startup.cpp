@@ -40,15 +40,18 @@ Result<fs::path> sibling(const std::string& name) {
 }
 
 // True once the frame log has a full-size scene frame:
-// "<frame> <ui_ms> <scene_drawn> <scene_frames> <divisor> <last_full_ms>".
-bool firstFullFrame(const fs::path& log) {
+// "<frame> <ui_ms> <scene_drawn> <scene_frames> <divisor> <last_full_ms> <textures_loading>";
+// withTextures: one drawn with every image it samples, not a placeholder (a
+// build whose log has no last column read its images before any frame).
+bool firstFullFrame(const fs::path& log, bool withTextures) {
   std::ifstream in(log);
   std::string line;
   while (std::getline(in, line)) {
     std::istringstream fields(line);
-    double frame = 0, uiMs = 0, frames = 0;
-    int drawn = 0, divisor = 0;
-    if (fields >> frame >> uiMs >> drawn >> frames >> divisor && drawn == 1 && divisor == 1) return true;
+    double frame = 0, uiMs = 0, frames = 0, lastFull = 0;
+    int drawn = 0, divisor = 0, loading = 0;
+    if (!(fields >> frame >> uiMs >> drawn >> frames >> divisor) || drawn != 1 || divisor != 1) continue;
+    if (!withTextures || !(fields >> lastFull >> loading) || loading == 0) return true;
   }
   return false;
 }
@@ -93,9 +96,15 @@ Result<std::vector<Pair>> pairs(const fs::path& scratch, const std::string& prog
     // Its own config folder: the user's layout and scale stay out of it, and
     // nothing is written back into theirs.
     window.extraEnv = {"XDG_CONFIG_HOME=" + (scratch / "config").string()};
-    window.doneWhen = [log] { return firstFullFrame(log); };
-    out.push_back(pair("window first frame", 1.3, window,
-                       spec({windowFloor->string(), vert->string(), frag->string(), (scratch / "window.png").string()})));
+    window.doneWhen = [log] { return firstFullFrame(log, false); };
+    const ProcessSpec windowFloorSpec =
+        spec({windowFloor->string(), vert->string(), frag->string(), (scratch / "window.png").string()});
+    out.push_back(pair("window first frame", 1.3, window, windowFloorSpec));
+    // The same start, until the scene is drawn with its normal map rather
+    // than the placeholder: what streaming the images costs the picture.
+    // The floor samples no image, so this holds the window to more work.
+    window.doneWhen = [log] { return firstFullFrame(log, true); };
+    out.push_back(pair("window frame with textures", 1.3, window, windowFloorSpec));
   }
   return out;
 }
