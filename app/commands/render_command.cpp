@@ -106,7 +106,13 @@ int runRender(const cli::RenderOptions& options) {
     return cli::kExitEnvironment;
   }
   auto session = live::SceneSession::load(
-      {job->files, job->scene.planeQuads, job->shaderReader, job->scene.fitMesh, job->textureDefaults}, io::loadImage);
+      {.files = job->files,
+       .planeQuads = job->scene.planeQuads,
+       .shaderReader = job->shaderReader,
+       .fitMesh = job->scene.fitMesh,
+       .textureDefaults = job->textureDefaults,
+       .checkImage = io::checkImage},
+      io::loadImage);
   if (!session) {
     // A stranger's OBJ file is not quoted either.
     say(job->untrustedSources ? withoutQuotes(session.error()) : session.error());

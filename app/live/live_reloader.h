@@ -17,7 +17,11 @@ struct ReloadStep {
   bool shadersRebuilt = false;
   std::vector<std::filesystem::path> changedFiles;     // every event's path, in order, deduplicated
   std::vector<std::filesystem::path> deletedFiles;     // watched files that are gone
-  std::vector<std::string> textureErrors;              // an image that failed to reload (old one kept)
+  // An image that failed to reload (old one kept), and those read again.
+  // Streamed (the window), a read finishes in a later poll than the change
+  // that asked for it, and both are reported: the change when it was queued
+  // (or checked, for an image nothing samples), the read when it is done.
+  std::vector<std::string> textureErrors;
   std::vector<std::filesystem::path> texturesReloaded;
   // A texture slot's image (a sampler2D of the shader's own) that failed to
   // load, after a change or a build; SceneSession::userTextureErrors() keeps
@@ -34,7 +38,9 @@ class LiveReloader {
  public:
   LiveReloader(SceneSession& scene, FileWatcher& watcher);
 
-  // Call once per frame on the render thread.
+  // Call once per frame on the render thread; it also reads the images a
+  // new program samples and uploads what was decoded meanwhile
+  // (SceneSession::updateTextures).
   ReloadStep poll();
 
   // More files to watch for the caller's own use (open editor buffers);
@@ -56,6 +62,7 @@ class LiveReloader {
   void rebuildNow(const std::string& why);
 
  private:
+  ReloadStep pollFiles();
   void updateWatchSet();
   // After a build: the texture slots follow the table; errors of their
   // @texture defaults go into step (when given) and the watch set follows.

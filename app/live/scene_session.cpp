@@ -11,50 +11,53 @@
 
 namespace ps::live {
 
-namespace {
-
-Result<gl::Texture2D> loadTexture(const ImageLoader& loadImage, const std::filesystem::path& path, GLenum wrap) {
-  auto image = loadImage(path);
-  if (!image) return Error{image.error()};
-  if (image->empty()) return fail(path.string() + ": the image is empty");
-  return render::uploadTexture(*image, wrap);
-}
-
-GLenum wrapFor(TextureSlot slot) { return slot == TextureSlot::NormalMap ? GL_REPEAT : GL_CLAMP_TO_EDGE; }
-
-}  // namespace
-
-SceneSession::SceneSession(SceneFiles files, ImageLoader loadImage, FileReader shaderReader)
+SceneSession::SceneSession(SceneFiles files, TextureReaders readers, FileReader shaderReader)
     : files_(std::move(files)),
-      loadImage_(std::move(loadImage)),
       shaders_({files_.vertex, files_.fragment, std::move(shaderReader)}),
-      userTextures_(loadImage_) {}
+      textures_(readers),
+      userTextures_(readers.load) {}
 
 Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader loadImage) {
-  SceneSession s(config.files, std::move(loadImage), config.shaderReader);
+  SceneSession s(config.files, {std::move(loadImage), config.checkImage, config.streamTextures}, config.shaderReader);
   for (TextureSlot slot : {TextureSlot::NormalMap, TextureSlot::LightProbe}) {
-    if (auto loaded = s.reloadTexture(slot); !loaded) return Error{loaded.error()};
+    if (auto checked = s.textures_.checkAtStart(slot, s.texturePath(slot)); !checked) return Error{checked.error()};
   }
-  auto teapot = render::makeTeapot();
-  if (!teapot) return Error{teapot.error()};
-  const auto upload = [&](MeshKind kind, const render::MeshData& data) {
-    const auto& kinds = builtInMeshes();
-    s.builtIn_[std::size_t(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin())] = render::GpuMesh::upload(data);
-  };
-  upload(MeshKind::Plane, render::makePlane(config.planeQuads));
+  // The plane is what most scenes draw; the other meshes are built when
+  // first drawn (mesh()), so a start pays for none it does not draw.
+  s.builtIn_[0] = render::GpuMesh::upload(render::makePlane(config.planeQuads));
   s.planeQuads_ = config.planeQuads;
-  upload(MeshKind::Teapot, *teapot);
-  upload(MeshKind::Quad, render::makeQuad());
-  upload(MeshKind::Sphere, render::makeSphere());
-  upload(MeshKind::Cube, render::makeCube());
-  upload(MeshKind::Torus, render::makeTorus());
   s.fitMesh_ = config.fitMesh;
   s.userTextures_.useDefaults(config.textureDefaults);
   if (!s.files_.mesh.empty())
     if (auto loaded = s.reloadMesh(); !loaded) return Error{loaded.error()};
   s.shaders_.reload("start");
   (void)s.syncUserTextures();  // a default that did not load is in userTextureErrors()
+  // Read at once, a sampled image that fails is as fatal as a missing one;
+  // streamed, its failure reaches updateTextures().
+  if (!s.textures_.streamed()) {
+    for (const auto& event : s.updateTextures())
+      if (!event.status) return Error{event.status.error()};
+  } else {
+    s.textures_.programChanged(s.shaders_.program(), s.texturePaths());
+    s.texturesFor_ = {s.shaders_.buildCount(), s.shaders_.state() == ProgramState::Fallback};
+  }
   return s;
+}
+
+std::vector<TextureEvent> SceneSession::updateTextures() {
+  const std::pair<std::uint64_t, bool> build{shaders_.buildCount(), shaders_.state() == ProgramState::Fallback};
+  if (build != texturesFor_) {
+    texturesFor_ = build;
+    textures_.programChanged(shaders_.program(), texturePaths());
+  }
+  return textures_.takeEvents();
+}
+
+std::vector<TextureEvent> SceneSession::finishTextures() {
+  auto events = updateTextures();
+  textures_.finishReads();
+  for (auto& e : textures_.takeEvents()) events.push_back(std::move(e));
+  return events;
 }
 
 Status SceneSession::reloadMesh() {
@@ -78,34 +81,40 @@ Status SceneSession::setMeshFile(const std::filesystem::path& file) {
 }
 
 const render::GpuMesh& SceneSession::mesh(MeshKind kind) const {
-  if (kind == MeshKind::Obj) return objLoaded_ ? obj_ : builtIn_[0];
+  if (kind == MeshKind::Obj) return objLoaded_ ? obj_ : *builtIn_[0];
   const auto& kinds = builtInMeshes();
   const auto it = std::find(kinds.begin(), kinds.end(), kind);
-  return it == kinds.end() ? builtIn_[0] : builtIn_[std::size_t(it - kinds.begin())];
+  if (it == kinds.end()) return *builtIn_[0];
+  auto& slot = builtIn_[std::size_t(it - kinds.begin())];
+  if (!slot) slot = render::GpuMesh::upload(builtInData(kind));
+  return *slot;
 }
 
-Status SceneSession::reloadTexture(TextureSlot slot) {
-  auto texture = loadTexture(loadImage_, texturePath(slot), wrapFor(slot));
-  if (!texture) return Error{texture.error()};
-  (slot == TextureSlot::NormalMap ? textures_.normalMap : textures_.lightProbe) = std::move(*texture);
-  ++texturesRevision_;
-  return {};
+render::MeshData SceneSession::builtInData(MeshKind kind) const {
+  switch (kind) {
+    case MeshKind::Teapot: {
+      // Compiled in and checked by the unit tests; the plane if it ever fails.
+      auto teapot = render::makeTeapot();
+      return teapot ? std::move(*teapot) : render::makePlane(planeQuads_);
+    }
+    case MeshKind::Quad: return render::makeQuad();
+    case MeshKind::Sphere: return render::makeSphere();
+    case MeshKind::Cube: return render::makeCube();
+    case MeshKind::Torus: return render::makeTorus();
+    default: return render::makePlane(planeQuads_);
+  }
 }
+
+Status SceneSession::reloadTexture(TextureSlot slot) { return textures_.fileChanged(slot, texturePath(slot)); }
 
 Status SceneSession::setTextureFile(TextureSlot slot, const std::filesystem::path& file) {
-  auto& path = slot == TextureSlot::NormalMap ? files_.normalMap : files_.lightProbe;
-  const auto previous = path;
-  path = file;
-  if (auto loaded = reloadTexture(slot); !loaded) {
-    path = previous;
-    return loaded;
-  }
+  if (auto replaced = textures_.replaceFile(slot, file); !replaced) return replaced;
+  (slot == TextureSlot::NormalMap ? files_.normalMap : files_.lightProbe) = file;
   return {};
 }
 
 void SceneSession::refreshUserBindings() {
-  textures_.user = userTextures_.bindings(shaders_.uniforms());
-  ++texturesRevision_;
+  textures_.setUserBindings(userTextures_.bindings(shaders_.uniforms()));
 }
 
 std::vector<std::string> SceneSession::syncUserTextures() {

@@ -37,7 +37,15 @@ int runWindow(const cli::WindowOptions& options) {
   watcherOptions.wake = [windowPtr] { windowPtr->postEmptyEvent(); };
   live::FileWatcher watcher(watcherOptions);
 
-  auto session = live::SceneSession::load({*files, options.planeQuads, {}, options.fitMesh}, io::loadImage);
+  // The window and its first frame wait for no image: they are decoded on
+  // a worker, and the worker's wake-up brings the loop round to upload them.
+  auto session = live::SceneSession::load(
+      {.files = *files,
+       .planeQuads = options.planeQuads,
+       .fitMesh = options.fitMesh,
+       .checkImage = io::checkImage,
+       .streamTextures = [windowPtr] { windowPtr->postEmptyEvent(); }},
+      io::loadImage);
   if (!session) {
     std::cerr << "ProgrammableShading: " << session.error() << "\n";
     return cli::kExitInput;
