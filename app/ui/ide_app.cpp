@@ -247,7 +247,7 @@ void IdeApp::writeItemMap() {
     itemMap_->state("tab " + tab.buffer.path().filename().string(),
                     "dirty=" + std::to_string(tab.buffer.dirty()) + " conflict=" + std::to_string(tab.buffer.inConflict()) +
                         " revision=" + std::to_string(tab.buffer.diskRevision()) + " line=" + std::to_string(at.line) +
-                        " column=" + std::to_string(at.column));
+                        " column=" + std::to_string(at.column) + " deleted=" + std::to_string(tab.deletedOnDisk));
   }
   itemMap_->state("mesh", std::string("kind=") + std::string(meshName(ws_.mesh)) +
                              " revision=" + std::to_string(scene_.meshRevision()) +

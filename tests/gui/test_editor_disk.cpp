@@ -5,6 +5,8 @@
 // - a buffer with unsaved text shows the conflict bar instead, Ctrl+S then
 //   writes nothing, and Overwrite, Reload from disk and Show the difference
 //   each do what they say;
+// - a file deleted while open keeps its unsaved text, and Ctrl+S writes it
+//   again;
 // - a click on a Log row, and --edit FILE:LINE:COL at start, put the cursor
 //   at that line and column (what is typed next lands there).
 // Buttons are found by their labels in the program's item map (PS_UI_MAP).
@@ -203,6 +205,31 @@ void EditorDisk::dirtyBufferConflicts(bool focused) {
 
 TEST_F(EditorDisk, DirtyFocusedBufferConflictsAndSaveAsks) { dirtyBufferConflicts(true); }
 TEST_F(EditorDisk, DirtyUnfocusedBufferConflictsAndReloadTakesTheDisk) { dirtyBufferConflicts(false); }
+
+// A file deleted while it is open with unsaved edits: the tab says so, the
+// program on screen stays, and Ctrl+S writes the file again with the edits,
+// which then build. Nothing typed is lost.
+TEST_F(EditorDisk, AFileDeletedWhileOpenKeepsTheEditsAndSaveWritesItAgain) {
+  auto app = start();
+  ASSERT_TRUE(app->hasWindow()) << app->log();
+  clickCode(*app);
+  typeAtTop(*app, "// typed before the file went");
+  ASSERT_TRUE(waitForTab(*app, "dirty", 1)) << app->state("tab phong.frag").value_or("?");
+  fs::remove(frag_);
+  ASSERT_TRUE(waitForTab(*app, "deleted", 1)) << "the tab never said the file is gone: "
+                                               << app->state("tab phong.frag").value_or("?");
+  EXPECT_EQ(tabField(*app, "dirty"), 1) << "the unsaved edit is gone";
+  const std::string shaders = app->state("shaders").value_or("");
+  EXPECT_NE(shaders.find("fallback=0"), std::string::npos) << "the program on screen should stay: " << shaders;
+  app->key("ctrl+s");
+  const std::string want = "// typed before the file went\n" + original_;
+  EXPECT_TRUE(savedAs(want)) << "Ctrl+S did not write the file again with the edit; it holds:\n"
+                             << readFile(frag_).substr(0, 200) << "\nlog:\n" << app->log();
+  EXPECT_TRUE(waitForTab(*app, "deleted", 0));
+  EXPECT_TRUE(waitFor([&] { return app->state("shaders").value_or("").find("ok=1") != std::string::npos; },
+                      std::chrono::seconds(30)))
+      << app->state("shaders").value_or("?");
+}
 
 TEST_F(EditorDisk, LogRowPutsTheCursorOnTheLine) {
   std::string broken = original_;
