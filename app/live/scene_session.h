@@ -3,6 +3,7 @@
 // built-in meshes (and an OBJ file's), the two textures and the shader session. The window and the
 // headless renderer both load their scene through here.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -74,9 +75,9 @@ class SceneSession {
   // Waits for the images being decoded and uploads them (an export does
   // this first); returns as updateTextures().
   std::vector<TextureEvent> finishTextures();
-  // Streamed: decoded images wait, not uploaded, while held
-  // (TextureLoader::holdUploads).
-  void holdTextureUploads(bool hold) { textures_.holdUploads(hold); }
+  // Streamed: decoded images larger than `texels` wait, not uploaded
+  // (TextureLoader::holdUploadsAbove).
+  void holdTextureUploadsAbove(std::size_t texels) { textures_.holdUploadsAbove(texels); }
   ShaderSession& shaders() { return shaders_; }
   const ShaderSession& shaders() const { return shaders_; }
   const SceneFiles& files() const { return files_; }

@@ -158,29 +158,42 @@ Status TextureLoader::upload(TextureSlot s, const fs::path& file, const ps::Imag
 }
 
 std::vector<TextureEvent> TextureLoader::takeEvents() {
-  if (worker_ && !held_) {
-    for (auto& done : worker_->take()) {
-      const TextureSlot s = done.job.slot;
-      Slot& sl = slot(s);
-      if (done.job.ticket != sl.ticket) continue;  // the file changed again since: a newer read is queued
-      sl.pending = false;
-      Status status;
-      if (!done.image) {
-        sl.failed = done.job.decode;
-        status = fail(done.image.error());
-      } else if (done.job.decode) {
-        status = upload(s, done.job.file, *done.image);
+  if (worker_) {
+    for (auto& done : worker_->take()) waiting_.push_back(std::move(done));
+    std::vector<ImageDone> stillHeld;
+    for (auto& done : waiting_) {
+      const bool large = done.job.decode && done.image &&
+                         std::size_t(done.image->width) * std::size_t(done.image->height) > heldAbove_;
+      if (large) {
+        stillHeld.push_back(std::move(done));
+        continue;
       }
-      if (done.job.decode || !status) events_.push_back({s, done.job.file, status});
+      take(std::move(done));
     }
+    waiting_ = std::move(stillHeld);
   }
   std::vector<TextureEvent> out;
   out.swap(events_);
   return out;
 }
 
+void TextureLoader::take(ImageDone done) {
+  const TextureSlot s = done.job.slot;
+  Slot& sl = slot(s);
+  if (done.job.ticket != sl.ticket) return;  // the file changed again since: a newer read is queued
+  sl.pending = false;
+  Status status;
+  if (!done.image) {
+    sl.failed = done.job.decode;
+    status = fail(done.image.error());
+  } else if (done.job.decode) {
+    status = upload(s, done.job.file, *done.image);
+  }
+  if (done.job.decode || !status) events_.push_back({s, done.job.file, status});
+}
+
 void TextureLoader::finishReads() {
-  held_ = false;
+  heldAbove_ = kHoldNone;
   if (worker_) worker_->drain();
 }
 

@@ -10,6 +10,7 @@
 // (the window): decodes run on an ImageWorker, a placeholder draws until the
 // pixels arrive, and the render thread uploads them when it next polls.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -77,10 +78,13 @@ class TextureLoader {
   // Streamed: waits for every queued read and uploads it (an export must
   // not draw a placeholder); ends a hold. At once: nothing to wait for.
   void finishReads();
-  // Streamed: while held, takeEvents() leaves the worker's results queued,
-  // so no upload delays the frames until the hold ends (the window holds
-  // them until its first scene frame is on screen).
-  void holdUploads(bool hold) { held_ = hold; }
+  // Streamed: takeEvents() leaves queued every decoded image of more than
+  // `texels` texels, so that no large upload delays the frames until the
+  // hold is lifted (kHoldNone); 0 holds them all. Failures and checks pass
+  // at once. The window lets small images into its first scene frame and
+  // holds large ones until that frame is on screen (ui/ide_app.cpp).
+  static constexpr std::size_t kHoldNone = SIZE_MAX;
+  void holdUploadsAbove(std::size_t texels) { heldAbove_ = texels; }
 
   // The shader's own sampler2D slots (live/user_textures.h), bound beside
   // the two images this loader reads.
@@ -107,6 +111,7 @@ class TextureLoader {
   void read(TextureSlot s, const std::filesystem::path& file);
   Status readNow(TextureSlot s, const std::filesystem::path& file);
   Status upload(TextureSlot s, const std::filesystem::path& file, const ps::Image& image);
+  void take(ImageDone done);  // one of the worker's results: upload it, or record why not
   Status check(const std::filesystem::path& file) const;
 
   TextureReaders readers_;
@@ -114,7 +119,8 @@ class TextureLoader {
   render::SceneTextures textures_;
   std::vector<TextureEvent> events_;
   std::uint64_t revision_ = 0;
-  bool held_ = false;
+  std::size_t heldAbove_ = kHoldNone;
+  std::vector<ImageDone> waiting_;  // the worker's results, in its order, not yet taken
   std::unique_ptr<ImageWorker> worker_;
 };
 

@@ -6,13 +6,14 @@ Result<FrameLog> FrameLog::open(const std::filesystem::path& file) {
   FrameLog log;
   log.out_.open(file, std::ios::out | std::ios::trunc);
   if (!log.out_) return fail("cannot write the frame log " + file.string());
-  log.out_ << "# frame ui_ms scene_drawn scene_frames divisor last_full_scene_ms textures_loading" << std::endl;
+  log.out_ << "# frame ui_ms scene_drawn scene_frames divisor last_full_scene_ms textures_loading scene_width scene_height" << std::endl;
   return log;
 }
 
 void FrameLog::write(const FrameRecord& r) {
   out_ << frames_++ << ' ' << r.uiMs << ' ' << (r.sceneDrawn ? 1 : 0) << ' ' << r.sceneFrames << ' ' << r.divisor
-       << ' ' << r.lastFullSceneMs.value_or(-1.0) << ' ' << (r.texturesLoading ? 1 : 0) << std::endl;
+       << ' ' << r.lastFullSceneMs.value_or(-1.0) << ' ' << (r.texturesLoading ? 1 : 0) << ' '
+       << r.sceneWidth << ' ' << r.sceneHeight << std::endl;
 }
 
 }  // namespace ps::ui

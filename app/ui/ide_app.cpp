@@ -38,10 +38,10 @@ IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::Fi
   // Start with the fragment shader open: that is what people edit first.
   ws_.open(scene.shaders().sources().fragment);
   window_.setInputHandler(this);
-  // The first scene frames draw with the placeholders, whenever the images
-  // are decoded: uploading a large one costs a frame its time, and the
-  // window and its panels come first (see frame()).
-  scene_.holdTextureUploads(true);
+  // No upload before the Viewport is laid out: the window and its panels
+  // come first, and the first scene frame takes what is decoded by then
+  // (see drawPanels()).
+  scene_.holdTextureUploadsAbove(0);
 }
 
 IdeApp::~IdeApp() { window_.setInputHandler(nullptr); }
@@ -189,7 +189,7 @@ void IdeApp::frame() {
   if (!step.texturesReloaded.empty() && step.textureErrors.empty()) ws_.imageErrors.clear();
 
   stepSequence();
-  const bool sceneDrawn = drawScene();
+  const bool sceneDrawn = viewportSettled_ && drawScene();
   if (sceneDrawn) watchOverScene();
   imgui_.beginFrame();
   drawPanels();
@@ -211,7 +211,7 @@ void IdeApp::frame() {
   if (frameLog_)
     frameLog_->write({std::chrono::duration<double, std::milli>(end - start).count(), sceneDrawn,
                       sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs(),
-                      texturesLoading()});
+                      texturesLoading(), sceneSize_.first, sceneSize_.second});
 }
 
 void IdeApp::openUploadsOnceShown() {
@@ -224,7 +224,7 @@ void IdeApp::openUploadsOnceShown() {
                              sceneSize_ == std::pair(viewportWidth_, viewportHeight_);
   if (uploadsHeld_ && (sceneOnScreen || uiFrames_ >= kFramesBeforeUploads)) {
     uploadsHeld_ = false;
-    scene_.holdTextureUploads(false);
+    scene_.holdTextureUploadsAbove(live::TextureLoader::kHoldNone);
     framesPending_ = std::max(framesPending_, 1);  // the worker's wake-up may have come and gone: upload next frame
   }
 }
@@ -302,6 +302,23 @@ bool IdeApp::drawScene() {
   in.frame = scene_.shaders().nextFrame();
   in.mouse = shaderMouse_.value();
   return sceneView_.draw(in, userUniforms(), inputs, plan);
+}
+
+void IdeApp::settleViewport(const ViewportFrame& vf) {
+  // A scene drawn before ImGui has laid out the dock is at the wrong size
+  // and drawn again at once: on llvmpipe, a wasted frame of a hundred
+  // milliseconds or more at every start. On its first frame a docked
+  // Viewport reports the whole dock space's size (and says it is docked),
+  // so the first scene frame waits until the panel reports the same size
+  // twice: two UI frames of 10 to 30 ms. Images decoded by then, if small,
+  // are uploaded in time for it; drawing it once with a placeholder and
+  // again with the image would cost a frame more, and llvmpipe compiles
+  // the shader again for the new texture format.
+  if (viewportSettled_ || vf.pixelWidth <= 0 || vf.pixelHeight <= 0) return;
+  const std::pair size{vf.pixelWidth, vf.pixelHeight};
+  viewportSettled_ = size == reportedSize_;
+  reportedSize_ = size;
+  if (viewportSettled_) scene_.holdTextureUploadsAbove(kFirstFrameUploadTexels);
 }
 
 live::SceneInputs IdeApp::sceneInputs() const {
@@ -387,6 +404,7 @@ void IdeApp::drawPanels() {
   focusViewport_ = false;
   const ViewportFrame vf = drawViewportPanel(view);
   viewport_ = vf;
+  settleViewport(vf);
   if (vf.pixelWidth > 0 && vf.pixelHeight > 0 &&
       (vf.pixelWidth != viewportWidth_ || vf.pixelHeight != viewportHeight_)) {
     viewportWidth_ = vf.pixelWidth;

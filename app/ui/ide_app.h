@@ -5,6 +5,7 @@
 // the panels, and present. When nothing changes and no shader animates, it
 // sleeps until an event or a file change wakes it.
 #include <chrono>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -92,6 +93,7 @@ class IdeApp final : public platform::InputHandler {
   bool drawScene();
   live::SceneInputs sceneInputs() const;
   void drawPanels();
+  void settleViewport(const ViewportFrame& vf);
   // F11 and View > Viewport only: the viewport alone, or every panel again.
   void toggleViewportOnly();
   // The Uniforms panel's window, with its Uniforms and Export tabs.
@@ -140,9 +142,16 @@ class IdeApp final : public platform::InputHandler {
   // Export pressed: it runs after the UI is drawn, so With UI reads back
   // a finished window.
   bool exportPending_ = false;
-  // Image uploads wait until the scene is on screen (see frame()).
+  // The first scene frame waits for the Viewport's laid-out size, and
+  // large image uploads for that frame to be on screen (see drawPanels()).
+  bool viewportSettled_ = false;
+  std::pair<int, int> reportedSize_{0, 0};  // the Viewport's, until settled
   bool uploadsHeld_ = true;
   static constexpr int kFramesBeforeUploads = 10;
+  // Texels of an image uploaded in time for the first scene frame: at
+  // 1024x1024 the upload costs that frame tens of milliseconds on llvmpipe,
+  // less than drawing the frame again; a 4096x4096 one costs over a second.
+  static constexpr std::size_t kFirstFrameUploadTexels = 1024 * 1024;
   int uiFrames_ = 0;
   std::pair<int, int> sceneSize_{0, 0};  // of the latest scene draw, pixels
   bool showRawLog_ = false;

@@ -57,7 +57,12 @@ ViewportFrame drawViewportPanel(const ViewportView& view) {
     out.pixelHeight = int(size.y * scale.y + 0.5f);
     if (size.x > 0 && size.y > 0) {
       // GL keeps row 0 at the bottom; flip v so the picture is upright.
-      ImGui::Image(ImTextureID(view.textureId), size, ImVec2(0, 1), ImVec2(1, 0));
+      // Before the first scene frame there is no picture: the panel's own
+      // background shows, not an unbound texture.
+      if (view.textureId != 0)
+        ImGui::Image(ImTextureID(view.textureId), size, ImVec2(0, 1), ImVec2(1, 0));
+      else
+        ImGui::Dummy(size);
       out.minX = origin.x;
       out.minY = origin.y;
       out.maxX = origin.x + size.x;

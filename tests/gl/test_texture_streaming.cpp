@@ -33,6 +33,7 @@ struct FakeImages {
   std::thread::id decodedOn;
   std::shared_future<void> release;  // valid: decodes wait for it
   std::string failing;               // a file name whose decode fails
+  std::string large;                 // a file name decoded at 64x64 instead of 4x2
 
   live::ImageLoader loader() {
     return [this](const fs::path& file) -> Result<ps::Image> {
@@ -41,6 +42,7 @@ struct FakeImages {
       decoded.push_back(file.filename().string());
       decodedOn = std::this_thread::get_id();
       if (file.filename() == failing) return fail("cannot read " + file.string() + ": not a readable PNG file");
+      if (file.filename() == large) return test::solidImage(64, 64, {0.25f, 0.75f, 0.5f});
       return test::solidImage(4, 2, {0.25f, 0.75f, 0.5f});
     };
   }
@@ -178,6 +180,39 @@ TEST_F(TextureStreamingTest, AStreamedFailureIsAnEventInWordsAndThePlaceholderSt
   EXPECT_EQ(s->textureState(live::TextureSlot::LightProbe), live::TextureState::Failed);
   EXPECT_EQ(s->textures().lightProbe.width(), 1) << "the placeholder stays";
   EXPECT_EQ(s->textureState(live::TextureSlot::NormalMap), live::TextureState::Loaded);
+}
+
+// The window lets small images into its first scene frame and holds large
+// ones until that frame is on screen (ui/ide_app.cpp). The worker reads in
+// order, normal map first: once the probe's result is taken, the normal
+// map's was already in the queue, so it was held and not merely late.
+TEST_F(TextureStreamingTest, AHoldKeepsLargeImagesQueuedAndLetsSmallOnesThrough) {
+  const fs::path both = dir_ / "both.frag";
+  std::ofstream(both) << "#version 330 core\nuniform sampler2D normalMap;\nuniform sampler2D lightProbe;\n"
+                         "in vec2 vUv;\nout vec4 colour;\n"
+                         "void main() { colour = texture(normalMap, vUv) + texture(lightProbe, vUv); }\n";
+  images_.large = "normal.png";
+  live::SceneConfig c = config("phong.frag", true);
+  c.files.fragment = both;
+  auto s = live::SceneSession::load(c, images_.loader());
+  ASSERT_TRUE(s) << s.error();
+  ASSERT_EQ(s->shaders().state(), live::ProgramState::Good) << s->shaders().lastOutcome().rawLog;
+  s->holdTextureUploadsAbove(100);
+
+  pollUntil(*s, [&] { return s->textureState(live::TextureSlot::LightProbe) == live::TextureState::Loaded; });
+  ASSERT_EQ(s->textureState(live::TextureSlot::LightProbe), live::TextureState::Loaded);
+  EXPECT_EQ(s->textures().lightProbe.width(), 4) << "8 texels: under the hold's 100, uploaded";
+  EXPECT_EQ(images_.decodedNow(), (std::vector<std::string>{"normal.png", "probe.png"}));
+  EXPECT_EQ(s->textureState(live::TextureSlot::NormalMap), live::TextureState::Loading) << "4096 texels: held";
+  EXPECT_EQ(s->textures().normalMap.width(), 1) << "the placeholder stays while the image is held";
+
+  s->holdTextureUploadsAbove(live::TextureLoader::kHoldNone);
+  const auto events = s->updateTextures();
+  ASSERT_EQ(events.size(), 1u) << "the held image is taken at once, with no new read";
+  EXPECT_EQ(events[0].slot, live::TextureSlot::NormalMap);
+  EXPECT_EQ(s->textureState(live::TextureSlot::NormalMap), live::TextureState::Loaded);
+  EXPECT_EQ(s->textures().normalMap.width(), 64);
+  EXPECT_EQ(images_.decodedNow().size(), 2u);
 }
 
 TEST_F(TextureStreamingTest, AMissingFileFailsTheStartStreamedToo) {
