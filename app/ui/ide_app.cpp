@@ -1,5 +1,6 @@
 #include "ui/ide_app.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <imgui.h>
@@ -267,6 +268,18 @@ void IdeApp::writeItemMap() {
                                  " ok=" + std::to_string(shaders.history().empty() ? 0 : shaders.history().back().ok) +
                                  " errors=" + std::to_string(errors) +
                                  " fallback=" + std::to_string(shaders.state() == live::ProgramState::Fallback));
+  // The Log's rows that are not the build's diagnostics, as the panel
+  // lists them, on one line: what the hostile-input tests read.
+  std::string messages;
+  const auto add = [&messages](const char* kind, std::string text) {
+    std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\t'; }, ' ');
+    messages += (messages.empty() ? "" : " | ") + std::string(kind) + ": " + text;
+  };
+  for (const auto& e : ws_.imageErrors) add("image", e);
+  for (const auto& e : scene_.userTextureErrors()) add("texture", e);
+  for (const auto& w : ws_.warnings) add("warning", w);
+  for (const auto& m : ws_.meshMessages) add("mesh", m);
+  itemMap_->state("log messages", messages);
   itemMap_->state("textures",
                   std::string("normalMap=") + live::stateName(scene_.textureState(live::TextureSlot::NormalMap)) +
                       " lightProbe=" + live::stateName(scene_.textureState(live::TextureSlot::LightProbe)) +

@@ -2,7 +2,7 @@
 # input (xdotool's XTEST events), exactly as a user's keys and mouse arrive.
 add_executable(gui_tests test_viewer_window.cpp test_hostile_window.cpp test_ide_reload.cpp test_ide_idle.cpp test_uniforms_panel.cpp test_export_panel.cpp
   test_editor_typing.cpp test_editor_disk.cpp test_scene_redraw.cpp test_fits_window.cpp test_mesh_window.cpp
-  test_texture_slot.cpp test_texture_streaming.cpp test_startup_frames.cpp
+  test_texture_slot.cpp test_texture_streaming.cpp test_startup_frames.cpp test_hostile_files_window.cpp
   gui_session.cpp)
 ps_target_warnings(gui_tests)
 target_compile_definitions(gui_tests PRIVATE ${PS_TEST_DEFINITIONS}
@@ -25,5 +25,5 @@ else()
 endif()
 # Serial: the tests time what the user would see (a reload within a second,
 # an idle window using no CPU), which other tests' load would distort. The
-# whole tier takes about 300 s on a 2-core machine that is building too.
-set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 450 RUN_SERIAL TRUE)
+# whole tier takes about 360 s on a 2-core machine that is building too.
+set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 600 RUN_SERIAL TRUE)

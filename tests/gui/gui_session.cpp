@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -38,6 +39,18 @@ std::optional<std::string> GuiSession::unavailableReason() {
 GuiSession::GuiSession(const std::filesystem::path& workDir, const std::vector<std::string>& args,
                        const Environment& env)
     : dir_(workDir), log_(workDir / "program.log") {
+  // Xvfb resets itself when its last client disconnects, and a program that
+  // connects during the reset is refused ("Failed to open display"): a test
+  // that starts a session right after ending one can meet it. That is the
+  // test's doing, not the program's, so such a start is tried again.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    launch(args, env);
+    if (!window_.empty() || pid_ > 0 || log().find("Failed to open display") == std::string::npos) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+}
+
+void GuiSession::launch(const std::vector<std::string>& args, const Environment& env) {
   pid_ = fork();
   if (pid_ == 0) {
     if (chdir(dir_.c_str()) != 0) _exit(127);
@@ -61,10 +74,18 @@ GuiSession::GuiSession(const std::filesystem::path& workDir, const std::vector<s
     execv(binary.c_str(), argv.data());
     _exit(127);
   }
-  // --sync waits for the window to be mapped; timeout bounds a program that
-  // died before opening one.
-  window_ = run("timeout 20 xdotool search --sync --onlyvisible --pid " + std::to_string(pid_) +
-                " --name ProgrammableShading 2>/dev/null | head -n 1");
+  // Until the window is mapped (--onlyvisible), for 20 s at most; a program
+  // that ends before it opens one is seen at once, not after the 20 s.
+  const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (window_.empty() && std::chrono::steady_clock::now() < giveUp) {
+    if (waitpid(pid_, nullptr, WNOHANG) == pid_) {
+      pid_ = -1;
+      break;
+    }
+    window_ = run("xdotool search --onlyvisible --pid " + std::to_string(pid_) +
+                  " --name ProgrammableShading 2>/dev/null | head -n 1");
+    if (window_.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   if (!window_.empty()) {
     xdotool("windowfocus --sync " + window_);
     xdotool("mousemove --window " + window_ + " 512 384");
@@ -116,6 +137,7 @@ void GuiSession::typeBurst(const std::vector<std::string>& parts, int delayMs) {
 }
 
 bool GuiSession::waitForExit(std::chrono::seconds timeout) {
+  if (pid_ <= 0) return true;  // it ended already (seen while looking for its window)
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
     int status = 0;

@@ -80,6 +80,7 @@ class GuiSession {
   bool screenshot(const std::filesystem::path& saveAs, std::chrono::seconds timeout = std::chrono::seconds(20));
 
  private:
+  void launch(const std::vector<std::string>& args, const Environment& env);
   void xdotool(const std::string& args);
   std::filesystem::path dir_;
   std::filesystem::path log_;

@@ -6,10 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
+#include "file_helpers.h"
 #include "gui_test.h"
 #include "io/image_io.h"
 
@@ -22,23 +21,10 @@ std::string solid(const char* rgb) {
   return std::string("#version 330 core\nout vec4 fragColor;\nvoid main() { fragColor = vec4(") + rgb + ", 1.0); }\n";
 }
 
-void writeFile(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
+using ps::test::readFile;
+using ps::test::writeFile;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// "builds=3 ok=0 errors=2 fallback=0" -> the number after key=.
-int field(const std::string& state, const std::string& key) {
-  const auto at = state.find(key + "=");
-  return at == std::string::npos ? -1 : std::stoi(state.substr(at + key.size() + 1));
-}
+int field(const std::string& state, const std::string& key) { return int(ps::test::stateField(state, key)); }
 
 class HostileWindow : public ::testing::Test {
  protected:
