@@ -16,12 +16,12 @@
 
 #include <glm/geometric.hpp>
 
-#include "gl/buffer.h"
 #include "gl_fixture.h"
 #include "shader/program_builder.h"
 #include "render/plane.h"
 #include "render/render_target.h"
 #include "render/scene_renderer.h"
+#include "vertex_capture.h"
 
 namespace {
 
@@ -97,18 +97,7 @@ double angleDegrees(glm::dvec3 a, glm::dvec3 b) {
   return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / 3.14159265358979323846;
 }
 
-// What transform feedback captures per vertex, interleaved in this order.
-struct Captured {
-  float position[3];  // vWorldPosition
-  float normal[3];    // vNormal
-  float uv[2];        // vUv
-};
-static_assert(sizeof(Captured) == 8 * sizeof(float));
-
-const char* const kCaptureFragment = R"(#version 330 core
-out vec4 fragColor;
-void main() { fragColor = vec4(1.0); }
-)";
+using Captured = test::CapturedVertex;
 
 class DisplacementTest : public GlTest {
  protected:
@@ -118,8 +107,9 @@ class DisplacementTest : public GlTest {
     const std::string vertexText = test::readFileText(test::sourcePath("shaders/displacement.vert"));
     ASSERT_FALSE(vertexText.empty());
     gl::LinkOptions options;
-    options.feedbackVaryings = {"vWorldPosition", "vNormal", "vUv"};  // the order of Captured's fields
-    auto built = live::buildProgramFromText(vertexText, "displacement.vert", kCaptureFragment, "capture.frag", options);
+    options.feedbackVaryings = test::kCapturedVaryings;
+    auto built =
+        live::buildProgramFromText(vertexText, "displacement.vert", test::kCaptureFragment, "capture.frag", options);
     ASSERT_TRUE(built.ok()) << built.report() << built.rawLog;
     program_.emplace(std::move(*built.program));
     planeData_ = render::makePlane(100);
@@ -131,48 +121,10 @@ class DisplacementTest : public GlTest {
     render::SceneParams params = render::defaultSceneParams();
     params.height = {float(s.amplitude), float(s.frequency)};
     params.time = float(s.time);
-    const std::size_t count = plane_->vertexCount();
-    std::vector<Captured> out(count);
-
     program_->use();
     render::setProgramUniforms(*program_, render::cameraFrameValues(render::OrbitCamera(), params.time, 4.0f / 3.0f));
     render::setUserUniformsFromParams(*program_, params);
-    const gl::Buffer feedback = gl::Buffer::create();
-    feedback.upload(GL_TRANSFORM_FEEDBACK_BUFFER, nullptr, count * sizeof(Captured), GL_STATIC_READ);
-    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback.id());
-    GLuint query = 0;
-    glGenQueries(1, &query);
-
-    // A headless context has no default framebuffer, and drawing with
-    // framebuffer 0 bound is an invalid operation even with rasterisation
-    // discarded, so a small complete one is bound.
-    auto target = render::RenderTarget::create(4, 4, 0);
-    if (!target) {
-      ADD_FAILURE() << target.error();
-      return out;
-    }
-    target->bindForDrawing();
-    glEnable(GL_RASTERIZER_DISCARD);
-    glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query);
-    glBeginTransformFeedback(GL_POINTS);
-    plane_->draw(GL_POINTS);
-    glEndTransformFeedback();
-    glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
-    glDisable(GL_RASTERIZER_DISCARD);
-
-    GLuint written = 0;
-    glGetQueryObjectuiv(query, GL_QUERY_RESULT, &written);
-    glDeleteQueries(1, &query);
-    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback.id());
-    glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(count * sizeof(Captured)), out.data());
-    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
-    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glUseProgram(0);
-
-    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-    EXPECT_EQ(written, count) << "transform feedback did not capture every vertex";
-    return out;
+    return test::captureVertices(*program_, *plane_);
   }
 
   void checkSetting(const HeightSetting& s) {
