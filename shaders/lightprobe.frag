@@ -3,6 +3,11 @@
 // the handout's Step 3: the reflected view ray R, in eye space, is found on
 // the orthographic image of a chrome ball. The ball point that reflects R to
 // the camera (at +z in eye space) has the normal halfway between R and +z.
+// An HDR probe (EXR, Radiance HDR) stays in floats; `exposure` scales it by
+// 2^stops, as a camera's exposure would. The sampler picks its mipmap level
+// from how fast the lookup moves across the screen (texture()'s implicit
+// derivatives of probeUv, a function of R), so a curved mirror blurs the
+// probe instead of sparkling.
 
 in vec3 vWorldPosition;
 in vec3 vNormal;
@@ -13,6 +18,7 @@ uniform mat4 viewMatrix;
 uniform vec3 cameraPosition;
 uniform sampler2D normalMap;
 uniform sampler2D lightProbe;
+uniform float exposure;  // @range(-8, 8) @default(0) @group(Light probe) @label(exposure in stops)
 
 out vec4 fragColor;
 
@@ -38,5 +44,5 @@ void main() {
     // n.z >= 0 always, so n.xy lies in the unit disc and the lookup stays
     // inside the ball's image.
     vec2 probeUv = n.xy * 0.5 + 0.5;
-    fragColor = vec4(texture(lightProbe, probeUv).rgb, 1.0);
+    fragColor = vec4(texture(lightProbe, probeUv).rgb * exp2(exposure), 1.0);
 }

@@ -63,16 +63,40 @@ ps::Image patternProbe() {
   return image;
 }
 
-// The probe uv a mirror at world point p with world normal N shows.
-glm::dvec2 mirrorProbeUv(const render::OrbitCamera& camera, glm::dvec3 p, glm::dvec3 N, glm::dvec3* eyeReflection) {
+// The eye-space reflected view ray of a mirror at world point p with world
+// normal N.
+glm::dvec3 eyeReflection(const render::OrbitCamera& camera, glm::dvec3 p, glm::dvec3 N) {
   const glm::dmat3 toEye(glm::dmat4(camera.view()));
   const glm::dvec3 I = glm::normalize(toEye * glm::normalize(p - glm::dvec3(camera.position())));
   const glm::dvec3 Ne = glm::normalize(toEye * N);
-  const glm::dvec3 R = I - 2.0 * glm::dot(Ne, I) * Ne;
-  if (eyeReflection) *eyeReflection = R;
+  return I - 2.0 * glm::dot(Ne, I) * Ne;
+}
+
+// Where each probe layout shows the direction R (from the formulas, not from
+// the shaders), and the probe converter's mapping (base/probe_mapping.h),
+// which must agree, or a converted probe would show the wrong part of the
+// scene.
+struct ProbeLayout {
+  const char* fragment;
+  glm::dvec2 (*uv)(glm::dvec3 R);
+  glm::dvec2 (*library)(glm::dvec3 R);
+};
+
+glm::dvec2 mirrorBallUv(glm::dvec3 R) {
   const glm::dvec3 n = glm::normalize(R + glm::dvec3(0.0, 0.0, 1.0));
   return glm::dvec2(n) * 0.5 + 0.5;
 }
+
+// Longitude from straight ahead (-z), latitude from the horizon.
+glm::dvec2 equirectUv(glm::dvec3 R) {
+  constexpr double kPi = 3.14159265358979323846;
+  return {0.5 + std::atan2(R.x, -R.z) / (2.0 * kPi), 0.5 + std::atan2(R.y, std::hypot(R.x, R.z)) / kPi};
+}
+
+constexpr ProbeLayout kMirrorBall{"lightprobe.frag", mirrorBallUv,
+                                  [](glm::dvec3 R) { return glm::dvec2(ps::directionToProbeUv(glm::vec3(R))); }};
+constexpr ProbeLayout kEquirect{"lightprobe_equirect.frag", equirectUv,
+                                [](glm::dvec3 R) { return glm::dvec2(ps::directionToEquirectUv(glm::vec3(R))); }};
 
 struct Tally {
   int compared = 0;
@@ -86,10 +110,11 @@ struct Tally {
 
 class LightProbeTest : public GlTest {
  protected:
+  explicit LightProbeTest(const ProbeLayout& layout = kMirrorBall) : layout_(layout) {}
   void SetUp() override {
     GlTest::SetUp();
     if (IsSkipped() || HasFatalFailure()) return;
-    auto built = test::buildShippedProgram("default.vert", "lightprobe.frag");
+    auto built = test::buildShippedProgram("default.vert", layout_.fragment);
     ASSERT_TRUE(built.has_value());
     program_.emplace(std::move(*built));
     plane_.emplace(render::GpuMesh::upload(render::makePlane(32)));
@@ -104,16 +129,14 @@ class LightProbeTest : public GlTest {
                                                   kWidth, kHeight);
     if (image.empty()) return t;
     const test::OffPlaneCounts off = test::samplePlane(image, camera, kGridStep, kEdgeMargin, [&](const test::PlanePixel& p) {
-      glm::dvec3 R;
-      const glm::dvec2 uv = mirrorProbeUv(camera, p.hit, {0.0, 1.0, 0.0}, &R);
-      // The probe converter's mapping (render/probe_mapping) must agree,
-      // or a converted probe would show the wrong part of the scene.
-      const glm::dvec2 library(ps::directionToProbeUv(glm::vec3(R)));
+      const glm::dvec3 R = eyeReflection(camera, p.hit, {0.0, 1.0, 0.0});
+      const glm::dvec2 uv = layout_.uv(R);
+      const glm::dvec2 library = layout_.library(R);
       t.maxMappingDisagreement = std::max(t.maxMappingDisagreement, glm::length(library - uv));
       if (std::min({uv.x, uv.y, 1.0 - uv.x, 1.0 - uv.y}) < kBorderMargin) return;
       t.uvMin = glm::min(t.uvMin, uv);
       t.uvMax = glm::max(t.uvMax, uv);
-      const glm::dvec3 expected = pattern(uv);
+      const glm::dvec3 expected = pattern(uv) * scale_;
       ++t.compared;
       for (int c = 0; c < 3; ++c) {
         const double error = std::abs(p.rendered[c] - expected[c]);
@@ -139,7 +162,7 @@ class LightProbeTest : public GlTest {
     // ignored position would pass.
     EXPECT_GE(t.uvMax.x - t.uvMin.x, 0.05) << "probe u hardly varies over the plane";
     EXPECT_GE(t.uvMax.y - t.uvMin.y, 0.05) << "probe v hardly varies over the plane";
-    EXPECT_LE(t.maxMappingDisagreement, 1e-5) << "ps::directionToProbeUv disagrees with the mirror-ball formula";
+    EXPECT_LE(t.maxMappingDisagreement, 1e-5) << "base/probe_mapping disagrees with the formula of " << layout_.fragment;
     EXPECT_LE(t.maxError, kTolerance) << "worst: " << t.worst;
     RecordProperty("compared", t.compared);
     RecordProperty("maxError", std::to_string(t.maxError));
@@ -148,6 +171,8 @@ class LightProbeTest : public GlTest {
                                   std::to_string(t.uvMin.y) + ".." + std::to_string(t.uvMax.y));
   }
 
+  const ProbeLayout& layout_;
+  double scale_ = 1.0;  // 2^exposure
   std::optional<gl::Program> program_;
   std::optional<render::GpuMesh> plane_;
   render::SceneTextures textures_;
@@ -233,6 +258,39 @@ TEST_F(LightProbeTest, TeapotPixelsAreProbeLookups) {
   RecordProperty("lit", lit);
   RecordProperty("checked", checked);
   RecordProperty("worst", std::to_string(worst));
+}
+
+// The exposure uniform scales the probe by 2^stops: +1 doubles it, with the
+// values above 1 kept (the target is RGBA16F, as in the window and EXR).
+TEST_F(LightProbeTest, ExposureScalesTheProbeByTwoToTheStops) {
+  program_->use();
+  program_->set("exposure", 1.0f);
+  scale_ = 2.0;
+  expectMatches(renderAndCompare(render::OrbitCamera()));
+  program_->use();
+  program_->set("exposure", -2.0f);
+  scale_ = 0.25;
+  expectMatches(renderAndCompare(render::OrbitCamera()));
+}
+
+// lightprobe_equirect.frag: the same mirror, the probe in the
+// latitude-longitude layout, in the same eye-space frame.
+class EquirectProbeTest : public LightProbeTest {
+ protected:
+  EquirectProbeTest() : LightProbeTest(kEquirect) {}
+};
+
+TEST_F(EquirectProbeTest, DefaultViewReflectsTheProbeByLongitudeAndLatitude) {
+  expectMatches(renderAndCompare(render::OrbitCamera()));
+}
+
+TEST_F(EquirectProbeTest, OtherCameraPosesStillMatch) {
+  render::OrbitCamera second;
+  second.orbit(-0.9f, 0.45f);
+  expectMatches(renderAndCompare(second));
+  render::OrbitCamera low;
+  low.orbit(2.3f, -0.35f);
+  expectMatches(renderAndCompare(low));
 }
 
 }  // namespace
