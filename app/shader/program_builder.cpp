@@ -4,6 +4,7 @@
 #include <charconv>
 #include <chrono>
 
+#include "shader/legacy_builtins.h"
 #include "shader/shader_source.h"
 #include "shader/tile_origin.h"
 #include "watch/text_file.h"
@@ -162,7 +163,9 @@ std::optional<gl::Shader> addStage(GLenum type, const Expanded& stage, const std
   }
   addDependencies(out.dependencies, stage->dependencies);
   out.expanded.push_back(*stage);
-  return compileStage(type, *stage, name, out, guard);
+  std::optional<gl::Shader> shader = compileStage(type, *stage, name, out, guard);
+  for (auto& d : legacyBuiltinWarnings(*stage)) out.diagnostics.push_back(std::move(d));
+  return shader;
 }
 
 BuildOutcome build(const Expanded& vertex, const std::string& vertexName, const Expanded& fragment,
