@@ -17,7 +17,6 @@
 #include <glm/geometric.hpp>
 
 #include "gl_fixture.h"
-#include "shader/program_builder.h"
 #include "render/plane.h"
 #include "render/render_target.h"
 #include "render/scene_renderer.h"
@@ -104,14 +103,8 @@ class DisplacementTest : public GlTest {
   void SetUp() override {
     GlTest::SetUp();
     if (IsSkipped() || HasFatalFailure()) return;
-    const std::string vertexText = test::readFileText(test::sourcePath("shaders/displacement.vert"));
-    ASSERT_FALSE(vertexText.empty());
-    gl::LinkOptions options;
-    options.feedbackVaryings = test::kCapturedVaryings;
-    auto built =
-        live::buildProgramFromText(vertexText, "displacement.vert", test::kCaptureFragment, "capture.frag", options);
-    ASSERT_TRUE(built.ok()) << built.report() << built.rawLog;
-    program_.emplace(std::move(*built.program));
+    program_ = test::buildCaptureProgram("displacement.vert");
+    ASSERT_TRUE(program_.has_value());
     planeData_ = render::makePlane(100);
     plane_.emplace(render::GpuMesh::upload(planeData_));
   }

@@ -23,7 +23,6 @@
 #include "gl_fixture.h"
 #include "render/scene_renderer.h"
 #include "render/teapot.h"
-#include "shader/program_builder.h"
 #include "vertex_capture.h"
 
 namespace {
@@ -43,13 +42,8 @@ class DisplacementSeamsTest : public GlTest {
   void SetUp() override {
     GlTest::SetUp();
     if (IsSkipped() || HasFatalFailure()) return;
-    const std::string vertex = test::readFileText(test::sourcePath("shaders/displacement.vert"));
-    ASSERT_FALSE(vertex.empty());
-    gl::LinkOptions options;
-    options.feedbackVaryings = test::kCapturedVaryings;
-    auto built = live::buildProgramFromText(vertex, "displacement.vert", test::kCaptureFragment, "capture.frag", options);
-    ASSERT_TRUE(built.ok()) << built.report() << built.rawLog;
-    program_.emplace(std::move(*built.program));
+    program_ = test::buildCaptureProgram("displacement.vert");
+    ASSERT_TRUE(program_.has_value());
     auto teapot = render::makeTeapot();
     ASSERT_TRUE(teapot) << teapot.error();
     data_ = std::move(*teapot);

@@ -22,7 +22,6 @@
 #include "render/plane.h"
 #include "render/scene_renderer.h"
 #include "render/water_waves.h"
-#include "shader/program_builder.h"
 #include "vertex_capture.h"
 
 namespace {
@@ -42,13 +41,8 @@ class WaterVertexTest : public GlTest {
   void SetUp() override {
     GlTest::SetUp();
     if (IsSkipped() || HasFatalFailure()) return;
-    const std::string text = test::readFileText(test::sourcePath("shaders/water.vert"));
-    ASSERT_FALSE(text.empty());
-    gl::LinkOptions options;
-    options.feedbackVaryings = test::kCapturedVaryings;
-    auto built = live::buildProgramFromText(text, "water.vert", test::kCaptureFragment, "capture.frag", options);
-    ASSERT_TRUE(built.ok()) << built.report() << built.rawLog;
-    program_.emplace(std::move(*built.program));
+    program_ = test::buildCaptureProgram("water.vert");
+    ASSERT_TRUE(program_.has_value());
     planeData_ = render::makePlane(64);
     plane_.emplace(render::GpuMesh::upload(planeData_));
   }

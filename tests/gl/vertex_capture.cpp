@@ -3,9 +3,24 @@
 #include <gtest/gtest.h>
 
 #include "gl/buffer.h"
+#include "gl_fixture.h"
 #include "render/render_target.h"
+#include "shader/program_builder.h"
 
 namespace ps::test {
+
+std::optional<gl::Program> buildCaptureProgram(const std::string& vertexFile) {
+  const std::string text = readFileText(sourcePath("shaders/" + vertexFile));
+  if (text.empty()) return std::nullopt;
+  gl::LinkOptions options;
+  options.feedbackVaryings = kCapturedVaryings;
+  auto built = live::buildProgramFromText(text, vertexFile, kCaptureFragment, "capture.frag", options);
+  if (!built.ok()) {
+    ADD_FAILURE() << built.report() << built.rawLog;
+    return std::nullopt;
+  }
+  return std::move(*built.program);
+}
 
 std::vector<CapturedVertex> captureVertices(const gl::Program& program, const render::GpuMesh& mesh) {
   const std::size_t count = mesh.vertexCount();

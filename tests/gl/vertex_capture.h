@@ -4,6 +4,7 @@
 // rasterisation off, and what it wrote to vWorldPosition, vNormal and vUv
 // comes back per vertex. The tests of displacement.vert and water.vert
 // compare that with their CPU evaluations.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ inline constexpr const char* kCaptureFragment = R"(#version 330 core
 out vec4 fragColor;
 void main() { fragColor = vec4(1.0); }
 )";
+
+// shaders/<vertexFile> linked with kCaptureFragment for capture; on failure
+// records a test failure with the build's report and returns nullopt.
+std::optional<gl::Program> buildCaptureProgram(const std::string& vertexFile);
 
 // The program must be in use, with its uniforms set. Records a test failure
 // (and returns what it has) if not every vertex was captured or GL reported
