@@ -1,5 +1,6 @@
 # One folder, one target, one layer. Dependencies point one way:
 #   base <- gl <- render <- shader <- uniforms <- live <- export <- commands <- ui <- main
+#   base <- scene <- live (scene files: plain data and their JSON)
 #   base <- watch <- shader;  base <- io <- export;  gl <- platform;  base <- cli
 # io reads PNG and JPEG itself and loads OpenImageIO from the plugin module
 # ps_oiio (app/oiio) only when a file needs another format: nothing links it.
@@ -10,6 +11,7 @@
 # wrong #include fail to compile, and tests/layers checks the rest.
 set(PS_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/ProgrammableShading")
 add_subdirectory(base)
+add_subdirectory(scene)
 add_subdirectory(gl)
 add_subdirectory(render)
 add_subdirectory(watch)

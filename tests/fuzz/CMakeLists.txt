@@ -9,6 +9,7 @@ set(PS_FUZZ_TARGETS
   "includes:ps_shader"
   "preset:ps_uniforms"
   "record:ps_export"
+  "scene:ps_scene"
   "bpt:ps_render"
   "obj:ps_render"
   "text:ps_watch")

@@ -5,9 +5,10 @@
 #                  machine that has none of them;
 #   ui-calls-gl    ui calls no gl* function: it hands intents to the render
 #                  layer, which owns every GL object;
-#   no-gl-includes io and watch include nothing of GL (GL/, EGL/, gl/,
-#                  render/, platform/): image tools and the watcher need no
-#                  context, and the watcher touches no GL object;
+#   no-gl-includes io, watch and scene include nothing of GL (GL/, EGL/, gl/,
+#                  render/, platform/): image tools, the watcher and the
+#                  scene-file reader need no context, and the watcher
+#                  touches no GL object;
 #   links          the link closure of each core target holds no glfw, ImGui
 #                  or OpenImageIO; that of io, watch and the image commands
 #                  (probe, normalmap: CPU only) no GL; that of the
@@ -56,7 +57,7 @@ endfunction()
 set(core gl render watch shader uniforms live)
 scan_folders(core-includes "#include[ \t]*[<\"](GLFW/|imgui|OpenImageIO/)" ${core})
 scan_folders(ui-calls-gl "(^|[^A-Za-z0-9_:.>])gl[A-Z][A-Za-z0-9_]*[ \t]*\\(" ui)
-scan_folders(no-gl-includes "#include[ \t]*[<\"](GL/|EGL/|gl/|render/|platform/)" io watch)
+scan_folders(no-gl-includes "#include[ \t]*[<\"](GL/|EGL/|gl/|render/|platform/)" io watch scene)
 
 # Direct links per target, as CMake resolved them (file(GENERATE) in
 # tests/layers/CMakeLists.txt), then each target's closure.
@@ -105,7 +106,7 @@ endfunction()
 
 set(window_ui_image "^(glfw|PkgConfig::IMGUI|imgui.*|ps_imgui.*|OpenImageIO::.*|ps_ui|ps_io|ps_platform_glfw)$")
 forbid_links("ps_gl;ps_render;ps_watch;ps_shader;ps_uniforms;ps_live" "${window_ui_image}" "the core links no window system, ImGui or image library")
-forbid_links("ps_io;ps_watch;ps_image_commands" "^(ps_gl|ps_render|GLEW::GLEW|OpenGL::.*|ps_platform_.*)$" "no GL here")
+forbid_links("ps_io;ps_watch;ps_scene;ps_image_commands" "^(ps_gl|ps_render|GLEW::GLEW|OpenGL::.*|ps_platform_.*)$" "no GL here")
 forbid_links("ps_bench" "${window_ui_image}" "the benchmark travels without them")
 forbid_links("ps_io;ps_image_commands" "^OpenImageIO::.*$" "OpenImageIO is loaded from the plugin ps_oiio, never linked")
 
