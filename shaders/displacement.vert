@@ -9,6 +9,7 @@ layout(location = 2) in vec2 uv;
 layout(location = 3) in vec4 tangent;
 
 uniform mat4 modelMatrix;
+uniform mat3 worldNormalMatrix;  // normals to world space, right under uneven scale
 uniform mat4 mvp;
 uniform float heightAmplitude;  // @range(0, 0.2) @label(amplitude) world units; |h| <= amplitude
 uniform float heightFrequency;  // @range(0.5, 16) @label(frequency) wave crests across the plane
@@ -55,7 +56,7 @@ void main() {
     vec3 displaced = position + N * h;
     mat3 linear = mat3(modelMatrix);
     vWorldPosition = (modelMatrix * vec4(displaced, 1.0)).xyz;
-    vNormal = linear * displacedNormal;
+    vNormal = worldNormalMatrix * displacedNormal;
     vTangent = vec4(linear * normalize(dPdu), tangent.w);
     vUv = uv;
     gl_Position = mvp * vec4(displaced, 1.0);

@@ -54,6 +54,7 @@ struct WindowOptions {
   RedrawChoice redrawScene = RedrawChoice::OnChange;
   std::string frameLog;  // empty: none; else one line per UI frame (ui/frame_log.h)
   std::optional<int> watchdogMs;  // empty: the window's default (ui/ide_app.h)
+  std::string scene;  // one argument ending in .json: a scene file (docs/scene-format.md)
 };
 
 enum class ReadbackChoice { Async, Sync };
@@ -79,6 +80,7 @@ struct RenderOptions {
   double fps = 30.0;
   ReadbackChoice readback = ReadbackChoice::Async;
   std::string fromImage;       // render again from this image's metadata
+  std::string scene;           // --scene: a scene file of several objects (docs/scene-format.md)
   // --from-image: read files the record names outside the image's folder
   // tree and the current folder's (a record is a stranger's input).
   bool allowOutsidePaths = false;

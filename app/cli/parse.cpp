@@ -127,6 +127,19 @@ void addExportOptions(CLI::App& cmd, RenderOptions& r) {
                            "--plane-quads", "--preset", "--set", "--supersample", "--transparent"})
     from->excludes(cmd.get_option(name));
   cmd.get_option("--allow-outside-paths")->needs(from);
+  CLI::Option* scene = cmd.add_option("--scene", r.scene,
+                                      "render a scene file of several objects, each with its own shaders "
+                                      "(docs/scene-format.md); the camera is the file's");
+  for (const char* name : {"VERT", "FRAG", "LIGHTPROBE", "NORMALMAP", "--mesh", "--no-fit", "--plane-quads",
+                           "--preset", "--set", "--from-image"})
+    scene->excludes(cmd.get_option(name));
+}
+
+// One positional argument ending in .json is a scene file, not a vertex shader.
+void applySceneArgument(SceneFiles& files, std::string& scene) {
+  if (!files.vertex.ends_with(".json")) return;
+  scene = files.vertex;
+  files.vertex = SceneFiles{}.vertex;
 }
 
 // One positional shader that is a fragment shader: it goes to FRAG, the
@@ -281,6 +294,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
   } else if (*p.benchStartupCmd) {
     outcome.command = p.benchStartup;
   } else {
+    applySceneArgument(p.window.files, p.window.scene);
     applyFragmentAlone(p.app, p.window.files, p.window.mesh);
     outcome.command = p.window;
   }

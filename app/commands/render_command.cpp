@@ -12,6 +12,7 @@
 #include "uniforms/preset.h"
 #include "platform/egl_context.h"
 #include "render/scene_renderer.h"
+#include "scene/scene_file.h"
 
 namespace ps::commands {
 
@@ -87,6 +88,71 @@ std::string buildReport(const live::BuildOutcome& outcome, bool untrusted) {
   return out;
 }
 
+// Each object's build report, under its name; false when one did not
+// build, with the objects named (issue 16: no image from broken shaders).
+bool reportBuilds(const live::SceneObjects& objects, bool untrusted) {
+  std::string broken;
+  for (const auto& object : objects.objects()) {
+    const auto& shaders = object->session.shaders();
+    const std::string report = buildReport(shaders.lastOutcome(), untrusted);
+    if (!report.empty()) std::cerr << object->where << ":\n" << report;
+    if (!shaders.history().back().ok) broken += "\n  " + object->where;
+  }
+  if (broken.empty()) return true;
+  say("the shaders of these objects do not build; no image written:" + broken);
+  return false;
+}
+
+// The scene file's values, or the record's; every problem said.
+bool applySceneValues(live::SceneObjects& objects, const RenderJob& job) {
+  auto problems = objects.applySceneValues(job.recorded);
+  for (const auto& object : objects.objects())
+    for (const auto& error : object->session.userTextureErrors()) problems.push_back(object->where + ": " + error);
+  for (const auto& problem : problems) say(job.untrustedSources ? withoutQuotes(problem) : problem);
+  return problems.empty();
+}
+
+int renderScene(const cli::RenderOptions& options, RenderJob& job) {
+  auto file = scene::loadSceneFile(job.sceneFile);
+  if (!file) {
+    say(file.error());
+    return cli::kExitInput;
+  }
+  auto context = platform::EglContext::create();
+  if (!context) {
+    say(context.error());
+    return cli::kExitEnvironment;
+  }
+  auto objects = live::SceneObjects::load(*file,
+                                          {.files = job.files,
+                                           .shaderReader = job.shaderReader,
+                                           .textureDefaults = job.textureDefaults,
+                                           .checkImage = io::checkImage},
+                                          io::loadImage);
+  if (!objects) {
+    say(job.untrustedSources ? withoutQuotes(objects.error()) : objects.error());
+    return cli::kExitInput;
+  }
+  for (const auto& object : objects->objects())
+    for (const auto& warning : object->session.meshWarnings()) say("warning: " + object->where + ": " + warning);
+  if (!reportBuilds(*objects, job.untrustedSources)) return cli::kExitInput;
+  if (!applySceneValues(*objects, job)) {
+    say("the scene's uniform values and images above could not all be applied; no image written");
+    return cli::kExitInput;
+  }
+  // From an image the record's camera is the picture's; else the file's.
+  if (job.recorded.empty()) {
+    job.scene.camera = scene::cameraPose(file->camera);
+    job.scene.lens = scene::lensOf(file->camera);
+  }
+  const live::SceneSession& first = objects->objects().front()->session;
+  const live::UniformTable& table = first.shaders().uniforms();
+  const exporting::ExportSource source{first, [&table](const gl::Program& program) { table.apply(program); },
+                                       render::defaultSceneParams(), cli::versionString(), &*objects};
+  if (options.frames || options.out == "-") return runSequence(options, source, job);
+  return renderStill(options, source, job);
+}
+
 }  // namespace
 
 int runRender(const cli::RenderOptions& options) {
@@ -100,6 +166,7 @@ int runRender(const cli::RenderOptions& options) {
     for (const auto& note : job->notes) say("using the " + note);
   if (!options.quiet && job->streams)
     for (const auto& note : job->streams->notes()) say(note);
+  if (!job->sceneFile.empty()) return renderScene(options, *job);
   auto context = platform::EglContext::create();
   if (!context) {
     say(context.error());

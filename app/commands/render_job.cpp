@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "cli/data_paths.h"
 #include "commands/scene_files.h"
 #include "export/record_paths.h"
 #include "export/scene_record.h"
@@ -21,6 +22,11 @@ Result<RenderJob> jobFromOptions(const cli::RenderOptions& options) {
   job.overrides = options.uniforms;
   job.scene = cli::sceneOf(options);
   job.output = cli::outputOf(options);
+  if (!options.scene.empty()) {
+    auto found = cli::resolveDataPath(options.scene, cli::defaultDataDirs());
+    if (!found) return fail(found.error());
+    job.sceneFile = *found;
+  }
   return job;
 }
 
@@ -69,6 +75,21 @@ live::FileReader recordShaderReader(std::filesystem::path imageDir, std::filesys
 
 }  // namespace
 
+namespace {
+
+// Each recorded object's values and the images in its texture slots.
+void recordedObjects(const exporting::SceneRecord& record, std::vector<live::RecordedObject>& out) {
+  for (const exporting::ObjectRecord& o : record.objects) out.push_back({o.name, o.uniforms, {}});
+  for (const exporting::FileRecord& f : record.files) {
+    const auto role = exporting::objectRoleOf(f.role);
+    if (!role || role->first >= out.size()) continue;
+    if (const auto uniform = exporting::textureUniformOf(role->second); !uniform.empty())
+      out[role->first].textures.push_back({uniform, f.path, {}});
+  }
+}
+
+}  // namespace
+
 Result<RenderJob> jobFromImage(const cli::RenderOptions& options) {
   const std::string& image = options.fromImage;
   auto record = readRecord(image);
@@ -92,7 +113,14 @@ Result<RenderJob> jobFromImage(const cli::RenderOptions& options) {
     job.notes.push_back(f.role + " " + found.path.string() + " (" + found.how + ")");
     f.path = found.path.string();
   }
+  if (const exporting::FileRecord* scene = record->find("scene"); scene != nullptr) {
+    job.sceneFile = scene->path;
+    job.files.lightProbe = record->find("light probe") ? record->find("light probe")->path : "";
+    job.files.normalMap = record->find("normal map") ? record->find("normal map")->path : "";
+    recordedObjects(*record, job.recorded);
+  }
   auto file = [&](const char* role, std::filesystem::path& out) {
+    if (!job.sceneFile.empty()) return;  // each object's files are the scene file's
     const exporting::FileRecord* f = record->find(role);
     if (f == nullptr) add(missing, image + ": the record names no " + role);
     else out = f->path;
@@ -101,7 +129,7 @@ Result<RenderJob> jobFromImage(const cli::RenderOptions& options) {
   file("fragment shader", job.files.fragment);
   file("light probe", job.files.lightProbe);
   file("normal map", job.files.normalMap);
-  if (record->scene.mesh == MeshKind::Obj) file("mesh", job.files.mesh);
+  if (record->scene.mesh == MeshKind::Obj && job.sceneFile.empty()) file("mesh", job.files.mesh);
   for (const exporting::FileRecord& f : record->files)
     if (const auto uniform = exporting::textureUniformOf(f.role); !uniform.empty())
       job.textures.push_back({uniform, f.path, {}});  // changedSources already says when it changed

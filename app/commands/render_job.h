@@ -12,6 +12,7 @@
 #include "base/scene_state.h"
 #include "cli/options.h"
 #include "commands/stream_copies.h"
+#include "live/scene_objects.h"
 #include "live/scene_session.h"
 #include "uniforms/preset.h"
 
@@ -47,6 +48,11 @@ struct RenderJob {
   // The copies of inputs that were pipes (stream_copies.h); they are
   // removed when the last holder of the job goes. notes() says where.
   std::shared_ptr<StreamCopies> streams;
+  // A scene file (--scene, or the record's "scene"): then `files` gives only
+  // the environment's defaults, and each object's files and values are the
+  // scene's; from an image, `recorded` holds every object's values.
+  std::filesystem::path sceneFile;
+  std::vector<live::RecordedObject> recorded;
 };
 
 Result<RenderJob> jobFromOptions(const cli::RenderOptions& options);

@@ -37,10 +37,32 @@ Result<fs::path> makeFolderFor(const fs::path& file) {
   return dir;
 }
 
+// The objects after the first of a scene file, each with its table's
+// values; empty without one. The vector must outlive the draw.
+std::vector<render::ObjectDraw> moreObjects(const ExportSource& source, int frame) {
+  std::vector<render::ObjectDraw> out;
+  if (source.scene == nullptr) return out;
+  const auto& objects = source.scene->objects();
+  for (std::size_t i = 1; i < objects.size(); ++i) {
+    const live::SceneSession& s = objects[i]->session;
+    const live::UniformTable& table = s.shaders().uniforms();
+    out.push_back({s.shaders().program(), s.mesh(objects[i]->mesh), s.textures(), objects[i]->model, frame,
+                   [&table](const gl::Program& p) { table.apply(p); }});
+  }
+  return out;
+}
+
 render::FrameInputs inputsFor(const ExportSource& source, const SceneState& scene, const render::OrbitCamera& camera,
-                              const render::SceneParams& params) {
-  return {source.session.shaders().program(), source.session.mesh(scene.mesh), camera, params,
-          source.session.textures()};
+                              const render::SceneParams& params, const std::vector<render::ObjectDraw>& more) {
+  if (source.scene == nullptr)
+    return {source.session.shaders().program(), source.session.mesh(scene.mesh), camera, params,
+            source.session.textures()};
+  const live::ObjectSession& first = *source.scene->objects().front();
+  render::FrameInputs in{source.session.shaders().program(), source.session.mesh(first.mesh), camera, params,
+                         source.session.textures()};
+  in.model = first.model;
+  in.more = more;
+  return in;
 }
 
 render::SceneParams paramsAt(const ExportSource& source, float time) {
@@ -53,7 +75,7 @@ Result<Written> writeStill(ps::Image image, const ExportSource& source, const St
                            const OutputSpec& output) {
   auto folder = makeFolderFor(request.out);
   if (!folder) return fail(folder.error());
-  const SceneRecord record = captureScene(source.session, source.program, request.scene, output);
+  const SceneRecord record = captureScene(source.session, source.program, request.scene, output, source.scene);
   auto file = writeExport(std::move(image), request.out, request.overwrite, record);
   if (!file) return fail(file.error());
   Written written;
@@ -90,7 +112,8 @@ Result<Written> exportStill(const ExportSource& source, const StillRequest& requ
   if (!output) return fail(output.error());
   const render::OrbitCamera camera = render::cameraOf(request.scene);
   const render::SceneParams params = paramsAt(source, request.scene.time);
-  auto image = render::renderStill(inputsFor(source, request.scene, camera, params), *output, source.uniforms);
+  const auto more = moreObjects(source, 0);
+  auto image = render::renderStill(inputsFor(source, request.scene, camera, params, more), *output, source.uniforms);
   if (!image) return fail("cannot export " + request.out.string() + ": " + image.error());
   return writeStill(std::move(*image), source, request, *output);
 }
@@ -119,7 +142,8 @@ Result<std::unique_ptr<SceneSequence>> SceneSequence::start(const ExportSource& 
     output = *chosen;
   }
   auto exporter =
-      SequenceExport::start(request.settings, captureScene(source.session, source.program, request.scene, output),
+      SequenceExport::start(request.settings,
+                            captureScene(source.session, source.program, request.scene, output, source.scene),
                             stream);
   if (!exporter) return fail(exporter.error());
   Written written;
@@ -141,7 +165,8 @@ bool SceneSequence::step() {
   const bool transparent = record.output.transparent;
   return export_->step([&](int index, float time, const render::RenderTarget& target) {
     const render::SceneParams params = paramsAt(source_, time);
-    render::FrameInputs frame = inputsFor(source_, record.scene, camera, params);
+    const auto more = moreObjects(source_, index);
+    render::FrameInputs frame = inputsFor(source_, record.scene, camera, params, more);
     frame.frame = index;  // in a sequence, the contract's `frame` is the frame's index
     if (transparent) frame.clearColor.a = 0.0f;
     render::drawFrame(frame, target, source_.uniforms);

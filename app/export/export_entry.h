@@ -16,6 +16,7 @@
 #include "base/scene_state.h"
 #include "export/scene_record.h"
 #include "export/sequence_export.h"
+#include "live/scene_objects.h"
 #include "live/scene_session.h"
 #include "render/scene_params.h"
 #include "render/scene_renderer.h"
@@ -30,6 +31,11 @@ struct ExportSource {
   render::UniformHook uniforms;
   render::SceneParams params = render::defaultSceneParams();
   std::string program;  // cli::versionString(), for the record
+  // A scene file's objects: then session and uniforms are its first
+  // object's, every object draws with its own mesh, model matrix and table,
+  // and the record names the scene file. Null for the command line's one
+  // mesh (the scene value's mesh, the identity).
+  const live::SceneObjects* scene = nullptr;
 };
 
 struct StillRequest {

@@ -24,8 +24,13 @@ using json = nlohmann::ordered_json;
 namespace {
 
 // 2: paths may be relative to the image or to the home folder (~/...);
-// format 1 stored every path absolute, and reads the same way.
+// format 1 stored every path absolute, and reads the same way. 3 is written
+// only for a scene file's picture (its objects), so that a program that
+// cannot draw one refuses it rather than drawing one object.
 constexpr int kFormat = 2;
+constexpr int kSceneFormat = 3;
+// A scene file holds at most this many (scene/scene_file.h).
+constexpr std::size_t kMaxObjects = 64;
 
 // The whole file, or nothing when it cannot be read.
 std::optional<std::string> readBytes(const fs::path& file) {
@@ -197,6 +202,29 @@ void readUniforms(Reader& top, SceneRecord& record) {
   else top.wrongType("uniforms", *uniforms, "an object");
 }
 
+void readObjects(Reader& top, const json& j, SceneRecord& record, std::string& problem) {
+  if (!top.has("objects") || !problem.empty()) return;
+  const json& objects = j["objects"];
+  if (!objects.is_array() || objects.empty() || objects.size() > kMaxObjects) {
+    problem = "the scene record's 'objects' is not an array of 1 to " + std::to_string(kMaxObjects) + " objects";
+    return;
+  }
+  for (std::size_t i = 0; i < objects.size() && problem.empty(); ++i) {
+    const std::string prefix = "objects[" + std::to_string(i) + "]";
+    if (!objects[i].is_object()) {
+      problem = "the scene record's '" + prefix + "' is " + Reader::article(objects[i]) + ", expected an object";
+      return;
+    }
+    Reader r(objects[i], prefix + ".", &problem);
+    ObjectRecord o;
+    r.read("name", o.name);
+    SceneRecord uniforms;
+    readUniforms(r, uniforms);
+    o.uniforms = std::move(uniforms.uniforms);
+    record.objects.push_back(std::move(o));
+  }
+}
+
 void readMesh(Reader& top, SceneRecord& record, std::string& problem) {
   std::string mesh;
   top.read("mesh", mesh);
@@ -216,9 +244,9 @@ std::optional<std::string> formatProblem(const json& j) {
   if (it == j.end()) return "the scene record has no 'format' field";
   if (!it->is_number_integer()) return "the scene record's 'format' is " + Reader::article(*it) + ", expected a whole number";
   const std::int64_t format = it->get<std::int64_t>();
-  if (format > kFormat)
+  if (format > kSceneFormat)
     return "the scene record was made by a newer ProgrammableShading (record format " + std::to_string(format) +
-           "); this program reads format " + std::to_string(kFormat);
+           "); this program reads formats up to " + std::to_string(kSceneFormat);
   if (format < 1) return "the scene record's format " + std::to_string(format) + " is not one this program knows";
   return std::nullopt;
 }
@@ -282,10 +310,79 @@ FileRecord recordFile(std::string role, const fs::path& file) {
   return out;
 }
 
+std::optional<std::pair<std::size_t, std::string>> objectRoleOf(std::string_view role) {
+  constexpr std::string_view prefix = "objects[";
+  if (!role.starts_with(prefix)) return std::nullopt;
+  const std::size_t close = role.find("] ");
+  if (close == std::string_view::npos || close == prefix.size() || close > prefix.size() + 4) return std::nullopt;
+  std::size_t index = 0;
+  for (std::size_t i = prefix.size(); i < close; ++i) {
+    if (role[i] < '0' || role[i] > '9') return std::nullopt;
+    index = index * 10 + std::size_t(role[i] - '0');
+  }
+  return std::pair{index, std::string(role.substr(close + 2))};
+}
+
+namespace {
+
+// One session's files under role names that start with `prefix`.
+void recordSessionFiles(const live::SceneSession& session, MeshKind mesh, const std::string& prefix,
+                        SceneRecord& record) {
+  const fs::path vertex = absoluteNormal(session.files().vertex);
+  const fs::path fragment = absoluteNormal(session.files().fragment);
+  record.files.push_back(recordFile(prefix + "vertex shader", vertex));
+  record.files.push_back(recordFile(prefix + "fragment shader", fragment));
+  std::vector<fs::path> seen{vertex, fragment};
+  for (const fs::path& dependency : session.shaders().dependencies()) {
+    const fs::path file = absoluteNormal(dependency);
+    if (std::find(seen.begin(), seen.end(), file) != seen.end()) continue;
+    seen.push_back(file);
+    record.files.push_back(recordFile(prefix + "include", file));
+  }
+  if (mesh == MeshKind::Obj && !session.files().mesh.empty())
+    record.files.push_back(recordFile(prefix + "mesh", absoluteNormal(session.files().mesh)));
+  for (const live::UniformEntry& e : session.shaders().uniforms().entries()) {
+    const live::UserTexture* slot = live::isTextureSlot(e) ? session.userTextures().find(e.name) : nullptr;
+    if (slot != nullptr && !slot->file.empty() && slot->texture)
+      record.files.push_back(recordFile(prefix + "texture " + e.name, absoluteNormal(slot->file)));
+  }
+}
+
+void recordEnvironment(const live::SceneSession& session, SceneRecord& record) {
+  const fs::path& probe = session.texturePath(live::TextureSlot::LightProbe);
+  if (!probe.empty()) record.files.push_back(recordFile("light probe", absoluteNormal(probe)));
+  const fs::path& normalMap = session.texturePath(live::TextureSlot::NormalMap);
+  if (!normalMap.empty()) record.files.push_back(recordFile("normal map", absoluteNormal(normalMap)));
+}
+
+// A scene file's picture: the file, the shared images, and each object's
+// files and values.
+void recordObjects(const live::SceneObjects& objects, SceneRecord& record) {
+  record.files.push_back(recordFile("scene", absoluteNormal(objects.scene().path)));
+  recordEnvironment(objects.objects().front()->session, record);
+  for (std::size_t i = 0; i < objects.objects().size(); ++i) {
+    const live::ObjectSession& o = *objects.objects()[i];
+    recordSessionFiles(o.session, o.mesh, "objects[" + std::to_string(i) + "] ", record);
+    record.objects.push_back({o.name, live::presetJson(o.session.shaders().uniforms())});
+  }
+}
+
+}  // namespace
+
 SceneRecord captureScene(const live::SceneSession& session, std::string program, const SceneState& scene,
-                         const OutputSpec& output) {
+                         const OutputSpec& output, const live::SceneObjects* objects) {
   SceneRecord record;
   record.program = std::move(program);
+  if (objects != nullptr && !objects->objects().empty()) {
+    recordObjects(*objects, record);
+    record.uniforms = record.objects.front().uniforms;
+    record.scene = scene;
+    record.scene.mesh = objects->objects().front()->mesh;
+    record.scene.planeQuads = session.planeQuads();
+    record.scene.fitMesh = session.fitsMesh();
+    record.output = output;
+    return record;
+  }
   const fs::path vertex = absoluteNormal(session.files().vertex);
   const fs::path fragment = absoluteNormal(session.files().fragment);
   record.files.push_back(recordFile("vertex shader", vertex));
@@ -331,7 +428,7 @@ std::string toJson(const SceneRecord& record) {
                  {"fovY", floatForJson(record.scene.lens.fovY)},
                  {"near", floatForJson(record.scene.lens.nearPlane)},
                  {"far", floatForJson(record.scene.lens.farPlane)}};
-  json out = {{"format", kFormat},
+  json out = {{"format", record.objects.empty() ? kFormat : kSceneFormat},
               {"program", record.program},
               {"files", std::move(files)},
               {"uniforms", uniformsJson(record.uniforms)},
@@ -347,6 +444,11 @@ std::string toJson(const SceneRecord& record) {
   // Only an OBJ file is fitted, and records of the other meshes keep the
   // layout they always had.
   if (record.scene.mesh == MeshKind::Obj) out["fitMesh"] = record.scene.fitMesh;
+  if (!record.objects.empty()) {
+    json objects = json::array();
+    for (const ObjectRecord& o : record.objects) objects.push_back({{"name", o.name}, {"uniforms", uniformsJson(o.uniforms)}});
+    out["objects"] = std::move(objects);
+  }
   return out.dump(2);
 }
 
@@ -372,6 +474,7 @@ Result<SceneRecord> sceneRecordFromJson(std::string_view text) {
   top.read("samples", record.output.samples);
   top.read("supersample", record.output.supersample);
   top.read("transparent", record.output.transparent);
+  readObjects(top, j, record, problem);
   if (!problem.empty()) return fail(problem);
   if (auto bad = valueProblem(record)) return fail(*bad);
   return record;

@@ -5,7 +5,8 @@ namespace ps::render {
 FrameValues cameraFrameValues(const OrbitCamera& camera, float time, float aspect, const glm::mat4& clipTransform) {
   FrameValues v;
   // Every mesh is modelled in world units already (the teapot and an OBJ
-  // file are scaled to the plane at load), so the model matrix is the identity.
+  // file are scaled to the plane at load), so the model matrix is the
+  // identity; drawFrame sets each scene object's own.
   v.model = glm::mat4(1.0f);
   v.view = camera.view();
   v.projection = clipTransform * camera.projection(aspect);
@@ -13,6 +14,34 @@ FrameValues cameraFrameValues(const OrbitCamera& camera, float time, float aspec
   v.time = time;
   return v;
 }
+
+namespace {
+
+// One object: the contract's Program rows with its model matrix and frame,
+// the user's values (or the contract's defaults), then the textures.
+void drawObject(const ObjectDraw& o, FrameValues values, const SceneParams& params) {
+  o.program.use();
+  values.model = o.model;
+  values.frame = o.frame;
+  setProgramUniforms(o.program, values);
+  if (o.uniforms) {
+    o.uniforms(o.program);
+  } else {
+    setUserUniformsFromParams(o.program, params);
+  }
+  o.textures.normalMap.bind(kNormalMapUnit);
+  o.textures.lightProbe.bind(kLightProbeUnit);
+  // After the user's values, so that a sampler always reads its own slot.
+  for (std::size_t i = 0; i < o.textures.user.size(); ++i) {
+    const BoundTexture& slot = o.textures.user[i];
+    const int unit = kFirstUserTextureUnit + int(i);
+    if (slot.texture != nullptr) slot.texture->bind(unit);
+    o.program.set(slot.uniform, unit);
+  }
+  o.mesh.draw();
+}
+
+}  // namespace
 
 void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms) {
   target.bindForDrawing();
@@ -28,30 +57,14 @@ void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformH
   glDisable(GL_FRAMEBUFFER_SRGB);
   if (target.samples() > 0) glEnable(GL_MULTISAMPLE);
 
-  in.program.use();
   const glm::vec2 targetSize(float(target.width()), float(target.height()));
   const float aspect = in.aspect > 0.0f ? in.aspect : targetSize.x / targetSize.y;
   FrameValues values = cameraFrameValues(in.camera, in.params.time, aspect, in.clipTransform);
-  values.frame = in.frame;
   values.mouse = in.mouse;
   values.tileOrigin = in.tileOrigin;
   values.resolution = in.resolution.x > 0.0f && in.resolution.y > 0.0f ? in.resolution : targetSize;
-  setProgramUniforms(in.program, values);
-  if (userUniforms) {
-    userUniforms(in.program);
-  } else {
-    setUserUniformsFromParams(in.program, in.params);
-  }
-  in.textures.normalMap.bind(kNormalMapUnit);
-  in.textures.lightProbe.bind(kLightProbeUnit);
-  // After the user's values, so that a sampler always reads its own slot.
-  for (std::size_t i = 0; i < in.textures.user.size(); ++i) {
-    const BoundTexture& slot = in.textures.user[i];
-    const int unit = kFirstUserTextureUnit + int(i);
-    if (slot.texture != nullptr) slot.texture->bind(unit);
-    in.program.set(slot.uniform, unit);
-  }
-  in.mesh.draw();
+  drawObject({in.program, in.mesh, in.textures, in.model, in.frame, userUniforms}, values, in.params);
+  for (const ObjectDraw& o : in.more) drawObject(o, values, in.params);
   glUseProgram(0);
   target.resolve();
 }

@@ -4,6 +4,7 @@
 // The window, the headless renderer and the tests all draw through here, so
 // they agree pixel for pixel.
 #include <functional>
+#include <span>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -19,6 +20,21 @@
 
 namespace ps::render {
 
+using UniformHook = std::function<void(const gl::Program&)>;
+
+// One more object of a scene (a scene file's), drawn into the same frame
+// after the inputs' own, with its own program, mesh, textures, model matrix,
+// `frame` and uniform values.
+struct ObjectDraw {
+  const gl::Program& program;
+  const GpuMesh& mesh;
+  const SceneTextures& textures;
+  glm::mat4 model{1.0f};
+  int frame = 0;
+  UniformHook uniforms = {};
+};
+
+// A frame and its first object (the only one, but for a scene file's).
 struct FrameInputs {
   const gl::Program& program;
   const GpuMesh& mesh;
@@ -44,6 +60,11 @@ struct FrameInputs {
   // gl_FragCoord (render/shader_contract.h, kTileOriginUniform); 0 unless a
   // tile of a larger image.
   glm::vec2 tileOrigin{0.0f};
+  // The first object's model matrix: the identity for the command line's mesh.
+  glm::mat4 model{1.0f};
+  // The scene's further objects, drawn in order after the first; they must
+  // outlive the draw.
+  std::span<const ObjectDraw> more = {};
 };
 
 // The Program rows' values for the camera at the given aspect ratio; the
@@ -51,10 +72,8 @@ struct FrameInputs {
 FrameValues cameraFrameValues(const OrbitCamera& camera, float time, float aspect,
                               const glm::mat4& clipTransform = glm::mat4(1.0f));
 
-using UniformHook = std::function<void(const gl::Program&)>;
-
-// Draws into the target and resolves it, ready to read or present.
-// Each uniform is set once: the contract's Program rows from the inputs, then
+// Draws into the target and resolves it, ready to read or present: the
+// first object, then in.more. For each object each uniform is set once: the contract's Program rows from the inputs, then
 // the uniforms the user sets by userUniforms (the uniform table, with the
 // program bound), or, without one, the contract's User rows from in.params.
 void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms = {});

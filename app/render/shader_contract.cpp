@@ -75,8 +75,14 @@ const std::vector<ContractUniform>& contractUniforms() {
        "frames drawn since the program was last built (0 on the first); in a sequence the frame's index, in a "
        "still 0",
        [](P p, N n, F f) { p.set(n, f.frame); }},
-      {"modelMatrix", "mat4", kGroupApp, SetBy::Program, "object to world; the identity for every mesh",
+      {"modelMatrix", "mat4", kGroupApp, SetBy::Program,
+       "object to world: the identity for the one mesh of the command line, the object's transform in a scene file "
+       "(docs/scene-format.md)",
        [](P p, N n, F f) { p.set(n, f.model); }},
+      {"worldNormalMatrix", "mat3", kGroupApp, SetBy::Program,
+       "inverse transpose of the upper 3x3 of `modelMatrix`: object normals to world space, right under a "
+       "scene object's uneven scale",
+       [](P p, N n, F f) { p.set(n, glm::transpose(glm::inverse(glm::mat3(f.model)))); }},
       {"viewMatrix", "mat4", kGroupApp, SetBy::Program, "world to eye", [](P p, N n, F f) { p.set(n, f.view); }},
       {"projectionMatrix", "mat4", kGroupApp, SetBy::Program, "eye to clip",
        [](P p, N n, F f) { p.set(n, f.projection); }},

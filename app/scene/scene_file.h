@@ -54,6 +54,8 @@ struct SceneObject {
   std::filesystem::path vertex;
   std::filesystem::path fragment;
   std::vector<TextureBinding> textures;
+  // The object's own normal map; empty: the scene's (environment.normalMap).
+  std::filesystem::path normalMap;
   // The object's uniform values as a preset's JSON object text
   // (uniforms/preset.h); "{}" when the file gives none.
   std::string uniforms = "{}";

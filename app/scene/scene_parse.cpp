@@ -148,7 +148,7 @@ void readUniforms(JsonReader& r, SceneObject& object) {
 }
 
 void readObject(JsonReader& r, SceneObject& object, const fs::path& folder) {
-  r.onlyFields({"name", "mesh", "fit", "transform", "vert", "frag", "textures", "uniforms"});
+  r.onlyFields({"name", "mesh", "fit", "transform", "vert", "frag", "normalMap", "textures", "uniforms"});
   r.read("name", object.name, true);
   readMesh(r, object, folder);
   readTransform(r, object);
@@ -158,6 +158,9 @@ void readObject(JsonReader& r, SceneObject& object, const fs::path& folder) {
   if (!r.ok()) return;
   object.vertex = resolved(folder, vert);
   object.fragment = resolved(folder, frag);
+  std::string normalMap;
+  r.read("normalMap", normalMap);
+  if (!normalMap.empty()) object.normalMap = resolved(folder, normalMap);
   readTextures(r, object, folder);
   readUniforms(r, object);
 }

@@ -23,7 +23,7 @@ const char* kTwoObjects = R"({
      "transform": {"translate": [-1, 0, 0], "rotate": [0, 90, 0], "scale": 0.5},
      "uniforms": {"shininess": 64, "materialDiffuse": [1, 0, 0]}},
     {"name": "boat", "mesh": "meshes/boat.obj", "fit": false, "vert": "v.vert", "frag": "f.frag",
-     "textures": {"wood": "wood.png"}}
+     "normalMap": "flat.png", "textures": {"wood": "wood.png"}}
   ]
 })";
 
@@ -50,6 +50,8 @@ TEST(SceneFile, ReadsObjectsWithPathsRelativeToTheFile) {
   ASSERT_EQ(boat.textures.size(), 1u);
   EXPECT_EQ(boat.textures[0].uniform, "wood");
   EXPECT_EQ(boat.textures[0].file, "/work/scenes/wood.png");
+  EXPECT_EQ(boat.normalMap, "/work/scenes/flat.png");
+  EXPECT_TRUE(ball.normalMap.empty());
   EXPECT_EQ(scene->lightProbe, "/work/images/lightprobe.jpg");
   EXPECT_TRUE(scene->normalMap.empty());
   ASSERT_TRUE(scene->light.position.has_value());
@@ -113,7 +115,7 @@ TEST(SceneFile, WrongTypesNameTheJsonPath) {
             "/s/a.json: objects[1].transform.translate: expected an array of 3 numbers within +-1e6, got an array");
   EXPECT_EQ(errorOf(base + R"({"name": "b", "mesh": "cube", "vert": "b", "frag": "b", "frg": "x"}]})"),
             "/s/a.json: objects[1]: unknown field 'frg' (the fields here are name, mesh, fit, transform, vert, "
-            "frag, textures, uniforms)");
+            "frag, normalMap, textures, uniforms)");
   EXPECT_EQ(errorOf(base + R"("sphere"]})"), "/s/a.json: objects[1]: expected an object, got a string");
   EXPECT_EQ(errorOf(R"({"objects": []})"), "/s/a.json: objects: is empty: a scene has at least one object");
   EXPECT_EQ(errorOf(R"({"camera": {"distance": -1}, "objects": [{"name": "a", "mesh": "sphere", "vert": "a",

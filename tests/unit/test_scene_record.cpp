@@ -219,12 +219,41 @@ TEST(SceneRecord, NotJsonOrNotAnObject) {
 
 TEST(SceneRecord, NewerFormatIsRefusedBeforeItsFields) {
   json j = sampleJson();
-  j["format"] = 3;
+  j["format"] = 4;
   j.erase("camera");  // a newer record may be laid out differently
   EXPECT_EQ(errorFor(j),
-            "the scene record was made by a newer ProgrammableShading (record format 3); this program reads format 2");
+            "the scene record was made by a newer ProgrammableShading (record format 4); this program reads formats "
+            "up to 3");
   j["format"] = 0;
   EXPECT_NE(errorFor(j).find("format 0"), std::string::npos) << errorFor(j);
+}
+
+// A scene file's picture (format 3): every object's name and values travel,
+// and its files' roles name the object by its index.
+TEST(SceneRecord, ObjectsOfASceneFileRoundTrip) {
+  SceneRecord r = sampleRecord();
+  r.files = {{"scene", "/s/a.json", ""}, {"objects[1] texture wood", "/s/wood.png", ""}};
+  r.uniforms = R"({"shininess": 8})";
+  r.objects = {{"ball", R"({"shininess": 8})"}, {"boat", R"({"colour": [0, 0, 1]})"}};
+  const std::string text = toJson(r);
+  EXPECT_NE(text.find("\"format\": 3"), std::string::npos) << text;
+  auto back = sceneRecordFromJson(text);
+  ASSERT_TRUE(back) << back.error();
+  ASSERT_EQ(back->objects.size(), 2u);
+  EXPECT_EQ(back->objects[1].name, "boat");
+  EXPECT_NE(back->objects[1].uniforms.find("colour"), std::string::npos);
+  const auto role = objectRoleOf(back->files[1].role);
+  ASSERT_TRUE(role.has_value());
+  EXPECT_EQ(role->first, 1u);
+  EXPECT_EQ(role->second, "texture wood");
+  EXPECT_FALSE(objectRoleOf("texture wood").has_value());
+  EXPECT_FALSE(objectRoleOf("objects[x] mesh").has_value());
+  // A record of the one mesh keeps format 2, which older programs read.
+  r.objects.clear();
+  EXPECT_NE(toJson(r).find("\"format\": 2"), std::string::npos);
+  json j = json::parse(text);
+  j["objects"] = json::array();
+  EXPECT_NE(errorFor(j).find("'objects' is not an array of 1 to 64 objects"), std::string::npos) << errorFor(j);
 }
 
 TEST(SceneRecord, FindReturnsTheFirstFileWithTheRole) {

@@ -1,0 +1,94 @@
+#include "live/scene_objects.h"
+
+#include <nlohmann/json.hpp>
+
+#include "uniforms/preset.h"
+
+namespace ps::live {
+
+namespace {
+
+std::string objectWhere(const scene::SceneFile& scene, std::size_t i) {
+  return scene.path.string() + ": objects[" + std::to_string(i) + "] '" + scene.objects[i].name + "'";
+}
+
+// The scene's light as preset JSON, only with the uniforms this table has:
+// a shader that draws without light is no mistake.
+std::string lightJson(const scene::SceneLight& light, const UniformTable& table) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  const auto put = [&](const char* name, const std::optional<glm::vec3>& v) {
+    if (v && table.find(name) != nullptr) out[name] = {v->x, v->y, v->z};
+  };
+  put("lightPosition", light.position);
+  put("lightAmbient", light.ambient);
+  put("lightDiffuse", light.diffuse);
+  put("lightSpecular", light.specular);
+  return out.dump();
+}
+
+const RecordedObject* recordedFor(const std::vector<RecordedObject>& recorded, const std::string& name) {
+  for (const RecordedObject& r : recorded)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+}  // namespace
+
+Result<SceneObjects> SceneObjects::load(const scene::SceneFile& scene, const SceneConfig& shared,
+                                        const ImageLoader& loadImage) {
+  SceneObjects out(scene);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const scene::SceneObject& o = scene.objects[i];
+    SceneConfig config = shared;
+    config.files.vertex = o.vertex;
+    config.files.fragment = o.fragment;
+    config.files.mesh = o.mesh == MeshKind::Obj ? o.meshFile : std::filesystem::path();
+    if (!scene.lightProbe.empty()) config.files.lightProbe = scene.lightProbe;
+    if (!scene.normalMap.empty()) config.files.normalMap = scene.normalMap;
+    if (!o.normalMap.empty()) config.files.normalMap = o.normalMap;
+    config.planeQuads = scene.planeQuads;
+    config.fitMesh = o.fitMesh;
+    const std::string where = objectWhere(scene, i);
+    auto session = SceneSession::load(config, loadImage);
+    if (!session) return fail(where + ": " + session.error());
+    out.objects_.push_back(std::make_unique<ObjectSession>(
+        ObjectSession{o.name, where, o.mesh, scene::modelMatrix(o.transform), std::move(*session)}));
+  }
+  return out;
+}
+
+std::vector<std::string> SceneObjects::applySceneValues(const std::vector<RecordedObject>& recorded) {
+  std::vector<std::string> problems;
+  const auto add = [&](const std::vector<std::string>& more) { problems.insert(problems.end(), more.begin(), more.end()); };
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    ObjectSession& object = *objects_[i];
+    const scene::SceneObject& file = scene_.objects[i];
+    UniformTable& table = object.session.shaders().uniforms();
+    add(applyPresetJson(lightJson(scene_.light, table), object.where + " light", table).problems);
+    const RecordedObject* record = recordedFor(recorded, object.name);
+    if (record != nullptr) {
+      add(applyPresetJson(record->uniforms, object.where + " (recorded uniforms)", table).problems);
+      for (const TextureChoice& t : record->textures)
+        if (auto bound = object.session.bindUserTexture(t.uniform, t.file); !bound)
+          problems.push_back(object.where + ": " + bound.error());
+      continue;
+    }
+    add(applyPresetJson(file.uniforms, object.where + " uniforms", table).problems);
+    for (const scene::TextureBinding& t : file.textures)
+      if (auto bound = object.session.bindUserTexture(t.uniform, t.file); !bound)
+        problems.push_back(object.where + " textures." + t.uniform + ": " + bound.error());
+  }
+  return problems;
+}
+
+std::vector<std::string> SceneObjects::buildFailures() const {
+  std::vector<std::string> out;
+  for (const auto& object : objects_) {
+    const ShaderSession& shaders = object->session.shaders();
+    if (shaders.history().empty() || !shaders.history().back().ok)
+      out.push_back(object->where + ": the shaders do not build:\n" + shaders.lastOutcome().report());
+  }
+  return out;
+}
+
+}  // namespace ps::live
