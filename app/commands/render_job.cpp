@@ -114,9 +114,12 @@ Result<RenderJob> jobFromImage(const cli::RenderOptions& options) {
     f.path = found.path.string();
   }
   if (const exporting::FileRecord* scene = record->find("scene"); scene != nullptr) {
+    // The images the scene file names come from it; where it names none,
+    // the program's defaults were drawn, and are again.
     job.sceneFile = scene->path;
-    job.files.lightProbe = record->find("light probe") ? record->find("light probe")->path : "";
-    job.files.normalMap = record->find("normal map") ? record->find("normal map")->path : "";
+    const cli::SceneFiles defaults;
+    if (auto probe = cli::resolveDataPath(defaults.lightProbe, cli::defaultDataDirs())) job.files.lightProbe = *probe;
+    if (auto map = cli::resolveDataPath(defaults.normalMap, cli::defaultDataDirs())) job.files.normalMap = *map;
     recordedObjects(*record, job.recorded);
   }
   auto file = [&](const char* role, std::filesystem::path& out) {

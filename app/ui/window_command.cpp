@@ -12,6 +12,15 @@
 namespace ps::ui {
 
 int runWindow(const cli::WindowOptions& options) {
+  // The window draws one object's files; a scene file's objects are drawn
+  // by `render --scene` until the window has its object list (issue 11).
+  if (!options.scene.empty()) {
+    std::cerr << "ProgrammableShading: " << options.scene
+              << " is a scene file of several objects; the window does not show scenes yet. Render it with\n"
+                 "  ProgrammableShading render --scene "
+              << options.scene << " --out scene.png\nor open one object's shaders: ProgrammableShading VERT FRAG\n";
+    return cli::kExitInput;
+  }
   // Kept: the editor opens the copies, and what the user types into one
   // must outlive the session.
   auto streams = commands::StreamCopies::kept();

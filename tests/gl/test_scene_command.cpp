@@ -169,6 +169,17 @@ TEST_F(SceneCommandTest, FromImageDrawsTheScenePictureAgain) {
   EXPECT_EQ(pixel(b, right.x, right.y), glm::vec3(0, 0, 1));
 }
 
+// The window shows no scenes yet: it says so and how to render one,
+// before it opens (so no display is needed here).
+TEST_F(SceneCommandTest, TheWindowSaysItDoesNotShowScenesYet) {
+  const auto run = runProgram({test::sourcePath("scenes/materials.json").string()});
+  EXPECT_EQ(run.exitCode, kExitInput) << run.output;
+  EXPECT_NE(run.output.find("is a scene file of several objects; the window does not show scenes yet"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("render --scene"), std::string::npos) << run.output;
+}
+
 // The shipped scenes render; each sphere of the materials row shows at its
 // place, with dark background between them, and the three look different.
 TEST_F(SceneCommandTest, ShippedMaterialsSceneDrawsARowOfThreeSpheres) {
