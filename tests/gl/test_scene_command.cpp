@@ -157,8 +157,10 @@ TEST_F(SceneCommandTest, FromImageDrawsTheScenePictureAgain) {
   std::string changed = twoCubes(dir_ / "red.frag", dir_ / "colour.frag", "[1.5, 0.3, 0]");
   changed.replace(changed.find("[0, 0, 1]"), 9, "[0, 1, 0]");
   writeScene(changed);
+  // The shipped vertex shader and images lie outside the image's folder
+  // (and ctest's current folder), which a record may name only when trusted.
   const auto again = runProgram({"render", "--from-image", (dir_ / "first.png").string(), "--out",
-                                 (dir_ / "again.png").string(), "--quiet"});
+                                 (dir_ / "again.png").string(), "--quiet", "--allow-outside-paths"});
   ASSERT_EQ(again.exitCode, 0) << again.output;
   EXPECT_NE(again.output.find("scene.json has changed since the image was made"), std::string::npos) << again.output;
   const ps::Image a = load(dir_ / "first.png"), b = load(dir_ / "again.png");

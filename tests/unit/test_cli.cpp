@@ -591,3 +591,28 @@ TEST(CliRender, FromImageExcludesTheOptionsThatDescribeAScene) {
   expectUsageError(parse({"render", "--from-image", "shot.png", "--out", "b.png", "--set", "shininess=2"}));
   expectUsageError(parse({"render", "my.vert", "--from-image", "shot.png", "--out", "b.png"}));
 }
+
+// ---- scene files (issue 11) ----
+
+TEST(CliScene, RenderSceneTakesTheFileAndKeepsTheExportOptions) {
+  const auto r = commandAs<RenderOptions>(
+      parse({"render", "--scene", "scenes/boat.json", "--out", "boat.png", "--size", "64x32", "--time", "2"}));
+  EXPECT_EQ(r.scene, "scenes/boat.json");
+  EXPECT_EQ(r.size.width, 64);
+  EXPECT_EQ(r.time, 2.0f);
+}
+
+TEST(CliScene, RenderSceneExcludesWhatTheSceneDescribes) {
+  expectUsageError(parse({"render", "--scene", "a.json", "--mesh", "cube", "--out", "x.png"}));
+  expectUsageError(parse({"render", "--scene", "a.json", "a.vert", "a.frag", "--out", "x.png"}));
+  expectUsageError(parse({"render", "--scene", "a.json", "--set", "shininess=3", "--out", "x.png"}));
+  expectUsageError(parse({"render", "--scene", "a.json", "--from-image", "a.png", "--out", "x.png"}));
+}
+
+TEST(CliScene, OneJsonArgumentIsASceneForTheWindow) {
+  const auto w = commandAs<WindowOptions>(parse({"scenes/materials.json"}));
+  EXPECT_EQ(w.scene, "scenes/materials.json");
+  EXPECT_EQ(w.files.vertex, "shaders/default.vert");
+  const auto shaders = commandAs<WindowOptions>(parse({"a.vert", "b.frag"}));
+  EXPECT_TRUE(shaders.scene.empty());
+}
