@@ -17,6 +17,7 @@ layout(location = 2) in vec2 uv;
 layout(location = 3) in vec4 tangent;
 
 uniform mat4 modelMatrix;
+uniform mat3 worldNormalMatrix;  // normals to world space, right under uneven scale
 uniform mat4 mvp;
 uniform float heightAmplitude;  // @range(0, 0.2) @label(amplitude) world units; the waves' heights sum to this
 uniform float heightFrequency;  // @range(0.5, 16) @label(frequency) crests of the longest wave across the plane
@@ -83,7 +84,7 @@ void main() {
 
     mat3 linear = mat3(modelMatrix);
     vWorldPosition = (modelMatrix * vec4(p, 1.0)).xyz;
-    vNormal = linear * n;
+    vNormal = worldNormalMatrix * n;
     // Along +u (the plane's +x), on the moved surface.
     vTangent = vec4(linear * normalize(dx), tangent.w);
     vUv = uv;
