@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "cli/options.h"
+#include "bench/bench_frames.h"
 #include "bench/bench_reload.h"
 #include "bench/bench_startup.h"
 #include "commands/image_commands.h"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
         if constexpr (std::is_same_v<T, ps::cli::BenchReloadOptions>)
           return ps::bench::runBenchReload(options, ps::io::loadImage);
         if constexpr (std::is_same_v<T, ps::cli::BenchStartupOptions>) return ps::bench::runBenchStartup(options);
+        if constexpr (std::is_same_v<T, ps::cli::BenchFramesOptions>) return ps::bench::runBenchFrames(options);
         if constexpr (std::is_same_v<T, ps::cli::WindowOptions>) return ps::ui::runWindow(options);
       },
       *parsed.command);

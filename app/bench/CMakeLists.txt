@@ -2,12 +2,13 @@
 # layer links the core (gl, render, live), the EGL glue and the option
 # parser, and no image library, window system or ImGui.
 add_library(ps_bench STATIC bench_reload.cpp reload_measure.cpp reload_report.cpp reload_stats.cpp save_styles.cpp
-  scratch_dir.cpp bench_startup.cpp process_timing.cpp)
+  scratch_dir.cpp bench_startup.cpp process_timing.cpp plain_texture.cpp bench_frames.cpp frames_floor.cpp
+  frames_measure.cpp frames_report.cpp frames_scenes.cpp frame_timer.cpp uniform_snapshot.cpp)
 ps_layer(ps_bench bench)
 target_link_libraries(ps_bench PUBLIC ps_cli ps_live ps_platform_egl PRIVATE nlohmann_json::nlohmann_json)
 
 # The travelling binary: GL, EGL, GLEW and the C++ runtime only (README,
-# "Reload latency on a GPU").
+# "Reload latency on a GPU"): `bench reload` and `bench frames`.
 add_executable(ProgrammableShadingBench bench_main.cpp)
 ps_target_warnings(ProgrammableShadingBench)
 target_link_libraries(ProgrammableShadingBench PRIVATE ps_bench)

@@ -1,47 +1,47 @@
-// ProgrammableShadingBench: `bench reload` in a binary that links only GL,
-// EGL, GLEW and the C++ runtime, so it can be carried to a GPU machine that
-// has none of the IDE's other libraries (OpenImageIO alone pulls in hundreds).
+// ProgrammableShadingBench: `bench reload` and `bench frames` in a binary
+// that links only GL, EGL, GLEW and the C++ runtime, so it can be carried to
+// a GPU machine that has none of the IDE's other libraries (OpenImageIO
+// alone pulls in hundreds).
 //
-//   ProgrammableShadingBench [--saves N] [--json FILE] [--poll-ms N] [--size WxH]
+//   ProgrammableShadingBench [reload] [--saves N] [--json FILE] [--poll-ms N] [--size WxH]
+//   ProgrammableShadingBench frames [--json FILE] [--size WxH] [--frames N] [--quick]
 //
-// The same options and output as `ProgrammableShading bench reload`. It has
-// no image decoder, so the normal map and light probe are plain generated
-// textures: reload timings do not depend on what the textures hold.
+// The same options and output as `ProgrammableShading bench reload` and
+// `bench frames`; without a command it is `reload`. It has no image decoder,
+// so the normal map and light probe are plain generated textures
+// (plain_texture.h): neither benchmark depends on what the textures hold.
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <variant>
 #include <vector>
 
+#include "bench/bench_frames.h"
 #include "bench/bench_reload.h"
+#include "bench/plain_texture.h"
 #include "cli/options.h"
-
-namespace {
-
-ps::Result<ps::Image> plainTexture(const std::filesystem::path&) {
-  ps::Image image(4, 4, 4);
-  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-    image.pixels[i] = 0.5f;  // a flat tangent-space normal, (0, 0, 1)
-    image.pixels[i + 1] = 0.5f;
-    image.pixels[i + 2] = 1.0f;
-    image.pixels[i + 3] = 1.0f;
-  }
-  return image;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   // As in the program: Mesa's shader cache would hide compile work.
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
-  std::vector<const char*> args{"ProgrammableShading", "bench", "reload"};
-  for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+  std::vector<const char*> args{"ProgrammableShading", "bench"};
+  int first = 1;
+  if (argc > 1 && (std::strcmp(argv[1], "frames") == 0 || std::strcmp(argv[1], "reload") == 0)) {
+    args.push_back(argv[1]);
+    first = 2;
+  } else {
+    args.push_back("reload");
+  }
+  for (int i = first; i < argc; ++i) args.push_back(argv[i]);
   const auto parsed = ps::cli::parseCommandLine(int(args.size()), args.data());
   if (!parsed.command) {
     std::cout << parsed.output;
     std::cerr << parsed.error;
     return parsed.exitCode;
   }
+  if (const auto* frames = std::get_if<ps::cli::BenchFramesOptions>(&*parsed.command))
+    return ps::bench::runBenchFrames(*frames);
   const auto* options = std::get_if<ps::cli::BenchReloadOptions>(&*parsed.command);
   if (options == nullptr) return 2;
-  return ps::bench::runBenchReload(*options, plainTexture);
+  return ps::bench::runBenchReload(*options, ps::bench::plainTexture);
 }

@@ -118,8 +118,17 @@ struct BenchStartupOptions {
   std::string program;  // the ProgrammableShading to time; empty: this one (another build, to compare)
 };
 
-using Command =
-    std::variant<WindowOptions, RenderOptions, ProbeOptions, NormalMapOptions, BenchReloadOptions, BenchStartupOptions>;
+// `bench frames`: frame time of our renderer against a raw-GL floor of the
+// same draw (app/bench/bench_frames.h).
+struct BenchFramesOptions {
+  std::string json;           // also write the JSON here when not empty
+  std::optional<Size> size;   // only this size; absent: 1280x720 and 1920x1080
+  std::optional<int> frames;  // timed frames of each renderer per scene; absent: by renderer
+  bool quick = false;         // a few scenes only (CI)
+};
+
+using Command = std::variant<WindowOptions, RenderOptions, ProbeOptions, NormalMapOptions, BenchReloadOptions,
+                             BenchStartupOptions, BenchFramesOptions>;
 
 struct ParseOutcome {
   std::optional<Command> command;  // absent when the program should just exit

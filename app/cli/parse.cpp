@@ -149,11 +149,14 @@ struct Parser {
   NormalMapOptions normalMap;
   BenchReloadOptions benchReload;
   BenchStartupOptions benchStartup;
+  BenchFramesOptions benchFrames;
+  Size benchFramesSize;
   CLI::App* renderCmd = nullptr;
   CLI::App* probeCmd = nullptr;
   CLI::App* normalMapCmd = nullptr;
   CLI::App* benchReloadCmd = nullptr;
   CLI::App* benchStartupCmd = nullptr;
+  CLI::App* benchFramesCmd = nullptr;
 
   Parser() {
     app.set_version_flag("--version", versionString());
@@ -239,6 +242,16 @@ struct Parser {
     benchStartupCmd->add_option("--json", benchStartup.json, "also write the results as JSON to this file");
     benchStartupCmd->add_option("--program", benchStartup.program,
                                 "time this ProgrammableShading binary instead of this one (another build)");
+    benchFramesCmd = benchCmd->add_subcommand(
+        "frames", "time scene frames against a raw-GL floor of the same draw, interleaved (EGL)");
+    benchFramesCmd->add_option("--json", benchFrames.json, "also write the results as JSON to this file");
+    addSize(*benchFramesCmd, "--size", benchFramesSize, "draw only this size (default 1280x720 and 1920x1080)");
+    benchFramesCmd
+        ->add_option_function<int>(
+            "--frames", [this](const int& n) { benchFrames.frames = n; },
+            "timed frames of each renderer per scene (default 15 on a software renderer, 101 on a GPU)")
+        ->check(CLI::Range(1, 100000));
+    benchFramesCmd->add_flag("--quick", benchFrames.quick, "a few scenes only (a check that it runs, for CI)");
     app.require_subcommand(0, 1);
     // Last: a subcommand copies its parent's footer when it is added, and
     // the controls belong to the window alone.
@@ -280,6 +293,9 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv) {
     outcome.command = p.benchReload;
   } else if (*p.benchStartupCmd) {
     outcome.command = p.benchStartup;
+  } else if (*p.benchFramesCmd) {
+    if (p.benchFramesCmd->get_option("--size")->count() > 0) p.benchFrames.size = p.benchFramesSize;
+    outcome.command = p.benchFrames;
   } else {
     applyFragmentAlone(p.app, p.window.files, p.window.mesh);
     outcome.command = p.window;
