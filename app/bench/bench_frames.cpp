@@ -27,7 +27,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kMe = "ProgrammableShading bench frames: ";
-constexpr int kWarmup = 3;
 // A frame's difference above this means the floor did not draw our picture
 // (a half float's step at 1 is 1/1024).
 constexpr double kSamePicture = 2.0 / 1024.0;
@@ -85,7 +84,8 @@ struct DrawInputs {
   std::string vertexSource, fragmentSource;
 };
 
-Result<SceneResult> measureVariant(const DrawInputs& d, const FrameVariant& v, const FrameTimer& timer, int frames) {
+Result<SceneResult> measureVariant(const DrawInputs& d, const FrameVariant& v, const FrameTimer& timer,
+                                   const FrameCount& frames) {
   auto target = render::RenderTarget::create(v.width, v.height, v.samples);
   if (!target) return fail(target.error());
   const render::OrbitCamera camera;
@@ -109,7 +109,7 @@ Result<SceneResult> measureVariant(const DrawInputs& d, const FrameVariant& v, c
   result.width = v.width;
   result.height = v.height;
   result.samples = v.samples;
-  summarise(interleave(timer, ours, floorFrame, kWarmup, frames), result);
+  summarise(interleave(timer, ours, floorFrame, frames), result);
   const Image picture = target->readPixels();
   result.maxDifference = maxDifference(picture.pixels, readFloorPixels(*floor));
   destroyFloor(*floor);
@@ -119,7 +119,7 @@ Result<SceneResult> measureVariant(const DrawInputs& d, const FrameVariant& v, c
 }
 
 Result<std::vector<SceneResult>> measureDraw(const FrameDraw& draw, const std::vector<FrameVariant>& variants,
-                                             const FrameTimer& timer, int frames) {
+                                             const FrameTimer& timer, const FrameCount& frames) {
   auto scene = loadOurs(draw);
   if (!scene) return fail(scene.error());
   auto mesh = floorMesh(draw, *scene);
@@ -171,7 +171,9 @@ int runBenchFrames(const cli::BenchFramesOptions& options) {
   run.clock = clockName(clock);
   run.gpuClock = clock == FrameClock::GpuTimer;
   run.ideNote = "the IDE's panels are drawn by ImGui in a GLFW window, which this headless command does not make";
-  const int frames = options.frames.value_or(run.gpuClock ? 101 : 15);
+  FrameCount frames;
+  frames.most = options.frames.value_or(run.gpuClock ? 101 : 15);
+  frames.budgetMs = options.seconds * 1000.0;
   const FrameTimer timer(clock);
   const auto variants = frameVariants(options);
   run.loadBefore = loadAverage();

@@ -9,11 +9,12 @@
 namespace ps::bench {
 
 Interleaved interleave(const FrameTimer& timer, const std::function<void()>& ours, const std::function<void()>& floor,
-                       int warmup, int frames) {
-  for (int i = 0; i < warmup; ++i) {
-    timer.time(ours);
-    timer.time(floor);
-  }
+                       const FrameCount& count) {
+  double pairMs = 0.0;
+  for (int i = 0; i < count.warmup; ++i) pairMs = timer.time(ours).wallMs + timer.time(floor).wallMs;
+  int frames = count.most;
+  if (count.budgetMs > 0.0 && pairMs > 0.0)
+    frames = std::clamp(int(count.budgetMs / pairMs), std::min(count.least, count.most), count.most);
   Interleaved t;
   for (int i = 0; i < frames; ++i) {
     if (i % 2 == 0) {

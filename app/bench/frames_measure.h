@@ -11,12 +11,19 @@ struct Interleaved {
   std::vector<FrameTime> ours, floor;
 };
 
-// `warmup` untimed frames of each (llvmpipe compiles a program at its first
-// draw), then `frames` timed frames of each in pairs, the pair's order
+struct FrameCount {
+  int warmup = 3;       // untimed frames of each: llvmpipe compiles a program at its first draw
+  int most = 15;        // timed frames of each, at most
+  int least = 5;        // and at least, whatever the budget
+  double budgetMs = 0;  // the wall time the timed frames may take, by the last warm-up pair; 0: no limit
+};
+
+// The warm-up frames, then timed frames of each in pairs, the pair's order
 // alternating (ours first, then the floor first), so that the machine's
-// drift and whatever one frame leaves behind fall on both.
+// drift and whatever one frame leaves behind fall on both. As many pairs as
+// fit the budget, within least..most.
 Interleaved interleave(const FrameTimer& timer, const std::function<void()>& ours, const std::function<void()>& floor,
-                       int warmup, int frames);
+                       const FrameCount& count);
 
 // The medians of the clock's and of the wall times.
 void summarise(const Interleaved& times, SceneResult& result);

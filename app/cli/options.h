@@ -123,7 +123,8 @@ struct BenchStartupOptions {
 struct BenchFramesOptions {
   std::string json;           // also write the JSON here when not empty
   std::optional<Size> size;   // only this size; absent: 1280x720 and 1920x1080
-  std::optional<int> frames;  // timed frames of each renderer per scene; absent: by renderer
+  std::optional<int> frames;  // timed frames of each renderer per scene, at most; absent: by renderer
+  double seconds = 10.0;      // per scene: fewer frames (at least 5) where the most would take longer
   bool quick = false;         // a few scenes only (CI)
 };
 

@@ -249,8 +249,13 @@ struct Parser {
     benchFramesCmd
         ->add_option_function<int>(
             "--frames", [this](const int& n) { benchFrames.frames = n; },
-            "timed frames of each renderer per scene (default 15 on a software renderer, 101 on a GPU)")
+            "timed frames of each renderer per scene, at most (default 15 on a software renderer, 101 on a GPU)")
         ->check(CLI::Range(1, 100000));
+    benchFramesCmd
+        ->add_option("--seconds", benchFrames.seconds,
+                     "time per scene: fewer frames (at least 5) where the most would take longer; 0: no limit")
+        ->check(CLI::Range(0.0, 86400.0))
+        ->capture_default_str();
     benchFramesCmd->add_flag("--quick", benchFrames.quick, "a few scenes only (a check that it runs, for CI)");
     app.require_subcommand(0, 1);
     // Last: a subcommand copies its parent's footer when it is added, and

@@ -43,6 +43,12 @@ RunResult runProgramWrapped(const std::string& wrapper, const std::vector<std::s
   return runCommand(command + " 2>&1");
 }
 
+RunResult runBinary(const std::string& binary, const std::vector<std::string>& args) {
+  std::string command = shellQuote(binary);
+  for (const auto& a : args) command += " " + shellQuote(a);
+  return runCommand(command + " 2>&1");
+}
+
 RunResult runProgramInBash(const std::string& arguments) {
   return runCommand("bash -c " + shellQuote(shellQuote(PS_APP_BINARY) + " " + arguments) + " 2>&1");
 }

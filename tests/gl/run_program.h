@@ -14,6 +14,10 @@ struct RunResult {
 // Each argument is quoted for the shell, so paths with spaces pass whole.
 RunResult runProgram(const std::vector<std::string>& args);
 
+// Another binary of the build (the travelling ProgrammableShadingBench),
+// run the same way.
+RunResult runBinary(const std::string& binary, const std::vector<std::string>& args);
+
 // The same, behind a command that changes how it runs ("setpriv --reuid=...
 // --", say); `wrapper` is shell text, the arguments are quoted.
 RunResult runProgramWrapped(const std::string& wrapper, const std::vector<std::string>& args);

@@ -1,0 +1,85 @@
+// `bench frames` at a tiny size, in both binaries that carry it: the JSON
+// has exactly the shape issue 15 gives (other tools read it), every scene
+// its size and samples, and each ratio is ours / floor, finite and
+// positive. No time is checked, only that there is one. The command also
+// fails by itself when the floor's picture differs from ours.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "gl_fixture.h"
+#include "run_program.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::set<std::string> keys(const nlohmann::json& object) {
+  std::set<std::string> k;
+  for (const auto& [key, value] : object.items()) k.insert(key);
+  return k;
+}
+
+void expectQuickReport(const nlohmann::json& report) {
+  ASSERT_TRUE(report.is_object()) << report.dump();
+  EXPECT_EQ(keys(report), (std::set<std::string>{"gl", "scenes", "ide"}));
+  EXPECT_EQ(keys(report.at("gl")), (std::set<std::string>{"renderer", "version"}));
+  EXPECT_FALSE(report.at("gl").at("renderer").get<std::string>().empty());
+  const auto& ide = report.at("ide");
+  if (!ide.is_null()) {
+    EXPECT_EQ(keys(ide), (std::set<std::string>{"ours_ms", "scene_only_ms", "ratio"}));
+  }
+  const auto& scenes = report.at("scenes");
+  ASSERT_TRUE(scenes.is_array());
+  std::set<std::string> names;
+  for (const auto& scene : scenes) {
+    EXPECT_EQ(keys(scene),
+              (std::set<std::string>{"name", "width", "height", "samples", "ours_ms", "floor_ms", "ratio"}));
+    names.insert(scene.at("name").get<std::string>());
+    EXPECT_EQ(scene.at("width").get<int>(), 64);
+    EXPECT_EQ(scene.at("height").get<int>(), 36);
+    const double ours = scene.at("ours_ms").get<double>(), floor = scene.at("floor_ms").get<double>();
+    const double ratio = scene.at("ratio").get<double>();
+    EXPECT_GT(ours, 0.0) << scene.dump();
+    EXPECT_GT(floor, 0.0) << scene.dump();
+    EXPECT_TRUE(std::isfinite(ratio) && ratio > 0.0) << scene.dump();
+    EXPECT_DOUBLE_EQ(ratio, ours / floor) << scene.dump();
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"plane256-phong-64x36-msaa4", "plane256-phong-64x36-msaa0",
+                                          "plasma-quad-64x36-msaa4", "plasma-quad-64x36-msaa0"}));
+}
+
+// binary empty: the program (PS_APP_BINARY).
+void runQuick(const std::string& binary, const std::vector<std::string>& args) {
+  const fs::path json = fs::temp_directory_path() / ("ps_bench_frames_" + std::to_string(::getpid()) + ".json");
+  std::vector<std::string> all = args;
+  for (const char* a : {"--quick", "--size", "64x36", "--frames", "3", "--json"}) all.push_back(a);
+  all.push_back(json.string());
+  const auto run = binary.empty() ? ps::test::runProgram(all) : ps::test::runBinary(binary, all);
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("| plane256-phong-64x36-msaa4 | 3 |"), std::string::npos) << run.output;
+  std::ifstream in(json);
+  const auto report = nlohmann::json::parse(in, nullptr, false);
+  fs::remove(json);
+  expectQuickReport(report);
+}
+
+TEST(BenchFrames, QuickRunWritesTheIssuesShapeWithFinitePositiveRatios) {
+  PS_REQUIRE_GL_CONTEXT();
+  runQuick("", {"bench", "frames"});
+}
+
+TEST(BenchFrames, TheTravellingBinaryRunsTheSame) {
+  PS_REQUIRE_GL_CONTEXT();
+  runQuick(PS_BENCH_BINARY, {"frames"});
+}
+
+}  // namespace
