@@ -134,7 +134,8 @@ Result<std::vector<SceneResult>> measureDraw(const FrameDraw& draw, const std::v
     auto r = measureVariant(inputs, v, timer, frames);
     if (!r) return fail(r.error());
     std::cerr << "bench frames: " << r->name << ": ours " << r->oursMs << " ms, floor " << r->floorMs << " ms, ratio "
-              << r->oursMs / r->floorMs << " (wall " << r->oursWallMs << " / " << r->floorWallMs << " ms)\n";
+              << r->oursMs / r->floorMs << " (wall " << r->oursWallMs << " / " << r->floorWallMs << " ms, CPU " << r->oursCpuMs
+              << " / " << r->floorCpuMs << " ms)\n";
     results.push_back(std::move(*r));
   }
   return results;
@@ -178,6 +179,7 @@ int runBenchFrames(const cli::BenchFramesOptions& options) {
   const auto variants = frameVariants(options);
   run.loadBefore = loadAverage();
   for (const FrameDraw& draw : frameDraws(options.quick)) {
+    if (draw.label.find(options.scene) == std::string::npos) continue;
     auto results = measureDraw(draw, variants, timer, frames);
     if (!results) {
       std::cerr << kMe << results.error() << "\n";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <ctime>
 
 namespace ps::bench {
 
@@ -18,6 +19,16 @@ const char* clockName(FrameClock clock) {
   return clock == FrameClock::GpuTimer ? "GL_TIME_ELAPSED" : "wall clock to glFinish";
 }
 
+namespace {
+
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
+}  // namespace
+
 FrameTimer::FrameTimer(FrameClock clock) : clock_(clock) {
   if (clock_ == FrameClock::GpuTimer) glGenQueries(1, &query_);
 }
@@ -30,12 +41,14 @@ FrameTime FrameTimer::time(const std::function<void()>& frame) const {
   using Clock = std::chrono::steady_clock;
   glFinish();
   FrameTime t;
+  const double cpuStart = processCpuMs();
   const auto start = Clock::now();
   if (query_ != 0) glBeginQuery(GL_TIME_ELAPSED, query_);
   frame();
   if (query_ != 0) glEndQuery(GL_TIME_ELAPSED);
   glFinish();
   t.wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  t.cpuMs = processCpuMs() - cpuStart;
   t.ms = t.wallMs;
   if (query_ != 0) {
     GLuint64 ns = 0;

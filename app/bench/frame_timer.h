@@ -4,7 +4,10 @@
 // so the clock is the wall, from before the first call to after glFinish.
 // On a GPU the clock is GL_TIME_ELAPSED, the GPU's own time between the
 // frame's first and last command; the wall time (to glFinish) is kept too,
-// as the figure that includes the CPU's part.
+// as the figure that includes the CPU's part, and so is the process's CPU
+// time over the frame: on llvmpipe, whose threads do the drawing, it is the
+// frame's work, which other programs on the machine inflate far less than
+// its wall time.
 #include <functional>
 #include <string>
 
@@ -23,6 +26,7 @@ const char* clockName(FrameClock clock);
 struct FrameTime {
   double ms = 0.0;      // by the run's clock
   double wallMs = 0.0;  // the wall, to glFinish
+  double cpuMs = 0.0;   // the process's CPU time (every thread) over the same span
 };
 
 class FrameTimer {

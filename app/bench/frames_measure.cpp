@@ -39,6 +39,8 @@ void summarise(const Interleaved& times, SceneResult& result) {
   result.floorMs = median(times.floor, &FrameTime::ms);
   result.oursWallMs = median(times.ours, &FrameTime::wallMs);
   result.floorWallMs = median(times.floor, &FrameTime::wallMs);
+  result.oursCpuMs = median(times.ours, &FrameTime::cpuMs);
+  result.floorCpuMs = median(times.floor, &FrameTime::cpuMs);
 }
 
 double maxDifference(const std::vector<float>& a, const std::vector<float>& b) {

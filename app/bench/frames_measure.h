@@ -25,7 +25,7 @@ struct FrameCount {
 Interleaved interleave(const FrameTimer& timer, const std::function<void()>& ours, const std::function<void()>& floor,
                        const FrameCount& count);
 
-// The medians of the clock's and of the wall times.
+// The medians of the clock's, the wall's and the CPU times.
 void summarise(const Interleaved& times, SceneResult& result);
 
 // The largest difference of any channel of two images of the same size.

@@ -30,16 +30,17 @@ std::string framesTable(const FramesRun& run) {
       << " after\n\n";
   out << "| scene | frames | ours ms | floor ms | ratio |";
   if (run.gpuClock) out << " ours wall ms | floor wall ms | wall ratio |";
-  out << " max difference |\n| --- | ---: | ---: | ---: | ---: |";
+  out << " ours CPU ms | floor CPU ms | CPU ratio | max difference |\n| --- | ---: | ---: | ---: | ---: |";
   if (run.gpuClock) out << " ---: | ---: | ---: |";
-  out << " ---: |\n";
+  out << " ---: | ---: | ---: | ---: |\n";
   for (const SceneResult& s : run.scenes) {
     out << "| " << s.name << " | " << s.frames << " | " << fixed(s.oursMs, 3) << " | " << fixed(s.floorMs, 3) << " | "
         << fixed(s.oursMs / s.floorMs, 3) << " |";
     if (run.gpuClock)
       out << " " << fixed(s.oursWallMs, 3) << " | " << fixed(s.floorWallMs, 3) << " | "
           << fixed(s.oursWallMs / s.floorWallMs, 3) << " |";
-    out << " " << fixed(s.maxDifference, 4) << " |\n";
+    out << " " << fixed(s.oursCpuMs, 3) << " | " << fixed(s.floorCpuMs, 3) << " | "
+        << fixed(s.oursCpuMs / s.floorCpuMs, 3) << " | " << fixed(s.maxDifference, 4) << " |\n";
   }
   if (run.ide) {
     out << "\nIDE: " << fixed(run.ide->oursMs, 3) << " ms with every panel, " << fixed(run.ide->sceneOnlyMs, 3)

@@ -15,8 +15,9 @@ struct SceneResult {
   std::string name;
   int width = 0, height = 0, samples = 0;
   int frames = 0;  // timed frames of each renderer
-  // Medians by the run's clock, and of the wall to glFinish.
-  double oursMs = 0, floorMs = 0, oursWallMs = 0, floorWallMs = 0;
+  // Medians by the run's clock, of the wall to glFinish and of the
+  // process's CPU time (frame_timer.h).
+  double oursMs = 0, floorMs = 0, oursWallMs = 0, floorWallMs = 0, oursCpuMs = 0, floorCpuMs = 0;
   // The largest difference of any channel between the two resolved images:
   // 0 when the floor drew what ours drew.
   double maxDifference = 0;

@@ -257,6 +257,8 @@ struct Parser {
         ->check(CLI::Range(0.0, 86400.0))
         ->capture_default_str();
     benchFramesCmd->add_flag("--quick", benchFrames.quick, "a few scenes only (a check that it runs, for CI)");
+    benchFramesCmd->add_option("--scene", benchFrames.scene,
+                               "only the draws (mesh and shaders) whose name contains this (plane1024, teapot, lightprobe)");
     app.require_subcommand(0, 1);
     // Last: a subcommand copies its parent's footer when it is added, and
     // the controls belong to the window alone.
