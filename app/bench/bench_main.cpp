@@ -1,5 +1,5 @@
 // ProgrammableShadingBench: `bench reload` and `bench frames` in a binary
-// that links only GL, EGL, GLEW and the C++ runtime, so it can be carried to
+// that links only GL, EGL, GLEW, tinyobjloader and the C++ runtime, so it can be carried to
 // a GPU machine that has none of the IDE's other libraries (OpenImageIO
 // alone pulls in hundreds).
 //
