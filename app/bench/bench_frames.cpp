@@ -42,8 +42,8 @@ Result<live::SceneSession> loadOurs(const FrameDraw& draw) {
   const cli::SceneFiles names;
   live::SceneFiles files;
   for (auto [name, out] : {std::pair{&draw.vertex, &files.vertex}, std::pair{&draw.fragment, &files.fragment},
-                           std::pair{&names.lightProbe, &files.lightProbe}, std::pair{&names.normalMap, &files.normalMap},
-                           std::pair{&draw.objFile, &files.mesh}}) {
+                           std::pair{&names.lightProbe, &files.lightProbe},
+                           std::pair{&names.normalMap, &files.normalMap}, std::pair{&draw.objFile, &files.mesh}}) {
     if (name->empty()) continue;
     auto found = find(*name);
     if (!found) return fail(found.error());
@@ -134,8 +134,8 @@ Result<std::vector<SceneResult>> measureDraw(const FrameDraw& draw, const std::v
     auto r = measureVariant(inputs, v, timer, frames);
     if (!r) return fail(r.error());
     std::cerr << "bench frames: " << r->name << ": ours " << r->oursMs << " ms, floor " << r->floorMs << " ms, ratio "
-              << r->oursMs / r->floorMs << " (wall " << r->oursWallMs << " / " << r->floorWallMs << " ms, CPU " << r->oursCpuMs
-              << " / " << r->floorCpuMs << " ms)\n";
+              << r->oursMs / r->floorMs << " (wall " << r->oursWallMs << " / " << r->floorWallMs << " ms, CPU "
+              << r->oursCpuMs << " / " << r->floorCpuMs << " ms)\n";
     results.push_back(std::move(*r));
   }
   return results;

@@ -116,7 +116,8 @@ Status makeTarget(FloorGl& f) {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (status != GL_FRAMEBUFFER_COMPLETE) return fail("the floor's framebuffer is incomplete: " + std::to_string(status));
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    return fail("the floor's framebuffer is incomplete: status " + std::to_string(status));
   return {};
 }
 

@@ -140,6 +140,27 @@ void applyFragmentAlone(const CLI::App& app, SceneFiles& files, MeshChoice& mesh
   if (app.get_option("--mesh")->count() == 0) mesh = MeshChoice::Quad;
 }
 
+// `bench frames` (app/bench/bench_frames.h); --size lands in `size`, which
+// the caller copies into the options only when it was given.
+CLI::App* addBenchFrames(CLI::App& bench, BenchFramesOptions& options, Size& size) {
+  CLI::App* cmd =
+      bench.add_subcommand("frames", "time scene frames against a raw-GL floor of the same draw, interleaved (EGL)");
+  cmd->add_option("--json", options.json, "also write the results as JSON to this file");
+  addSize(*cmd, "--size", size, "draw only this size (default 1280x720 and 1920x1080)");
+  cmd->add_option_function<int>(
+         "--frames", [&options](const int& n) { options.frames = n; },
+         "timed frames of each renderer per scene, at most (default 15 on a software renderer, 101 on a GPU)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--seconds", options.seconds,
+                  "time per scene: fewer frames (at least 5) where the most would take longer; 0: no limit")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
+  cmd->add_flag("--quick", options.quick, "a few scenes only (a check that it runs, for CI)");
+  cmd->add_option("--scene", options.scene,
+                  "only the draws (a mesh and its shaders) whose name contains this: plane1024, teapot");
+  return cmd;
+}
+
 struct Parser {
   CLI::App app{"ProgrammableShading: a live GLSL shader-authoring IDE (CS 148 Programmable Shading)",
                "ProgrammableShading"};
@@ -242,23 +263,7 @@ struct Parser {
     benchStartupCmd->add_option("--json", benchStartup.json, "also write the results as JSON to this file");
     benchStartupCmd->add_option("--program", benchStartup.program,
                                 "time this ProgrammableShading binary instead of this one (another build)");
-    benchFramesCmd = benchCmd->add_subcommand(
-        "frames", "time scene frames against a raw-GL floor of the same draw, interleaved (EGL)");
-    benchFramesCmd->add_option("--json", benchFrames.json, "also write the results as JSON to this file");
-    addSize(*benchFramesCmd, "--size", benchFramesSize, "draw only this size (default 1280x720 and 1920x1080)");
-    benchFramesCmd
-        ->add_option_function<int>(
-            "--frames", [this](const int& n) { benchFrames.frames = n; },
-            "timed frames of each renderer per scene, at most (default 15 on a software renderer, 101 on a GPU)")
-        ->check(CLI::Range(1, 100000));
-    benchFramesCmd
-        ->add_option("--seconds", benchFrames.seconds,
-                     "time per scene: fewer frames (at least 5) where the most would take longer; 0: no limit")
-        ->check(CLI::Range(0.0, 86400.0))
-        ->capture_default_str();
-    benchFramesCmd->add_flag("--quick", benchFrames.quick, "a few scenes only (a check that it runs, for CI)");
-    benchFramesCmd->add_option("--scene", benchFrames.scene,
-                               "only the draws (mesh and shaders) whose name contains this (plane1024, teapot, lightprobe)");
+    benchFramesCmd = addBenchFrames(*benchCmd, benchFrames, benchFramesSize);
     app.require_subcommand(0, 1);
     // Last: a subcommand copies its parent's footer when it is added, and
     // the controls belong to the window alone.
