@@ -120,8 +120,19 @@ struct BenchStartupOptions {
   std::string program;  // the ProgrammableShading to time; empty: this one (another build, to compare)
 };
 
-using Command =
-    std::variant<WindowOptions, RenderOptions, ProbeOptions, NormalMapOptions, BenchReloadOptions, BenchStartupOptions>;
+// `bench frames`: frame time of our renderer against a raw-GL floor of the
+// same draw (app/bench/bench_frames.h).
+struct BenchFramesOptions {
+  std::string json;           // also write the JSON here when not empty
+  std::optional<Size> size;   // only this size; absent: 1280x720 and 1920x1080
+  std::optional<int> frames;  // timed frames of each renderer per scene, at most; absent: by renderer
+  double seconds = 10.0;      // per scene: fewer frames (at least 5) where the most would take longer
+  bool quick = false;         // a few scenes only (CI)
+  std::string scene;          // only the draws whose label contains this ("plane1024"); empty: all
+};
+
+using Command = std::variant<WindowOptions, RenderOptions, ProbeOptions, NormalMapOptions, BenchReloadOptions,
+                             BenchStartupOptions, BenchFramesOptions>;
 
 struct ParseOutcome {
   std::optional<Command> command;  // absent when the program should just exit
