@@ -47,7 +47,7 @@ render shaders/default.vert shaders/phong.frag "$probe" "$out/wave_normals.png" 
 render shaders/default.vert shaders/lightprobe.frag "$probe" "$flat" --mesh teapot --out "$out/probe_teapot.png"
 
 # The gallery: the four seed combinations, water, the teapot displaced, a
-# fragment shader alone.
+# fragment shader alone, the boat floating on the water.
 render shaders/default.vert shaders/phong.frag --out "$out/seed_default_phong.png"
 render shaders/default.vert shaders/lightprobe.frag --out "$out/seed_default_lightprobe.png"
 render shaders/displacement.vert shaders/phong.frag --out "$out/seed_displacement_phong.png"
@@ -57,3 +57,4 @@ render shaders/water.vert shaders/water.frag --time 2 --set heightAmplitude=0.08
 render shaders/displacement.vert shaders/phong.frag --mesh teapot --set heightAmplitude=0.06 \
   --out "$out/teapot_displaced.png"
 render shaders/examples/plasma.frag --time 1 --out "$out/plasma.png"
+render --scene scenes/boat.json --time 1.3 --out "$out/boat.png"

@@ -39,14 +39,14 @@ Result<fs::path> makeFolderFor(const fs::path& file) {
 
 // The objects after the first of a scene file, each with its table's
 // values; empty without one. The vector must outlive the draw.
-std::vector<render::ObjectDraw> moreObjects(const ExportSource& source, int frame) {
+std::vector<render::ObjectDraw> moreObjects(const ExportSource& source, int frame, float time) {
   std::vector<render::ObjectDraw> out;
   if (source.scene == nullptr) return out;
   const auto& objects = source.scene->objects();
   for (std::size_t i = 1; i < objects.size(); ++i) {
     const live::SceneSession& s = objects[i]->session;
     const live::UniformTable& table = s.shaders().uniforms();
-    out.push_back({s.shaders().program(), s.mesh(objects[i]->mesh), s.textures(), objects[i]->model, frame,
+    out.push_back({s.shaders().program(), s.mesh(objects[i]->mesh), s.textures(), source.scene->modelAt(i, time), frame,
                    [&table](const gl::Program& p) { table.apply(p); }});
   }
   return out;
@@ -60,7 +60,7 @@ render::FrameInputs inputsFor(const ExportSource& source, const SceneState& scen
   const live::ObjectSession& first = *source.scene->objects().front();
   render::FrameInputs in{source.session.shaders().program(), source.session.mesh(first.mesh), camera, params,
                          source.session.textures()};
-  in.model = first.model;
+  in.model = source.scene->modelAt(0, params.time);
   in.more = more;
   return in;
 }
@@ -112,7 +112,7 @@ Result<Written> exportStill(const ExportSource& source, const StillRequest& requ
   if (!output) return fail(output.error());
   const render::OrbitCamera camera = render::cameraOf(request.scene);
   const render::SceneParams params = paramsAt(source, request.scene.time);
-  const auto more = moreObjects(source, 0);
+  const auto more = moreObjects(source, 0, params.time);
   auto image = render::renderStill(inputsFor(source, request.scene, camera, params, more), *output, source.uniforms);
   if (!image) return fail("cannot export " + request.out.string() + ": " + image.error());
   return writeStill(std::move(*image), source, request, *output);
@@ -165,7 +165,7 @@ bool SceneSequence::step() {
   const bool transparent = record.output.transparent;
   return export_->step([&](int index, float time, const render::RenderTarget& target) {
     const render::SceneParams params = paramsAt(source_, time);
-    const auto more = moreObjects(source_, index);
+    const auto more = moreObjects(source_, index, time);
     render::FrameInputs frame = inputsFor(source_, record.scene, camera, params, more);
     frame.frame = index;  // in a sequence, the contract's `frame` is the frame's index
     if (transparent) frame.clearColor.a = 0.0f;

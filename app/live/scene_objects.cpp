@@ -1,7 +1,11 @@
 #include "live/scene_objects.h"
 
+#include <algorithm>
+
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "render/water_waves.h"
 #include "uniforms/preset.h"
 
 namespace ps::live {
@@ -89,6 +93,35 @@ std::vector<std::string> SceneObjects::buildFailures() const {
       out.push_back(object->where + ": the shaders do not build:\n" + shaders.lastOutcome().report());
   }
   return out;
+}
+
+glm::mat4 SceneObjects::modelAt(std::size_t i, float time) const {
+  const ObjectSession& object = *objects_[i];
+  const std::string& on = scene_.objects[i].floatOn;
+  if (on.empty()) return object.model;
+  for (const auto& water : objects_) {
+    if (water->name != on) continue;
+    const UniformTable& table = water->session.shaders().uniforms();
+    const auto value = [&table](const char* name) -> std::optional<double> {
+      const UniformEntry* e = table.find(name);
+      if (e == nullptr || e->value.empty()) return std::nullopt;
+      return e->value[0];
+    };
+    const auto amplitude = value("heightAmplitude"), frequency = value("heightFrequency");
+    const auto wind = value("windAngle"), choppiness = value("choppiness");
+    // water.vert's waves, or none: displacement.vert's are another surface.
+    if (!amplitude || !frequency || !wind || !choppiness) return object.model;
+    const render::WaterSettings s{*amplitude, *frequency, double(time), *wind, *choppiness};
+    // Meshes are made or fitted to the plane's size (1 from the centre to
+    // a side), so the object's largest scale is about its half-length; in
+    // the water's units, over the water's own scale.
+    const auto largest = [](const glm::mat4& m) {
+      return std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+    };
+    const double footprint = 0.8 * largest(object.model) / largest(water->model);
+    return glm::mat4(render::floatingModel(glm::dmat4(object.model), glm::dmat4(water->model), s, footprint));
+  }
+  return object.model;
 }
 
 }  // namespace ps::live

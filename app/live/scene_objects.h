@@ -53,6 +53,13 @@ class SceneObjects {
   // file's. One line per problem, each naming the object.
   std::vector<std::string> applySceneValues(const std::vector<RecordedObject>& recorded = {});
 
+  // Object i's model matrix at `time` (seconds): its transform's, or, for an
+  // object that floats on another (scene::SceneObject::floatOn), on that
+  // object's water then, the waves taken from its current uniform values
+  // (render/water_waves.h: the surface water.vert draws). An object named
+  // to float on one whose shaders have no waves stays where it is.
+  glm::mat4 modelAt(std::size_t i, float time) const;
+
   // The objects whose latest build failed, one line each with its report.
   std::vector<std::string> buildFailures() const;
 

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 namespace ps::render {
 
@@ -72,6 +74,42 @@ WaterPoint surfaceAbove(const WaterSettings& s, glm::dvec2 xz) {
     at = waterAt(s, rest);
   }
   return at;
+}
+
+glm::dmat4 floatingModel(const glm::dmat4& model, const glm::dmat4& waterModel, const WaterSettings& s,
+                         double footprint) {
+  const glm::dmat4 toWater = glm::inverse(waterModel);
+  const glm::dvec3 origin(model[3]);
+  const glm::dvec3 local(toWater * glm::dvec4(origin, 1.0));
+  const auto surface = [&s](double x, double z) { return surfaceAbove(s, {x, z}); };
+  const WaterPoint centre = surface(local.x, local.z);
+  glm::dvec3 below = centre.position;  // the surface the object rides, water space
+  glm::dvec3 localNormal = centre.normal;
+  if (footprint > 0.0) {
+    const double r = footprint;
+    const double east = surface(local.x + r, local.z).position.y, west = surface(local.x - r, local.z).position.y;
+    const double south = surface(local.x, local.z + r).position.y, north = surface(local.x, local.z - r).position.y;
+    below = {local.x, (centre.position.y + east + west + south + north) / 5.0, local.z};
+    localNormal = glm::normalize(glm::dvec3(-(east - west) / (2.0 * r), 1.0, -(south - north) / (2.0 * r)));
+  }
+  // The surface's rise above the resting plane at the object's place, and
+  // its normal, in world space.
+  const glm::dvec3 rest(waterModel * glm::dvec4(local.x, 0.0, local.z, 1.0));
+  const glm::dvec3 risen(waterModel * glm::dvec4(local.x, below.y, local.z, 1.0));
+  const glm::dvec3 up = glm::normalize(glm::dvec3(waterModel[1]));
+  const glm::dvec3 normal = glm::normalize(glm::transpose(glm::inverse(glm::dmat3(waterModel))) * localNormal);
+  // The shortest rotation taking up to the normal (Rodrigues' formula).
+  const glm::dvec3 axis = glm::cross(up, normal);
+  const double sine = glm::length(axis), cosine = glm::dot(up, normal);
+  glm::dmat3 tilt(1.0);
+  if (sine > 1e-12) {
+    const glm::dvec3 k = axis / sine;
+    const glm::dmat3 K(0.0, k.z, -k.y, -k.z, 0.0, k.x, k.y, -k.x, 0.0);
+    tilt = glm::dmat3(1.0) + sine * K + (1.0 - cosine) * K * K;
+  }
+  glm::dmat4 out = glm::dmat4(tilt * glm::dmat3(model));
+  out[3] = glm::dvec4(origin + (risen - rest), 1.0);
+  return out;
 }
 
 }  // namespace ps::render

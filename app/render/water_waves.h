@@ -11,6 +11,7 @@
 // definition.
 #include <array>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -56,6 +57,18 @@ WaterPoint waterAt(const WaterSettings& s, glm::dvec2 restXZ);
 // The surface point whose position lies above (x, z): waterAt moves points
 // sideways, so its rest point is found by iteration.
 WaterPoint surfaceAbove(const WaterSettings& s, glm::dvec2 xz);
+
+// The model matrix of an object floating on water whose own model matrix is
+// `waterModel`: the object's origin rises and falls with the surface above
+// it (keeping its height over the resting plane) and its up axis turns to
+// the surface's normal; the rest of `model` (rotation, scale) rides along.
+// A hull does not follow every ripple under one point: with a `footprint`
+// (the water-space radius it spans) the height is the mean of the surface
+// at the origin and at four points that far along x and z, and the normal
+// is the plane through the four's slopes. A footprint of 0 takes the one
+// point's height and normal.
+glm::dmat4 floatingModel(const glm::dmat4& model, const glm::dmat4& waterModel, const WaterSettings& s,
+                         double footprint = 0.0);
 
 // The choppiness the shader uses: at most what keeps the surface from
 // folding over (the sum of k A Q over the waves stays at most 1).

@@ -56,6 +56,11 @@ struct SceneObject {
   std::vector<TextureBinding> textures;
   // The object's own normal map; empty: the scene's (environment.normalMap).
   std::filesystem::path normalMap;
+  // Another object's name: this one rides that object's water (the waves
+  // of shaders/water.vert, from its uniform values), its translation's
+  // height kept above the surface and its up axis along the surface's
+  // normal. Empty: it stays where its transform puts it.
+  std::string floatOn;
   // The object's uniform values as a preset's JSON object text
   // (uniforms/preset.h); "{}" when the file gives none.
   std::string uniforms = "{}";

@@ -148,7 +148,7 @@ void readUniforms(JsonReader& r, SceneObject& object) {
 }
 
 void readObject(JsonReader& r, SceneObject& object, const fs::path& folder) {
-  r.onlyFields({"name", "mesh", "fit", "transform", "vert", "frag", "normalMap", "textures", "uniforms"});
+  r.onlyFields({"name", "mesh", "fit", "transform", "vert", "frag", "normalMap", "textures", "uniforms", "floatOn"});
   r.read("name", object.name, true);
   readMesh(r, object, folder);
   readTransform(r, object);
@@ -161,6 +161,7 @@ void readObject(JsonReader& r, SceneObject& object, const fs::path& folder) {
   std::string normalMap;
   r.read("normalMap", normalMap);
   if (!normalMap.empty()) object.normalMap = resolved(folder, normalMap);
+  r.read("floatOn", object.floatOn);
   readTextures(r, object, folder);
   readUniforms(r, object);
 }
@@ -184,6 +185,14 @@ void readObjects(JsonReader& top, SceneFile& scene, const fs::path& folder) {
     if (r.ok() && !names.insert(object.name).second)
       r.problem("name", "'" + object.name + "' names an earlier object too; each object's name is its own");
     scene.objects.push_back(std::move(object));
+  }
+  // What an object floats on is another object of the scene.
+  for (std::size_t i = 0; i < scene.objects.size() && top.ok(); ++i) {
+    const std::string& on = scene.objects[i].floatOn;
+    if (on.empty()) continue;
+    const std::string at = "objects[" + std::to_string(i) + "].floatOn";
+    if (on == scene.objects[i].name) return top.problem(at, "'" + on + "' is the object itself");
+    if (names.count(on) == 0) return top.problem(at, "'" + on + "' names no object of the scene");
   }
 }
 

@@ -40,6 +40,7 @@ json objectJson(const SceneObject& o, const fs::path& folder) {
   out["vert"] = pathText(o.vertex, folder);
   out["frag"] = pathText(o.fragment, folder);
   if (!o.normalMap.empty()) out["normalMap"] = pathText(o.normalMap, folder);
+  if (!o.floatOn.empty()) out["floatOn"] = o.floatOn;
   if (!o.textures.empty()) {
     json textures = json::object();
     for (const TextureBinding& t : o.textures) textures[t.uniform] = pathText(t.file, folder);

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "live/scene_objects.h"
 #include "render/render_target.h"
 #include "render/scene_renderer.h"
+#include "render/water_waves.h"
 #include "scene/scene_file.h"
 
 namespace {
@@ -114,6 +116,60 @@ TEST_F(SceneObjectsTest, OneBrokenShaderKeepsOnlyThatObjectOnItsLastGoodProgram)
   EXPECT_EQ(left, glm::dvec4(0, 1, 0, 1));
   EXPECT_EQ(right, glm::dvec4(0, 0, 1, 1));
   EXPECT_EQ(rightShaders.buildCount(), 1u) << "only the edited object was built again";
+}
+
+}  // namespace
+
+namespace {
+
+// An object that floats on another's water (scene::SceneObject::floatOn)
+// follows the waves water.vert draws, taken from that object's values: its
+// model matrix at a time is render::floatingModel's with the same settings.
+// On displacement.vert's water, which has other waves, it stays put.
+TEST(SceneFloating, AFloatingObjectRidesTheWavesOfItsWatersValues) {
+  PS_REQUIRE_GL_CONTEXT();
+  const fs::path dir = fs::temp_directory_path() / ("ps_scene_floating_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto shader = [](const char* name) { return test::sourcePath(std::string("shaders/") + name).string(); };
+  const std::string text = R"({
+    "objects": [
+      {"name": "sea", "mesh": "plane", "vert": ")" + shader("water.vert") + R"(", "frag": ")" + shader("water.frag") + R"(",
+       "uniforms": {"heightAmplitude": 0.1, "heightFrequency": 3, "windAngle": 10, "choppiness": 0.7}},
+      {"name": "pond", "mesh": "plane", "vert": ")" + shader("displacement.vert") + R"(", "frag": ")" + shader("phong.frag") + R"(",
+       "transform": {"translate": [0, -1, 0]}},
+      {"name": "boat", "mesh": "cube", "vert": ")" + shader("default.vert") + R"(", "frag": ")" + shader("phong.frag") + R"(",
+       "transform": {"translate": [0.3, 0.05, -0.2], "scale": 0.2}, "floatOn": "sea"},
+      {"name": "raft", "mesh": "cube", "vert": ")" + shader("default.vert") + R"(", "frag": ")" + shader("phong.frag") + R"(",
+       "transform": {"translate": [0.3, -0.95, -0.2], "scale": 0.2}, "floatOn": "pond"}
+    ]})";
+  auto scene = scene::parseSceneFile(text, dir / "scene.json");
+  ASSERT_TRUE(scene) << scene.error();
+  live::SceneConfig shared;
+  shared.files.lightProbe = test::sourcePath("images/lightprobe.jpg");
+  shared.files.normalMap = test::sourcePath("images/normalmap.png");
+  auto objects = live::SceneObjects::load(*scene, shared, io::loadImage);
+  ASSERT_TRUE(objects) << objects.error();
+  EXPECT_TRUE(objects->applySceneValues().empty());
+
+  const render::WaterSettings sea{0.1, 3.0, 0.0, 10.0, 0.7};
+  double lowest = 1e9, highest = -1e9;
+  for (const float time : {0.0f, 0.7f, 1.9f}) {
+    render::WaterSettings s = sea;
+    s.time = time;
+    // The cube's scale 0.2 on water of scale 1: a footprint of 0.8 * 0.2.
+    const glm::dmat4 expected =
+        render::floatingModel(glm::dmat4(objects->objects()[2]->model), glm::dmat4(1.0), s, 0.16);
+    const glm::mat4 got = objects->modelAt(2, time);
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[c][r], expected[c][r], 1e-5) << "time " << time;
+    lowest = std::min(lowest, double(got[3].y));
+    highest = std::max(highest, double(got[3].y));
+    EXPECT_EQ(objects->modelAt(3, time), objects->objects()[3]->model) << "displacement.vert has no such waves";
+    EXPECT_EQ(objects->modelAt(0, time), objects->objects()[0]->model);
+  }
+  EXPECT_GT(highest - lowest, 0.01) << "the boat should go up and down with the waves";
+  std::error_code ec;
+  fs::remove_all(dir, ec);
 }
 
 }  // namespace

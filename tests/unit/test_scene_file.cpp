@@ -115,7 +115,11 @@ TEST(SceneFile, WrongTypesNameTheJsonPath) {
             "/s/a.json: objects[1].transform.translate: expected an array of 3 numbers within +-1e6, got an array");
   EXPECT_EQ(errorOf(base + R"({"name": "b", "mesh": "cube", "vert": "b", "frag": "b", "frg": "x"}]})"),
             "/s/a.json: objects[1]: unknown field 'frg' (the fields here are name, mesh, fit, transform, vert, "
-            "frag, normalMap, textures, uniforms)");
+            "frag, normalMap, textures, uniforms, floatOn)");
+  EXPECT_EQ(errorOf(base + R"({"name": "b", "mesh": "cube", "vert": "b", "frag": "b", "floatOn": "sea"}]})"),
+            "/s/a.json: objects[1].floatOn: 'sea' names no object of the scene");
+  EXPECT_EQ(errorOf(base + R"({"name": "b", "mesh": "cube", "vert": "b", "frag": "b", "floatOn": "b"}]})"),
+            "/s/a.json: objects[1].floatOn: 'b' is the object itself");
   EXPECT_EQ(errorOf(base + R"("sphere"]})"), "/s/a.json: objects[1]: expected an object, got a string");
   EXPECT_EQ(errorOf(R"({"objects": []})"), "/s/a.json: objects: is empty: a scene has at least one object");
   EXPECT_EQ(errorOf(R"({"camera": {"distance": -1}, "objects": [{"name": "a", "mesh": "sphere", "vert": "a",

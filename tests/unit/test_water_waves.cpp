@@ -95,3 +95,59 @@ TEST(WaterWaves, SurfaceAboveFindsThePointAboveTheAskedOne) {
 }
 
 }  // namespace
+
+namespace {
+
+using ps::render::floatingModel;
+
+glm::dmat4 translated(glm::dvec3 t, double scale) {
+  glm::dmat4 m(scale);
+  m[3] = glm::dvec4(t, 1.0);
+  return m;
+}
+
+TEST(FloatingModel, OnFlatWaterNothingMoves) {
+  WaterSettings flat = kChoppy;
+  flat.amplitude = 0.0;
+  const glm::dmat4 model = translated({0.3, 0.1, -0.2}, 0.5);
+  const glm::dmat4 out = floatingModel(model, glm::dmat4(1.0), flat);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(out[c][r], model[c][r], 1e-12);
+}
+
+// The object's origin rides the surface above it, keeping its height over
+// the resting plane; its up axis turns to the surface's normal; its scale
+// stays; and a moved, scaled water carries the object with it.
+TEST(FloatingModel, TheOriginRidesTheSurfaceAndUpTurnsToItsNormal) {
+  const glm::dvec3 at(0.3, 0.1, -0.2);
+  for (const glm::dmat4& water : {glm::dmat4(1.0), translated({0.5, -0.25, 0.0}, 2.0)}) {
+    const glm::dmat4 out = floatingModel(translated(at, 0.5), water, kChoppy);
+    const glm::dvec3 local = glm::dvec3(glm::inverse(water) * glm::dvec4(at, 1.0));
+    const auto surface = ps::render::surfaceAbove(kChoppy, {local.x, local.z});
+    const double rise = (water * glm::dvec4(surface.position, 1.0)).y - (water * glm::dvec4(local.x, 0.0, local.z, 1.0)).y;
+    EXPECT_NEAR(out[3].x, at.x, 1e-9);
+    EXPECT_NEAR(out[3].z, at.z, 1e-9);
+    EXPECT_NEAR(out[3].y, at.y + rise, 1e-9);
+    EXPECT_GT(std::abs(rise), 1e-3) << "the test's point should be off the resting plane";
+    const glm::dvec3 up = glm::normalize(glm::dvec3(out[1]));
+    EXPECT_LT(glm::length(up - surface.normal), 1e-9) << "uniform scale keeps the normal's direction";
+    EXPECT_NEAR(glm::length(glm::dvec3(out[0])), 0.5, 1e-9);
+    EXPECT_NEAR(glm::dot(glm::dvec3(out[0]), glm::dvec3(out[1])), 0.0, 1e-9) << "the tilt must be a rotation";
+  }
+}
+
+// With a footprint the height is the mean of five samples and the normal
+// the four's slopes: smoother than under one point, still the same waves.
+TEST(FloatingModel, AFootprintAveragesTheSurfaceUnderTheHull) {
+  const glm::dvec3 at(0.3, 0.1, -0.2);
+  const double r = 0.2;
+  const glm::dmat4 out = floatingModel(translated(at, 0.5), glm::dmat4(1.0), kChoppy, r);
+  const auto y = [](double x, double z) { return ps::render::surfaceAbove(kChoppy, {x, z}).position.y; };
+  const double mean = (y(at.x, at.z) + y(at.x + r, at.z) + y(at.x - r, at.z) + y(at.x, at.z + r) + y(at.x, at.z - r)) / 5;
+  EXPECT_NEAR(out[3].y, at.y + mean, 1e-9);
+  const glm::dvec3 n = glm::normalize(
+      glm::dvec3(-(y(at.x + r, at.z) - y(at.x - r, at.z)) / (2 * r), 1.0, -(y(at.x, at.z + r) - y(at.x, at.z - r)) / (2 * r)));
+  EXPECT_LT(glm::length(glm::normalize(glm::dvec3(out[1])) - n), 1e-9);
+}
+
+}  // namespace
