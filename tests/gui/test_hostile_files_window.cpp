@@ -107,7 +107,10 @@ TEST_F(HostileFilesWindow, EachBrokenImageIsInTheLogTheLastGoodStaysAndOddValidO
   };
   const char* valid[] = {"images/sixteen_bit.png", "images/grey.png", "images/grey_alpha.png", "images/rgba.png"};
   for (std::size_t i = 0; i < std::size(broken); ++i) {
-    const auto [file, words] = broken[i];
+    // Named copies: a lambda may not capture a structured binding before
+    // C++20's rule reached clang 16, and CI's sanitized build uses clang 14.
+    const char* const file = broken[i].first;
+    const char* const words = broken[i].second;
     const long long revision = stateField(textures, "revision");
     writeFile(normal, readFile(corpus(file)));
     ASSERT_TRUE(waitFor([&] { return logMessages(app).find(words) != std::string::npos; }, std::chrono::seconds(60)))
@@ -174,7 +177,8 @@ TEST_F(HostileFilesWindow, ABadPresetAtStartIsAWarningAndTheWindowWorks) {
       {dir_ / "huge.json", "huge.json: materialDiffuse takes 3 values, got 300001"},
   };
   for (std::size_t i = 0; i < std::size(cases); ++i) {
-    const auto& [preset, words] = cases[i];
+    const fs::path& preset = cases[i].first;
+    const char* const words = cases[i].second;
     GuiSession app(dir_, args({"--preset", preset.string()}));
     ASSERT_TRUE(app.hasWindow()) << preset << ": no window appeared; program log:\n" << app.log();
     const std::string shaders =
