@@ -149,6 +149,12 @@ TEST_F(TextureStreaming, TheFirstFrameDrawsBeforeALargeNormalMapAndALaterOneShow
   // stays on screen until the next one, which uploads.
   ASSERT_TRUE(waitFor([&] { return textures().find("uploads=open") != std::string::npos; }, std::chrono::seconds(60)))
       << "the window never showed its scene: " << textures() << "\nprogram log:\n" << app.log();
+  // The frame that opened the uploads may be the first scene frame itself;
+  // its frame-log line is written after its buffer swap, a moment after the
+  // item map says uploads=open.
+  ASSERT_TRUE(waitFor([&] { return sceneFrames(log).whileLoading + sceneFrames(log).loaded > 0; },
+                      std::chrono::seconds(30)))
+      << "no full scene frame in the frame log";
   const SceneFrames first = sceneFrames(log);
   EXPECT_GE(first.whileLoading, 1) << "the first scene frame waited for the normal map";
   const bool loadingBefore = textures().find("normalMap=loading") == 0;
