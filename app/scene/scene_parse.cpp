@@ -215,6 +215,11 @@ Result<json> parseLimited(std::string_view text, const std::string& where) {
     std::string what = e.what();
     if (const auto at = what.find("syntax error"); at != std::string::npos) what = what.substr(at);
     return fail(where + ":" + placeOf(text, e.byte == 0 ? 0 : e.byte - 1) + ": not valid JSON: " + what);
+  } catch (const json::exception& e) {
+    // The parser throws more than parse errors: a number too large for a
+    // double ("9e999") is out_of_range, and must not end the program (found
+    // by fuzz_scene; kept in tests/fuzz/regressions/scene).
+    return fail(where + ": not usable JSON: " + std::string(e.what()));
   }
 }
 

@@ -122,6 +122,9 @@ TEST(SceneFile, WrongTypesNameTheJsonPath) {
             "/s/a.json: objects[1].floatOn: 'b' is the object itself");
   EXPECT_EQ(errorOf(base + R"("sphere"]})"), "/s/a.json: objects[1]: expected an object, got a string");
   EXPECT_EQ(errorOf(R"({"objects": []})"), "/s/a.json: objects: is empty: a scene has at least one object");
+  // nlohmann-json throws out_of_range, not a parse error, for a number past
+  // a double (found by fuzz_scene).
+  EXPECT_NE(errorOf(R"({"objects": 9e999})").find("/s/a.json: not usable JSON: "), std::string::npos);
   EXPECT_EQ(errorOf(R"({"camera": {"distance": -1}, "objects": [{"name": "a", "mesh": "sphere", "vert": "a",
                         "frag": "a"}]})"),
             "/s/a.json: camera.distance: is -1.000000; it is above 0 and at most 50");
