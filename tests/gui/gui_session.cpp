@@ -5,10 +5,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <thread>
 
@@ -42,16 +45,25 @@ GuiSession::GuiSession(const std::filesystem::path& workDir, const std::vector<s
   // Xvfb resets itself when its last client disconnects, and a program that
   // connects during the reset is refused ("Failed to open display"): a test
   // that starts a session right after ending one can meet it. That is the
-  // test's doing, not the program's, so such a start is tried again.
+  // test's doing, not the program's, so such a start is tried again; so is
+  // a fork that failed (EAGAIN is the system's state, not the program's).
   for (int attempt = 0; attempt < 3; ++attempt) {
     launch(args, env);
-    if (!window_.empty() || pid_ > 0 || log().find("Failed to open display") == std::string::npos) break;
+    const bool refused = log().find("Failed to open display") != std::string::npos;
+    const bool unforked = ended_.rfind("was never started", 0) == 0;
+    if (!window_.empty() || pid_ > 0 || !(refused || unforked)) break;
+    ended_.clear();
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
 }
 
 void GuiSession::launch(const std::vector<std::string>& args, const Environment& env) {
   pid_ = fork();
+  if (pid_ < 0) {
+    // Not waited on below: waitpid(-1) would reap any child at all.
+    ended_ = std::string("was never started: fork failed (") + std::strerror(errno) + ")";
+    return;
+  }
   if (pid_ == 0) {
     if (chdir(dir_.c_str()) != 0) _exit(127);
     if (setenv("XDG_CONFIG_HOME", configDir().c_str(), 1) != 0) _exit(127);
@@ -78,8 +90,9 @@ void GuiSession::launch(const std::vector<std::string>& args, const Environment&
   // that ends before it opens one is seen at once, not after the 20 s.
   const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (window_.empty() && std::chrono::steady_clock::now() < giveUp) {
-    if (waitpid(pid_, nullptr, WNOHANG) == pid_) {
-      pid_ = -1;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+      noteEnd(status);
       break;
     }
     window_ = run("xdotool search --onlyvisible --pid " + std::to_string(pid_) +
@@ -100,11 +113,23 @@ GuiSession::~GuiSession() {
   }
 }
 
+void GuiSession::noteEnd(int status) {
+  pid_ = -1;
+  if (WIFEXITED(status)) {
+    ended_ = "ended with exit code " + std::to_string(WEXITSTATUS(status));
+  } else if (WIFSIGNALED(status)) {
+    ended_ = std::string("was killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
+             strsignal(WTERMSIG(status)) + ")";
+  }
+}
+
 std::string GuiSession::log() const {
   std::ifstream in(log_);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  // Not `stream << in.rdbuf()`: from an empty file that sets failbit, and
+  // the end line after it would be dropped.
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (!ended_.empty()) text += "\n[GuiSession: the program " + ended_ + "]\n";
+  return text;
 }
 
 void GuiSession::xdotool(const std::string& args) { run("xdotool " + args + " 2>&1"); }
@@ -142,7 +167,7 @@ bool GuiSession::waitForExit(std::chrono::seconds timeout) {
   while (std::chrono::steady_clock::now() < deadline) {
     int status = 0;
     if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      pid_ = -1;
+      noteEnd(status);
       return true;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));

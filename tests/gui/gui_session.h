@@ -41,6 +41,9 @@ class GuiSession {
   void moveMouse(int x, int y);
   const std::filesystem::path& logFile() const { return log_; }
   std::filesystem::path configDir() const { return dir_ / "config"; }
+  // What the program printed, then, once it has ended, one line saying how
+  // (exit code or signal), so every failure message that shows the log also
+  // tells a crash from a clean refusal.
   std::string log() const;
 
   void key(const std::string& keysym);
@@ -82,10 +85,12 @@ class GuiSession {
  private:
   void launch(const std::vector<std::string>& args, const Environment& env);
   void xdotool(const std::string& args);
+  void noteEnd(int status);
   std::filesystem::path dir_;
   std::filesystem::path log_;
   pid_t pid_ = -1;
   std::string window_;
+  std::string ended_;  // how the program ended, once it has; see log()
 };
 
 }  // namespace ps::test

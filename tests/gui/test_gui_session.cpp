@@ -1,0 +1,50 @@
+// The harness itself: when the program ends, GuiSession's log says how, so a
+// test that fails because the program is gone tells a crash (a signal, with
+// no words of its own) from a refusal (an exit code, after its message).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "gui_test.h"
+
+namespace fs = std::filesystem;
+using ps::test::GuiSession;
+
+namespace {
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(GuiSessionHarness, ARefusalShowsItsExitCode) {
+  PS_REQUIRE_GUI();
+  const fs::path dir = freshDir("ps-session-refusal");
+  GuiSession app(dir, {"no-such.vert", "no-such.frag"});
+  EXPECT_FALSE(app.hasWindow());
+  EXPECT_TRUE(app.waitForExit(std::chrono::seconds(10)));
+  const std::string log = app.log();
+  EXPECT_NE(log.find("cannot find no-such.vert"), std::string::npos) << log;
+  EXPECT_NE(log.find("[GuiSession: the program ended with exit code 2]"), std::string::npos) << log;
+  fs::remove_all(dir);
+}
+
+TEST(GuiSessionHarness, ACrashShowsItsSignal) {
+  PS_REQUIRE_GUI();
+  const fs::path dir = freshDir("ps-session-crash");
+  GuiSession app(dir, {});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  EXPECT_EQ(app.log().find("[GuiSession:"), std::string::npos) << "a running program has no end line";
+  ASSERT_EQ(kill(app.pid(), SIGKILL), 0);
+  ASSERT_TRUE(app.waitForExit(std::chrono::seconds(10)));
+  const std::string log = app.log();
+  EXPECT_NE(log.find("[GuiSession: the program was killed by signal 9 (Killed)]"), std::string::npos) << log;
+  fs::remove_all(dir);
+}
