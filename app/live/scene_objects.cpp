@@ -95,6 +95,45 @@ std::vector<std::string> SceneObjects::buildFailures() const {
   return out;
 }
 
+namespace {
+
+// The table's values as preset JSON, less each light uniform whose value is
+// still the scene light's.
+std::string ownUniforms(const UniformTable& table, const scene::SceneLight& light) {
+  // Without textures: a slot's image is the object's "textures", not a value.
+  auto json = nlohmann::ordered_json::parse(presetJson(table));
+  const auto drop = [&](const char* name, const std::optional<glm::vec3>& v) {
+    const UniformEntry* e = table.find(name);
+    if (!v || e == nullptr || e->value.size() != 3) return;
+    if (float(e->value[0]) == v->x && float(e->value[1]) == v->y && float(e->value[2]) == v->z) json.erase(name);
+  };
+  drop("lightPosition", light.position);
+  drop("lightAmbient", light.ambient);
+  drop("lightDiffuse", light.diffuse);
+  drop("lightSpecular", light.specular);
+  return json.dump();
+}
+
+}  // namespace
+
+scene::SceneFile SceneObjects::currentFile(const scene::SceneCamera& camera) const {
+  scene::SceneFile out = scene_;
+  out.camera = camera;
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    const ObjectSession& object = *objects_[i];
+    scene::SceneObject& o = out.objects[i];
+    const SceneSession& s = object.session;
+    o.vertex = s.shaders().sources().vertex;
+    o.fragment = s.shaders().sources().fragment;
+    o.mesh = object.mesh;
+    o.meshFile = object.mesh == MeshKind::Obj ? s.files().mesh : std::filesystem::path();
+    o.textures.clear();
+    for (const TextureChoice& t : s.textureChoices()) o.textures.push_back({t.uniform, t.file});
+    o.uniforms = ownUniforms(s.shaders().uniforms(), scene_.light);
+  }
+  return out;
+}
+
 glm::mat4 SceneObjects::modelAt(std::size_t i, float time) const {
   const ObjectSession& object = *objects_[i];
   const std::string& on = scene_.objects[i].floatOn;

@@ -63,6 +63,13 @@ class SceneObjects {
   // The objects whose latest build failed, one line each with its report.
   std::vector<std::string> buildFailures() const;
 
+  // The scene as it is now, for writing back (scene::sceneFileJson): the
+  // file's scene with `camera`, and each object's shader files, mesh, images
+  // and uniform values as its session has them. A light uniform that still
+  // has the scene light's value is left to the light, so that an edit of
+  // the light in the file reaches every object again.
+  scene::SceneFile currentFile(const scene::SceneCamera& camera) const;
+
  private:
   explicit SceneObjects(scene::SceneFile scene) : scene_(std::move(scene)) {}
 

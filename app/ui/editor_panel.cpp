@@ -23,7 +23,7 @@ std::vector<LineMarker> markersFor(const Workspace& ws, const std::filesystem::p
   std::vector<LineMarker> out;
   std::error_code ec;
   const auto canonical = std::filesystem::weakly_canonical(file, ec);
-  for (const auto& d : ws.scene.shaders().lastOutcome().diagnostics) {
+  for (const auto& d : ws.scene->shaders().lastOutcome().diagnostics) {
     if (d.line <= 0 || d.file.empty()) continue;
     if (std::filesystem::weakly_canonical(d.file, ec) != canonical) continue;
     out.push_back({d.line, d.column, d.severity, d.message});

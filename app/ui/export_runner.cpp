@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 
 exporting::ExportSource sourceOf(const ExportScene& scene) {
-  return {scene.session, scene.uniforms, scene.params, cli::versionString()};
+  return {scene.session, scene.uniforms, scene.params, cli::versionString(), scene.objects};
 }
 
 std::string absoluteText(const fs::path& file) {

@@ -29,6 +29,9 @@ struct ExportScene {
   const render::SceneParams& params;
   render::UniformHook uniforms;
   int samples;
+  // A scene file's objects (session and uniforms are then the first one's);
+  // null for the command line's one object.
+  const live::SceneObjects* objects = nullptr;
 };
 
 // The scene value of what the viewport shows now: camera, mesh, plane, time.

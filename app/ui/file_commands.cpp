@@ -61,7 +61,7 @@ void FileCommands::handle(const MenuAction& action, Workspace& ws) {
     case Kind::OpenRecent: openInEditor(ws, action.file); break;
     case Kind::OpenObj: {
       purpose_ = Purpose::Mesh;
-      const fs::path& now = ws.scene.files().mesh;
+      const fs::path& now = ws.scene->files().mesh;
       dialog_.startOpen(now.empty() ? startFolder(ws) : now.parent_path(), kMeshFilter);
       break;
     }
@@ -111,21 +111,21 @@ bool FileCommands::openInEditor(Workspace& ws, const fs::path& file) {
 }
 
 void FileCommands::useAsStage(Workspace& ws, const fs::path& file, bool vertex) {
-  auto next = ws.scene.shaders().sources();
+  auto next = ws.scene->shaders().sources();
   (vertex ? next.vertex : next.fragment) = file;
-  ws.reloader.setShaderSources(next);
+  ws.reloader->setShaderSources(next);
   PathField& field = ws.stageFields[vertex ? 0 : 1];
   field.text = file.string();
   field.error.clear();
 }
 
 void FileCommands::useAsMesh(Workspace& ws, const fs::path& file) {
-  if (auto loaded = ws.reloader.setMeshFile(file); !loaded) {
+  if (auto loaded = ws.reloader->setMeshFile(file); !loaded) {
     addMessage("cannot draw " + file.string() + ": " + loaded.error());
     return;
   }
   ws.mesh = live::MeshKind::Obj;
-  ws.meshMessages = ws.scene.meshWarnings();
+  ws.meshMessages = ws.scene->meshWarnings();
   ws.meshFailed = false;
 }
 
@@ -174,16 +174,16 @@ void FileCommands::handleDrops(Workspace& ws, const DropTargets& targets) {
 
 void FileCommands::browseForStage(const Workspace& ws, bool vertex) {
   purpose_ = vertex ? Purpose::StageVertex : Purpose::StageFragment;
-  const auto sources = ws.scene.shaders().sources();
+  const auto sources = ws.scene->shaders().sources();
   dialog_.startOpen((vertex ? sources.vertex : sources.fragment).parent_path(), kShaderFilter);
 }
 
 void FileCommands::browseForTexture(const Workspace& ws, const std::string& uniform) {
   purpose_ = Purpose::Texture;
   textureUniform_ = uniform;
-  const live::UserTexture* slot = ws.scene.userTextures().find(uniform);
+  const live::UserTexture* slot = ws.scene->userTextures().find(uniform);
   const fs::path now = slot != nullptr && !slot->file.empty() ? slot->file.parent_path()
-                                                              : ws.scene.shaders().sources().fragment.parent_path();
+                                                              : ws.scene->shaders().sources().fragment.parent_path();
   dialog_.startOpen(now.empty() ? startFolder(ws) : now, kImageFilter);
 }
 

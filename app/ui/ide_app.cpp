@@ -1,6 +1,7 @@
 #include "ui/ide_app.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cstdio>
 
 #include <imgui.h>
@@ -22,12 +23,43 @@
 
 namespace ps::ui {
 
+namespace {
+
+std::vector<std::unique_ptr<live::LiveReloader>> reloadersFor(const std::vector<live::SceneSession*>& sessions,
+                                                              const std::vector<live::FileWatcher*>& watchers) {
+  assert(!sessions.empty() && sessions.size() == watchers.size());
+  std::vector<std::unique_ptr<live::LiveReloader>> out;
+  for (std::size_t i = 0; i < sessions.size(); ++i)
+    out.push_back(std::make_unique<live::LiveReloader>(*sessions[i], *watchers[i]));
+  return out;
+}
+
+}  // namespace
+
 IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples,
                FrameOptions frames)
+    : IdeApp(window, Drawn{nullptr, {&scene}, {&watcher}}, samples, std::move(frames)) {}
+
+namespace {
+
+std::vector<live::SceneSession*> sessionsOf(live::SceneObjects& objects) {
+  std::vector<live::SceneSession*> out;
+  for (auto& object : objects.objects()) out.push_back(&object->session);
+  return out;
+}
+
+}  // namespace
+
+IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneObjects& objects,
+               const std::vector<live::FileWatcher*>& watchers, int samples, FrameOptions frames)
+    : IdeApp(window, Drawn{&objects, sessionsOf(objects), watchers}, samples, std::move(frames)) {}
+
+IdeApp::IdeApp(platform::GlfwWindow& window, Drawn drawn, int samples, FrameOptions frames)
     : window_(window),
-      scene_(scene),
-      reloader_(scene, watcher),
-      ws_(scene, reloader_, watcher.modeDescription()),
+      objects_(drawn.objects),
+      sessions_(std::move(drawn.sessions)),
+      reloaders_(reloadersFor(sessions_, drawn.watchers)),
+      ws_(*sessions_.front(), *reloaders_.front(), drawn.watchers.front()->modeDescription()),
       imgui_(window.native()),
       itemMap_(ItemMap::fromEnvironment()),
       samples_(samples),
@@ -35,14 +67,23 @@ IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::Fi
       watchdogMs_(frames.watchdogMs),
       frameLog_(std::move(frames.log)) {
   ws_.mesh = frames.mesh;
-  ws_.meshMessages = scene.meshWarnings();
+  ws_.meshMessages = first().meshWarnings();
   // Start with the fragment shader open: that is what people edit first.
-  ws_.open(scene.shaders().sources().fragment);
+  ws_.open(first().shaders().sources().fragment);
   window_.setInputHandler(this);
   // No upload before the Viewport is laid out: the window and its panels
   // come first, and the first scene frame takes what is decoded by then
   // (see drawPanels()).
-  scene_.holdTextureUploadsAbove(0);
+  for (live::SceneSession* s : sessions_) s->holdTextureUploadsAbove(0);
+  if (objects_ != nullptr) {
+    const scene::SceneCamera& c = objects_->scene().camera;
+    camera_ = render::OrbitCamera(scene::cameraPose(c));
+    const Lens lens = scene::lensOf(c);
+    camera_.fovY = lens.fovY;
+    camera_.nearPlane = lens.nearPlane;
+    camera_.farPlane = lens.farPlane;
+    selectObject(0);
+  }
 }
 
 IdeApp::~IdeApp() { window_.setInputHandler(nullptr); }
@@ -155,8 +196,9 @@ int IdeApp::run() {
     }
     // Only a shader that reads time or frame, while time plays, needs frames
     // without input; otherwise the app sleeps and uses no CPU.
-    const auto& program = scene_.shaders().program();
-    const bool animated = time_.playing() && (program.has("time") || program.has("frame"));
+    const bool animated = time_.playing() && std::any_of(sessions_.begin(), sessions_.end(), [](const auto* s) {
+                            return s->shaders().program().has("time") || s->shaders().program().has("frame");
+                          });
     if (animated || framesPending_ > 0) {
       window_.pollEvents();
     } else {
@@ -173,28 +215,15 @@ int IdeApp::run() {
 
 void IdeApp::frame() {
   const auto start = std::chrono::steady_clock::now();
-  const live::ReloadStep step = reloader_.poll();
-  if (!step.changedFiles.empty()) {
-    ws_.onFilesChanged(step.changedFiles);
-    framesPending_ = std::max(framesPending_, 2);
-  }
-  for (const auto& e : step.textureErrors) ws_.imageErrors.push_back(e);
-  if (step.meshReloaded) {
-    ws_.meshMessages = step.meshWarnings;
-    ws_.meshFailed = false;
-  }
-  if (!step.meshError.empty()) {
-    ws_.meshMessages = {step.meshError + " (the last good mesh stays)"};
-    ws_.meshFailed = true;
-  }
-  if (!step.texturesReloaded.empty() && step.textureErrors.empty()) ws_.imageErrors.clear();
-
+  if (ws_.selectObject) selectObject(*ws_.selectObject);
+  const bool rebuilt = pollObjects();
   stepSequence();
   const bool sceneDrawn = viewportSettled_ && drawScene();
   if (sceneDrawn) watchOverScene();
   imgui_.beginFrame();
   drawPanels();
   replayInput();
+  syncObjectMesh();  // after the Mesh menu, `t` and the OBJ dialog
   drawQuitDialog();
   int width = 0, height = 0;
   window_.framebufferSize(width, height);
@@ -204,9 +233,10 @@ void IdeApp::frame() {
   if (itemMap_) writeItemMap();
   if (exportPending_) runPendingExport();
   if (screenshotPending_) saveScreenshot();
-  if (step.shadersRebuilt) render::finishGpuWork();  // the latency ends when the frame exists
+  if (rebuilt) render::finishGpuWork();  // the latency ends when the frame exists
   window_.swapBuffers();
-  if (step.shadersRebuilt) scene_.shaders().markPresented();
+  if (rebuilt)
+    for (live::SceneSession* s : sessions_) s->shaders().markPresented();
   const auto end = std::chrono::steady_clock::now();
   stats_.frameDone(start, end);
   if (frameLog_)
@@ -225,20 +255,23 @@ void IdeApp::openUploadsOnceShown() {
                              sceneSize_ == std::pair(viewportWidth_, viewportHeight_);
   if (uploadsHeld_ && (sceneOnScreen || uiFrames_ >= kFramesBeforeUploads)) {
     uploadsHeld_ = false;
-    scene_.holdTextureUploadsAbove(live::TextureLoader::kHoldNone);
+    for (live::SceneSession* s : sessions_) s->holdTextureUploadsAbove(live::TextureLoader::kHoldNone);
     framesPending_ = std::max(framesPending_, 1);  // the worker's wake-up may have come and gone: upload next frame
   }
 }
 
 bool IdeApp::texturesLoading() const {
-  return scene_.textureState(live::TextureSlot::NormalMap) == live::TextureState::Loading ||
-         scene_.textureState(live::TextureSlot::LightProbe) == live::TextureState::Loading;
+  return std::any_of(sessions_.begin(), sessions_.end(), [](const live::SceneSession* s) {
+    return s->textureState(live::TextureSlot::NormalMap) == live::TextureState::Loading ||
+           s->textureState(live::TextureSlot::LightProbe) == live::TextureState::Loading;
+  });
 }
 
 void IdeApp::finishTextures() {
   // An export or a screenshot is the picture as it will be, not a placeholder.
-  for (const auto& e : scene_.finishTextures())
-    if (!e.status) ws_.imageErrors.push_back(e.status.error());
+  for (live::SceneSession* s : sessions_)
+    for (const auto& e : s->finishTextures())
+      if (!e.status) ws_.imageErrors.push_back(e.status.error());
 }
 
 void IdeApp::writeItemMap() {
@@ -251,17 +284,18 @@ void IdeApp::writeItemMap() {
                         " column=" + std::to_string(at.column) + " deleted=" + std::to_string(tab.deletedOnDisk));
   }
   itemMap_->state("mesh", std::string("kind=") + std::string(meshName(ws_.mesh)) +
-                             " revision=" + std::to_string(scene_.meshRevision()) +
+                             " revision=" + std::to_string(ws_.scene->meshRevision()) +
                              " failed=" + std::to_string(ws_.meshFailed));
-  for (const auto& e : scene_.shaders().uniforms().entries()) {
+  const live::SceneSession& shown = *ws_.scene;
+  for (const auto& e : shown.shaders().uniforms().entries()) {
     if (!live::isTextureSlot(e)) continue;
-    const live::UserTexture* slot = scene_.userTextures().find(e.name);
+    const live::UserTexture* slot = shown.userTextures().find(e.name);
     itemMap_->state("texture " + e.name,
                     "file=" + (slot != nullptr ? slot->file.filename().string() : std::string()) +
-                        " revision=" + std::to_string(scene_.texturesRevision()) +
+                        " revision=" + std::to_string(shown.texturesRevision()) +
                         " error=" + std::to_string(slot != nullptr && !slot->error.empty()));
   }
-  const auto& shaders = scene_.shaders();
+  const auto& shaders = shown.shaders();
   int errors = 0;
   for (const auto& d : shaders.lastOutcome().diagnostics) errors += d.severity == live::Severity::Error;
   itemMap_->state("shaders", "builds=" + std::to_string(shaders.buildCount()) +
@@ -276,20 +310,32 @@ void IdeApp::writeItemMap() {
     messages += (messages.empty() ? "" : " | ") + std::string(kind) + ": " + text;
   };
   for (const auto& e : ws_.imageErrors) add("image", e);
-  for (const auto& e : scene_.userTextureErrors()) add("texture", e);
+  for (const auto& e : shown.userTextureErrors()) add("texture", e);
   for (const auto& w : ws_.warnings) add("warning", w);
   for (const auto& m : ws_.meshMessages) add("mesh", m);
+  for (std::size_t i = 0; i < ws_.objects.size(); ++i)
+    if (!ws_.objects[i].builds && i != selected_) add("object", "'" + ws_.objects[i].name + "' failed to build");
   itemMap_->state("log messages", messages);
   itemMap_->state("textures",
-                  std::string("normalMap=") + live::stateName(scene_.textureState(live::TextureSlot::NormalMap)) +
-                      " lightProbe=" + live::stateName(scene_.textureState(live::TextureSlot::LightProbe)) +
-                      " revision=" + std::to_string(scene_.texturesRevision()) +
+                  std::string("normalMap=") + live::stateName(shown.textureState(live::TextureSlot::NormalMap)) +
+                      " lightProbe=" + live::stateName(shown.textureState(live::TextureSlot::LightProbe)) +
+                      " revision=" + std::to_string(shown.texturesRevision()) +
                       " uploads=" + (uploadsHeld_ ? "held" : "open"));
+  if (objects_ != nullptr) {
+    std::string rows;
+    for (const auto& row : ws_.objects) rows += (rows.empty() ? "" : ",") + row.name + ":" + (row.builds ? "ok" : "failed");
+    itemMap_->state("objects", "selected=" + std::to_string(selected_) + " rows=" + rows);
+  }
   itemMap_->endFrame();
 }
 
 void IdeApp::watchOverScene() {
-  auto& shaders = scene_.shaders();
+  // The loop guard's reports of the other objects are read back too, so
+  // their counters start again from zero; the watchdog drops the selected
+  // object's program, the one being edited.
+  for (live::SceneSession* s : sessions_)
+    if (s != ws_.scene && s->shaders().state() != live::ProgramState::Fallback) s->shaders().takeLoopGuardReports();
+  auto& shaders = ws_.scene->shaders();
   // Only a program that is the user's: the fallback is what the watchdog
   // switches to.
   if (shaders.state() == live::ProgramState::Fallback) return;
@@ -311,9 +357,13 @@ bool IdeApp::drawScene() {
   const live::ScenePlan plan = sceneView_.plan(inputs, controls_.dragging() || uniformDrag_);
   if (!plan.draw) return false;
   sceneSize_ = {inputs.width, inputs.height};
-  render::FrameInputs in{scene_.shaders().program(), scene_.mesh(ws_.mesh), camera_, params_, scene_.textures()};
-  in.frame = scene_.shaders().nextFrame();
+  const live::MeshKind mesh = objects_ != nullptr ? objects_->objects().front()->mesh : ws_.mesh;
+  render::FrameInputs in{first().shaders().program(), first().mesh(mesh), camera_, params_, first().textures()};
+  in.frame = first().shaders().nextFrame();
   in.mouse = shaderMouse_.value();
+  in.model = firstModel();
+  const std::vector<render::ObjectDraw> more = moreObjectDraws();
+  in.more = more;
   return sceneView_.draw(in, userUniforms(), inputs, plan);
 }
 
@@ -331,36 +381,47 @@ void IdeApp::settleViewport(const ViewportFrame& vf) {
   const std::pair size{vf.pixelWidth, vf.pixelHeight};
   viewportSettled_ = size == reportedSize_;
   reportedSize_ = size;
-  if (viewportSettled_) scene_.holdTextureUploadsAbove(kFirstFrameUploadTexels);
+  if (viewportSettled_)
+    for (live::SceneSession* s : sessions_) s->holdTextureUploadsAbove(kFirstFrameUploadTexels);
 }
 
 live::SceneInputs IdeApp::sceneInputs() const {
-  const auto& shaders = scene_.shaders();
-  const bool readsTime = shaders.program().has("time");
+  // Every object's inputs: a sum of revisions grows when any one does.
+  bool readsTime = false, readsFrame = false;
   live::SceneInputs in;
   in.camera = camera_.pose();
   in.mesh = ws_.mesh;
-  in.meshRevision = scene_.meshRevision();
-  in.uniformsRevision = shaders.uniforms().revision();
-  in.programRevision = shaders.programRevision();
-  in.texturesRevision = scene_.texturesRevision();
+  in.meshRevision = meshChanges_;
+  for (const live::SceneSession* s : sessions_) {
+    const auto& shaders = s->shaders();
+    readsTime = readsTime || shaders.program().has("time");
+    readsFrame = readsFrame || shaders.program().has("frame");
+    in.meshRevision += s->meshRevision();
+    in.uniformsRevision += shaders.uniforms().revision();
+    in.programRevision += shaders.programRevision();
+    in.texturesRevision += s->texturesRevision();
+  }
   in.width = std::max(1, viewportWidth_);
   in.height = std::max(1, viewportHeight_);
   in.samples = samples_;
   in.mouse = shaderMouse_.value();
   in.time = readsTime ? params_.time : 0.0f;
-  in.animated = time_.playing() && (readsTime || shaders.program().has("frame"));
+  in.animated = time_.playing() && (readsTime || readsFrame);
   return in;
 }
 
 render::UniformHook IdeApp::userUniforms() const {
   // The fallback program has none of the user's uniforms to set.
-  if (scene_.shaders().state() == live::ProgramState::Fallback) return {};
-  return [this](const gl::Program& program) { scene_.shaders().uniforms().apply(program); };
+  if (first().shaders().state() == live::ProgramState::Fallback) return {};
+  return [this](const gl::Program& program) { first().shaders().uniforms().apply(program); };
 }
 
 std::string IdeApp::bannerText() const {
-  const auto& shaders = scene_.shaders();
+  const auto& shaders = ws_.scene->shaders();
+  if (shaders.state() == live::ProgramState::Good && objects_ != nullptr)
+    for (const auto& row : ws_.objects)
+      if (!row.builds)
+        return "'" + row.name + "' failed to build: showing its last good version. Select it in the Shaders panel.";
   std::string failed;
   for (const auto& d : shaders.lastOutcome().diagnostics) {
     if (d.severity == live::Severity::Error && !d.file.empty()) {
@@ -396,10 +457,17 @@ void IdeApp::drawPanels() {
   if (ImGui::IsKeyPressed(ImGuiKey_F11, false)) toggleViewportOnly();
   if (!viewportOnly_) {
     MenuContext menu{ws_, files_, imgui_, dock_};
-    const MenuAction action = drawMainMenu(menuView(menu));
-    if (action.kind == MenuAction::Kind::ViewportOnly) toggleViewportOnly();
-    else if (dispatchMenu(action, menu))
+    MainMenuView menuShown = menuView(menu);
+    if (objects_ != nullptr) menuShown.sceneFile = objects_->scene().path;
+    const MenuAction action = drawMainMenu(menuShown);
+    if (action.kind == MenuAction::Kind::ViewportOnly) {
+      toggleViewportOnly();
+    } else if (action.kind == MenuAction::Kind::SaveScene) {
+      saveScene();
+      framesPending_ = std::max(framesPending_, 2);
+    } else if (dispatchMenu(action, menu)) {
       framesPending_ = std::max(framesPending_, 2);  // the panels move or change: draw them again
+    }
   }
   dropTargets_ = {};
   // The panels are docked windows (ui/dock_layout.h): where each one is,
@@ -411,7 +479,7 @@ void IdeApp::drawPanels() {
   ViewportView view;
   view.textureId = sceneView_.textureId();
   view.banner = bannerText();
-  view.bannerIsError = scene_.shaders().state() != live::ProgramState::Good;
+  view.bannerIsError = !view.banner.empty();
   view.focusOnFirstFrame = focusViewport_;
   view.alone = viewportOnly_;
   focusViewport_ = false;
@@ -436,7 +504,7 @@ void IdeApp::drawPanels() {
   ws_.codeFont = imgui_.codeFont();
   drawEditorPanel(ws_);
   drawStatusBar(stats_, {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs()},
-                scene_.shaders());
+                ws_.scene->shaders());
   if (files_.dropsQueued()) files_.handleDrops(ws_, dropTargets_);
   files_.draw(ws_);
 }
@@ -497,7 +565,9 @@ void IdeApp::saveScreenshot() {
             << std::endl;
 }
 
-ExportScene IdeApp::exportScene() const { return {scene_, ws_.mesh, camera_, params_, userUniforms(), samples_}; }
+ExportScene IdeApp::exportScene() const {
+  return {first(), ws_.mesh, camera_, params_, userUniforms(), samples_, objects_};
+}
 
 void IdeApp::drawRightColumnTabs() {
   // drawUniformsPanel opens the "Uniforms" window itself; ImGui appends a

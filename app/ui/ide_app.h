@@ -14,6 +14,7 @@
 #include "cli/options.h"
 #include "watch/file_watcher.h"
 #include "live/live_reloader.h"
+#include "live/scene_objects.h"
 #include "live/scene_session.h"
 #include "live/time_control.h"
 #include "platform/glfw_window.h"
@@ -53,6 +54,10 @@ class IdeApp final : public platform::InputHandler {
  public:
   IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples,
          FrameOptions frames = {});
+  // A scene file's objects, all drawn, one at a time shown in the panels
+  // (the Shaders panel's object list); watchers[i] watches object i's files.
+  IdeApp(platform::GlfwWindow& window, live::SceneObjects& objects, const std::vector<live::FileWatcher*>& watchers,
+         int samples, FrameOptions frames = {});
   IdeApp(const IdeApp&) = delete;
   IdeApp& operator=(const IdeApp&) = delete;
 
@@ -87,7 +92,26 @@ class IdeApp final : public platform::InputHandler {
   void replayInput();
   // The left button and the cursor as the shader's `mouse` sees them.
   void feedShaderMouse(const InputEvent& e);
+  struct Drawn {
+    live::SceneObjects* objects = nullptr;
+    std::vector<live::SceneSession*> sessions;
+    std::vector<live::FileWatcher*> watchers;
+  };
+  IdeApp(platform::GlfwWindow& window, Drawn drawn, int samples, FrameOptions frames);
   void frame();
+  // One poll of every object's reloader, its messages into the Log (an
+  // object other than the selected one's under its name); true when a
+  // program was rebuilt.
+  bool pollObjects();
+  // ide_objects.cpp: a scene file's objects in the window.
+  live::SceneSession& first() const { return *sessions_.front(); }
+  void selectObject(std::size_t index);
+  // The Mesh menu and `t` change the selected object's mesh.
+  void syncObjectMesh();
+  void refreshObjectRows();
+  std::vector<render::ObjectDraw> moreObjectDraws() const;
+  glm::mat4 firstModel() const;
+  void saveScene();
   void writeItemMap();
   // Draws the scene when its inputs changed; true when it drew.
   bool drawScene();
@@ -117,8 +141,15 @@ class IdeApp final : public platform::InputHandler {
   render::UniformHook userUniforms() const;
 
   platform::GlfwWindow& window_;
-  live::SceneSession& scene_;
-  live::LiveReloader reloader_;
+  // Every object the window draws: the command line's one, or a scene
+  // file's, each with a reloader (and watcher) of its own, so that one
+  // object's broken shader or image touches no other. The panels show the
+  // selected one (ws_.scene).
+  live::SceneObjects* objects_;  // null: the command line's one object
+  std::vector<live::SceneSession*> sessions_;
+  std::vector<std::unique_ptr<live::LiveReloader>> reloaders_;
+  std::size_t selected_ = 0;
+  std::uint64_t meshChanges_ = 0;  // objects' meshes chosen in the window
   Workspace ws_;
   ImGuiLayer imgui_;
   std::unique_ptr<ItemMap> itemMap_;  // after imgui_: it leaves the context first

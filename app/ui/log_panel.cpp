@@ -41,10 +41,15 @@ std::string counts(const std::vector<live::Diagnostic>& diagnostics) {
 }
 
 void drawDiagnostics(Workspace& ws) {
-  const auto& diagnostics = ws.scene.shaders().lastOutcome().diagnostics;
-  const std::vector<std::string> textureErrors = ws.scene.userTextureErrors();
+  const auto& diagnostics = ws.scene->shaders().lastOutcome().diagnostics;
+  const std::vector<std::string> textureErrors = ws.scene->userTextureErrors();
+  // A scene's other objects that do not build: the table shows the
+  // selected object's build, and these say where else to look.
+  std::vector<std::size_t> brokenOthers;
+  for (std::size_t i = 0; i < ws.objects.size(); ++i)
+    if (!ws.objects[i].builds && i != ws.selectedObject) brokenOthers.push_back(i);
   if (diagnostics.empty() && ws.imageErrors.empty() && ws.meshMessages.empty() && textureErrors.empty() &&
-      ws.warnings.empty()) {
+      ws.warnings.empty() && brokenOthers.empty()) {
     ImGui::TextDisabled("No messages: the last build was clean.");
     return;
   }
@@ -86,6 +91,17 @@ void drawDiagnostics(Workspace& ws) {
     ImGui::TableSetColumnIndex(4);
     ImGui::TextDisabled("... and %zu more (the driver's raw text has them all)", diagnostics.size() - shown);
   }
+  for (const std::size_t i : brokenOthers) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::PushID(int(kMaxRows + i));
+    if (ImGui::Selectable("##object", false, ImGuiSelectableFlags_SpanAllColumns)) ws.selectObject = i;
+    ImGui::SameLine();
+    ImGui::TextColored(severityColour(live::Severity::Error), "object");
+    ImGui::TableSetColumnIndex(4);
+    ImGui::TextWrapped("'%s' failed to build; click here to select it and see its messages", ws.objects[i].name.c_str());
+    ImGui::PopID();
+  }
   for (const auto& e : ws.imageErrors) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
@@ -120,11 +136,11 @@ void drawDiagnostics(Workspace& ws) {
 void drawLogPanel(Workspace& ws, bool& showRaw) {
   if (ImGui::Begin(panel::kLog, nullptr, ImGuiWindowFlags_NoCollapse)) {
     ImGui::Checkbox("Driver's raw text", &showRaw);
-    if (const std::string n = counts(ws.scene.shaders().lastOutcome().diagnostics); !n.empty()) {
+    if (const std::string n = counts(ws.scene->shaders().lastOutcome().diagnostics); !n.empty()) {
       ImGui::SameLine();
       ImGui::TextDisabled("%s", n.c_str());
     }
-    std::string raw = ws.scene.shaders().lastOutcome().rawLog;
+    std::string raw = ws.scene->shaders().lastOutcome().rawLog;
     if (showRaw) {
       ImGui::SameLine();
       if (ImGui::SmallButton("Copy")) ImGui::SetClipboardText(raw.c_str());

@@ -36,6 +36,12 @@ void drawFileMenu(const MainMenuView& view, MenuAction& action) {
   ImGui::Separator();
   if (ImGui::MenuItem("Open...", "Ctrl+O")) action = {Kind::Open, {}, {}};
   drawRecent(view, action);
+  if (!view.sceneFile.empty()) {
+    ImGui::Separator();
+    // The objects' shader files, meshes, images and uniform values, and the
+    // camera; the shaders' text is saved in the editor (Ctrl+S).
+    if (ImGui::MenuItem("Save scene", view.sceneFile.filename().string().c_str())) action = {Kind::SaveScene, {}, {}};
+  }
   ImGui::Separator();
   if (ImGui::MenuItem("Use editor's file as vertex shader", nullptr, false, view.editorHasFile))
     action = {Kind::UseAsVertex, {}, {}};

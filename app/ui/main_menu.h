@@ -26,6 +26,7 @@ struct MenuAction {
     ViewportOnly,     // F11: the viewport alone
     SetMesh,          // mesh: a built-in one, or Obj for the OBJ file already loaded
     OpenObj,          // the Open dialog for an OBJ file to draw
+    SaveScene,        // write the scene file back (a scene file's window only)
   };
   Kind kind = Kind::None;
   std::filesystem::path file;
@@ -41,6 +42,7 @@ struct MainMenuView {
   float monitorScale = 1.0f;   // the content scale "Match monitor" would use
   MeshKind mesh = MeshKind::Plane;  // the one drawn now
   std::filesystem::path objFile;    // the OBJ file loaded; empty: none
+  std::filesystem::path sceneFile;  // the scene file shown; empty: none (no Save scene)
 };
 
 // Draws the bar; call before the dockspace, which fills the space below it.

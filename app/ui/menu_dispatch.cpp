@@ -8,7 +8,7 @@ MainMenuView menuView(const MenuContext& c) {
   view.scale = c.imgui.scaleChoice();
   view.monitorScale = c.imgui.contentScale();
   view.mesh = c.ws.mesh;
-  if (c.ws.scene.hasObjMesh()) view.objFile = c.ws.scene.files().mesh;
+  if (c.ws.scene->hasObjMesh()) view.objFile = c.ws.scene->files().mesh;
   return view;
 }
 

@@ -16,7 +16,7 @@ namespace {
 
 // True when the stage's "..." (choose a file in the dialog) was pressed.
 bool drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) {
-  auto& shaders = ws.scene.shaders();
+  auto& shaders = ws.scene->shaders();
   const auto sources = shaders.sources();
   const auto& file = vertex ? sources.vertex : sources.fragment;
   ImGui::PushID(label);
@@ -60,7 +60,7 @@ bool drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
     } else {
       auto next = sources;
       (vertex ? next.vertex : next.fragment) = *found;
-      ws.reloader.setShaderSources(next);
+      ws.reloader->setShaderSources(next);
       field.error.clear();
     }
   }
@@ -74,7 +74,7 @@ bool drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
 }
 
 void drawLastReload(Workspace& ws) {
-  const auto& history = ws.scene.shaders().history();
+  const auto& history = ws.scene->shaders().history();
   if (history.empty()) return;
   const auto& last = history.back();
   const double ago = std::chrono::duration<double>(live::Clock::now() - last.when).count();
@@ -86,6 +86,25 @@ void drawLastReload(Workspace& ws) {
   ImGui::TextWrapped("%s", line);
 }
 
+// A scene file's objects, one row each with its build's state; a click
+// selects one, whose shaders, uniforms and log the panels then show.
+void drawObjectList(Workspace& ws) {
+  if (ws.objects.empty()) return;
+  ImGui::TextUnformatted("Objects");
+  for (std::size_t i = 0; i < ws.objects.size(); ++i) {
+    const auto& row = ws.objects[i];
+    ImGui::PushID(int(i));
+    if (ImGui::Selectable(row.name.c_str(), i == ws.selectedObject, ImGuiSelectableFlags_AllowOverlap))
+      ws.selectObject = i;
+    if (!row.builds) {
+      ImGui::SameLine();
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "failed to build");
+    }
+    ImGui::PopID();
+  }
+  ImGui::Separator();
+}
+
 }  // namespace
 
 ShadersPanelRequest drawShadersPanel(Workspace& ws) {
@@ -93,11 +112,12 @@ ShadersPanelRequest drawShadersPanel(Workspace& ws) {
   // A stage's row (name, state, Edit, file name) scrolls sideways in a
   // column too narrow for it.
   if (ImGui::Begin(panel::kShaders, nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar)) {
+    drawObjectList(ws);
     if (drawStage(ws, "vertex", true, ws.stageFields[0])) request = ShadersPanelRequest::BrowseVertex;
     if (drawStage(ws, "fragment", false, ws.stageFields[1])) request = ShadersPanelRequest::BrowseFragment;
     ImGui::Separator();
     drawLastReload(ws);
-    if (ImGui::Button("Reload")) ws.reloader.rebuildNow("reload button");
+    if (ImGui::Button("Reload")) ws.reloader->rebuildNow("reload button");
     ImGui::SameLine();
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("watching: %s", ws.watcherMode.c_str());

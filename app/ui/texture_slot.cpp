@@ -36,7 +36,7 @@ std::string samplingText(const TextureSampling& sampling) {
 }
 
 void drawTextureSlot(Workspace& ws, const live::UniformEntry& e, DropTargets* drops) {
-  const live::UserTexture* slot = ws.scene.userTextures().find(e.name);
+  const live::UserTexture* slot = ws.scene->userTextures().find(e.name);
   const ImVec2 topLeft = ImGui::GetCursorScreenPos();
   // As tall as three lines of text and a row of buttons, at any UI scale.
   const float side = 3.0f * ImGui::GetFrameHeightWithSpacing();
@@ -60,7 +60,7 @@ void drawTextureSlot(Workspace& ws, const live::UniformEntry& e, DropTargets* dr
   }
   if (ImGui::SmallButton("Open...")) ws.textureBrowse = e.name;
   ImGui::SameLine();
-  if (ImGui::SmallButton("Clear") && slot != nullptr) ws.reloader.clearUserTexture(e.name);
+  if (ImGui::SmallButton("Clear") && slot != nullptr) ws.reloader->clearUserTexture(e.name);
   ImGui::SameLine();
   const std::string details = slot != nullptr ? imageText(*slot) : std::string();
   ImGui::TextDisabled("%s%s%s", details.c_str(), details.empty() ? "" : "; ",
@@ -79,7 +79,7 @@ void drawTextureSlot(Workspace& ws, const live::UniformEntry& e, DropTargets* dr
 
 void loadUserTexture(Workspace& ws, const std::string& uniform, const std::string& file) {
   // A failure is in the slot's error, which the slot and the Log show.
-  (void)ws.reloader.setUserTexture(uniform, file);
+  (void)ws.reloader->setUserTexture(uniform, file);
 }
 
 }  // namespace ps::ui

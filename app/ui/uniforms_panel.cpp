@@ -64,14 +64,14 @@ bool drawEntry(live::UniformTable& table, const live::UniformEntry& e, const Tex
 }
 
 bool drawPresets(Workspace& ws) {
-  auto& shaders = ws.scene.shaders();
+  auto& shaders = ws.scene->shaders();
   if (ws.presetField.text.empty()) ws.presetField.text = live::presetPathFor(shaders.sources().fragment).string();
   ImGui::SetNextItemWidth(-120.0f);
   ImGui::InputText("##preset", &ws.presetField.text);
   ImGui::SameLine();
   bool changed = false;
   if (ImGui::Button("Save")) {
-    auto saved = live::savePreset(ws.presetField.text, shaders.uniforms(), ws.scene.textureChoices());
+    auto saved = live::savePreset(ws.presetField.text, shaders.uniforms(), ws.scene->textureChoices());
     ws.presetField.error = saved ? "saved " + ws.presetField.text : saved.error();
   }
   ImGui::SameLine();
@@ -80,7 +80,7 @@ bool drawPresets(Workspace& ws) {
     ws.presetField.error.clear();
     for (const auto& p : loaded.problems) ws.presetField.error += p + "\n";
     for (const auto& t : loaded.textures) {
-      if (auto bound = ws.reloader.setUserTexture(t.uniform, t.file); !bound)
+      if (auto bound = ws.reloader->setUserTexture(t.uniform, t.file); !bound)
         ws.presetField.error += ws.presetField.text + ": " + bound.error() + "\n";
       else if (!t.hash.empty() && live::fileHashText(t.file) != t.hash)
         ws.presetField.error += t.uniform + "'s image " + t.file.string() + " has changed since the preset was saved\n";
@@ -107,7 +107,7 @@ void drawTextures(Workspace& ws, DropTargets* drops) {
     PathField& field = ws.textureFields[i];
     ImGui::PushID(int(i));
     const ImVec2 topLeft = ImGui::GetCursorScreenPos();
-    const auto& textures = ws.scene.textures();
+    const auto& textures = ws.scene->textures();
     const unsigned id = slot == live::TextureSlot::NormalMap ? textures.normalMap.id() : textures.lightProbe.id();
     // As tall as the label, the field and a line of error, at any UI scale.
     const float side = 2.5f * ImGui::GetFrameHeightWithSpacing();
@@ -115,14 +115,14 @@ void drawTextures(Workspace& ws, DropTargets* drops) {
     ImGui::SameLine();
     ImGui::BeginGroup();
     ImGui::TextUnformatted(label);
-    if (field.text.empty()) field.text = ws.scene.texturePath(slot).string();
+    if (field.text.empty()) field.text = ws.scene->texturePath(slot).string();
     ImGui::SetNextItemWidth(-60.0f);
     const bool entered = ImGui::InputText("##file", &field.text, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if (ImGui::Button("Load") || entered) loadTextureField(ws, i, field.text);
     if (!field.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", field.error.c_str());
     // The thumbnail is the placeholder in both of these cases; say why.
-    const live::TextureState state = ws.scene.textureState(slot);
+    const live::TextureState state = ws.scene->textureState(slot);
     if (state == live::TextureState::Loading) ImGui::TextDisabled("loading...");
     if (state == live::TextureState::Unused) ImGui::TextDisabled("not sampled by these shaders; read when one is");
     ImGui::EndGroup();
@@ -167,7 +167,7 @@ bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, boo
 void loadTextureField(Workspace& ws, std::size_t i, const std::string& file) {
   PathField& field = ws.textureFields[i];
   field.text = file;
-  auto loaded = ws.reloader.setTextureFile(kTextureSlots[i].first, field.text);
+  auto loaded = ws.reloader->setTextureFile(kTextureSlots[i].first, field.text);
   field.error = loaded ? "" : loaded.error();
 }
 
@@ -175,12 +175,12 @@ bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drop
   if (drops) *drops = {};
   bool changed = false;
   if (ImGui::Begin(panel::kUniforms, nullptr, ImGuiWindowFlags_NoCollapse)) {
-    auto& shaders = ws.scene.shaders();
-    const std::uint64_t before = ws.scene.texturesRevision();
+    auto& shaders = ws.scene->shaders();
+    const std::uint64_t before = ws.scene->texturesRevision();
     changed |= drawUniformControls(shaders.uniforms(), time, shaders.program().has("time"),
                                    [&](const live::UniformEntry& e) {
                                      drawTextureSlot(ws, e, drops);
-                                     return ws.scene.texturesRevision() != before;
+                                     return ws.scene->texturesRevision() != before;
                                    });
     if (ImGui::CollapsingHeader("Textures")) drawTextures(ws, drops);
     if (ImGui::CollapsingHeader("Presets")) changed |= drawPresets(ws);

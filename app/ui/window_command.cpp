@@ -2,25 +2,117 @@
 
 #include <algorithm>
 #include <iostream>
+#include <memory>
+#include <vector>
 
+#include "cli/data_paths.h"
 #include "cli/exit_codes.h"
 #include "commands/scene_files.h"
 #include "commands/uniform_overrides.h"
 #include "io/image_io.h"
+#include "scene/scene_file.h"
 #include "ui/ide_app.h"
 
 namespace ps::ui {
 
-int runWindow(const cli::WindowOptions& options) {
-  // The window draws one object's files; a scene file's objects are drawn
-  // by `render --scene` until the window has its object list (issue 11).
-  if (!options.scene.empty()) {
-    std::cerr << "ProgrammableShading: " << options.scene
-              << " is a scene file of several objects; the window does not show scenes yet. Render it with\n"
-                 "  ProgrammableShading render --scene "
-              << options.scene << " --out scene.png\nor open one object's shaders: ProgrammableShading VERT FRAG\n";
+namespace {
+
+live::WatcherOptions watcherOptionsFor(const cli::WindowOptions& options, platform::GlfwWindow* window) {
+  live::WatcherOptions watcherOptions;
+  // Every millisecond of debounce is reload latency; 2 ms still gives one
+  // complete build per save in every save style (see `bench reload`).
+  watcherOptions.debounce = std::chrono::milliseconds(2);
+  if (options.pollMs) watcherOptions.pollInterval = std::chrono::milliseconds(*options.pollMs);
+  // glfwPostEmptyEvent is the one GLFW call allowed from any thread: it wakes
+  // the event loop so a reload never waits for the next mouse move.
+  watcherOptions.wake = [window] { window->postEmptyEvent(); };
+  return watcherOptions;
+}
+
+Result<FrameOptions> frameOptionsFor(const cli::WindowOptions& options) {
+  FrameOptions frames;
+  frames.mesh = options.mesh;
+  if (options.watchdogMs) frames.watchdogMs = *options.watchdogMs;
+  frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
+  if (!options.frameLog.empty()) {
+    auto log = FrameLog::open(options.frameLog);
+    if (!log) return fail(log.error());
+    frames.log = std::move(*log);
+  }
+  return frames;
+}
+
+// What each object's load said that the user should read: what its mesh
+// lacks, images that did not load, its build report (to stderr at once).
+// Each object's edits get the loop guard, as the one object's do.
+std::vector<std::string> prepareObjects(live::SceneObjects& objects) {
+  std::vector<std::string> warnings = objects.applySceneValues();
+  for (const auto& object : objects.objects()) {
+    for (const auto& w : object->session.meshWarnings()) warnings.push_back(object->where + ": " + w);
+    for (const auto& e : object->session.userTextureErrors()) warnings.push_back(object->where + ": " + e);
+    const std::string report = object->session.shaders().lastOutcome().report();
+    if (!report.empty()) std::cerr << object->where << ":\n" << report;
+    object->session.shaders().setLoopGuardForEdits(live::LoopGuardOptions{});
+  }
+  return warnings;
+}
+
+// A scene file's objects in the window: each object loads, builds and is
+// watched on its own (live/scene_objects.h); the scene's camera is the
+// window's first.
+int runSceneWindow(const cli::WindowOptions& options, const live::SceneFiles& shared) {
+  auto found = cli::resolveDataPath(options.scene, cli::defaultDataDirs());
+  if (!found) {
+    std::cerr << "ProgrammableShading: " << found.error() << "\n";
     return cli::kExitInput;
   }
+  auto file = scene::loadSceneFile(*found);
+  if (!file) {
+    std::cerr << "ProgrammableShading: " << file.error() << "\n";
+    return cli::kExitInput;
+  }
+  auto frames = frameOptionsFor(options);
+  if (!frames) {
+    std::cerr << "ProgrammableShading: " << frames.error() << "\n";
+    return cli::kExitInput;
+  }
+  auto window = platform::GlfwWindow::create({"ProgrammableShading", options.windowSize.width, options.windowSize.height});
+  if (!window) {
+    std::cerr << "ProgrammableShading: " << window.error() << "\n";
+    return cli::kExitEnvironment;
+  }
+  platform::GlfwWindow* windowPtr = &*window;
+  auto objects = live::SceneObjects::load(*file,
+                                          {.files = shared,
+                                           .checkImage = io::checkImage,
+                                           .streamTextures = [windowPtr] { windowPtr->postEmptyEvent(); }},
+                                          io::loadImage);
+  if (!objects) {
+    std::cerr << "ProgrammableShading: " << objects.error() << "\n";
+    return cli::kExitInput;
+  }
+  std::vector<std::string> warnings = prepareObjects(*objects);
+  if (!options.uniforms.sets.empty() || !options.uniforms.preset.empty())
+    warnings.push_back("--set and --preset do not apply to a scene file's objects: set the values in the Uniforms panel "
+                       "and File > Save scene, or in the scene file");
+  // One watcher per object: its reloader drains its own watcher's events.
+  std::vector<std::unique_ptr<live::FileWatcher>> watchers;
+  std::vector<live::FileWatcher*> watching;
+  for (std::size_t i = 0; i < objects->objects().size(); ++i) {
+    watchers.push_back(std::make_unique<live::FileWatcher>(watcherOptionsFor(options, windowPtr)));
+    watching.push_back(watchers.back().get());
+  }
+  IdeApp app(*window, *objects, watching, options.samples, std::move(*frames));
+  for (auto& w : warnings) {
+    std::cerr << "ProgrammableShading: warning: " << w << "\n";
+    app.addWarning(std::move(w));
+  }
+  return app.run();
+}
+
+}  // namespace
+
+int runWindow(const cli::WindowOptions& options) {
   // Kept: the editor opens the copies, and what the user types into one
   // must outlive the session.
   auto streams = commands::StreamCopies::kept();
@@ -29,22 +121,15 @@ int runWindow(const cli::WindowOptions& options) {
     std::cerr << "ProgrammableShading: " << files.error() << "\n";
     return cli::kExitInput;
   }
+  if (!options.scene.empty()) return runSceneWindow(options, *files);
   for (const auto& note : streams.notes()) std::cerr << "ProgrammableShading: " << note << "\n";
   auto window = platform::GlfwWindow::create({"ProgrammableShading", options.windowSize.width, options.windowSize.height});
   if (!window) {
     std::cerr << "ProgrammableShading: " << window.error() << "\n";
     return cli::kExitEnvironment;
   }
-  live::WatcherOptions watcherOptions;
-  // Every millisecond of debounce is reload latency; 2 ms still gives one
-  // complete build per save in every save style (see `bench reload`).
-  watcherOptions.debounce = std::chrono::milliseconds(2);
-  if (options.pollMs) watcherOptions.pollInterval = std::chrono::milliseconds(*options.pollMs);
-  // glfwPostEmptyEvent is the one GLFW call allowed from any thread: it wakes
-  // the event loop so a reload never waits for the next mouse move.
   platform::GlfwWindow* windowPtr = &*window;
-  watcherOptions.wake = [windowPtr] { windowPtr->postEmptyEvent(); };
-  live::FileWatcher watcher(watcherOptions);
+  live::FileWatcher watcher(watcherOptionsFor(options, windowPtr));
 
   // The window and its first frame wait for no image: they are decoded on
   // a worker, and the worker's wake-up brings the loop round to upload them.
@@ -79,19 +164,12 @@ int runWindow(const cli::WindowOptions& options) {
   for (const auto& e : slotErrors)
     if (std::none_of(startWarnings.begin(), startWarnings.end(), [&](const std::string& w) { return w.ends_with(e); }))
       std::cerr << "ProgrammableShading: warning: " << e << "\n";
-  FrameOptions frames;
-  frames.mesh = options.mesh;
-  if (options.watchdogMs) frames.watchdogMs = *options.watchdogMs;
-  frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
-  if (!options.frameLog.empty()) {
-    auto log = FrameLog::open(options.frameLog);
-    if (!log) {
-      std::cerr << "ProgrammableShading: " << log.error() << "\n";
-      return cli::kExitInput;
-    }
-    frames.log = std::move(*log);
+  auto frames = frameOptionsFor(options);
+  if (!frames) {
+    std::cerr << "ProgrammableShading: " << frames.error() << "\n";
+    return cli::kExitInput;
   }
-  IdeApp app(*window, *session, watcher, options.samples, std::move(frames));
+  IdeApp app(*window, *session, watcher, options.samples, std::move(*frames));
   for (auto& w : startWarnings)
     if (!slotSays(w)) app.addWarning(std::move(w));
   for (const auto& place : options.edits) {

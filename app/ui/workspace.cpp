@@ -33,7 +33,7 @@ EditorTab* Workspace::open(const std::filesystem::path& file, std::string* error
   }
   tabs.emplace_back(std::move(*buffer));
   // The editor learns of outside changes through the same watcher as the build.
-  reloader.watchExtra(file);
+  reloader->watchExtra(file);
   selectTab = tabs.size() - 1;
   return &tabs.back();
 }

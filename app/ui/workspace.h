@@ -39,10 +39,21 @@ struct PathField {
 
 struct Workspace {
   Workspace(live::SceneSession& s, live::LiveReloader& r, std::string mode)
-      : scene(s), reloader(r), watcherMode(std::move(mode)) {}
+      : scene(&s), reloader(&r), watcherMode(std::move(mode)) {}
 
-  live::SceneSession& scene;
-  live::LiveReloader& reloader;
+  // The object whose shaders, uniforms and log the panels show: the one
+  // object, or the one selected in a scene's object list (never null).
+  live::SceneSession* scene;
+  live::LiveReloader* reloader;
+  // A scene file's objects, for the Shaders panel's list; empty for the
+  // command line's one object.
+  struct ObjectRow {
+    std::string name;
+    bool builds = true;  // its latest build succeeded
+  };
+  std::vector<ObjectRow> objects;
+  std::size_t selectedObject = 0;
+  std::optional<std::size_t> selectObject;  // a row was clicked: IdeApp switches next frame
   std::vector<EditorTab> tabs;
   std::optional<std::size_t> selectTab;  // the tab bar switches to it next frame
   std::optional<std::size_t> activeTab;  // the tab the editor shows

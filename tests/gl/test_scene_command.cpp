@@ -171,15 +171,18 @@ TEST_F(SceneCommandTest, FromImageDrawsTheScenePictureAgain) {
   EXPECT_EQ(pixel(b, right.x, right.y), glm::vec3(0, 0, 1));
 }
 
-// The window shows no scenes yet: it says so and how to render one,
-// before it opens (so no display is needed here).
-TEST_F(SceneCommandTest, TheWindowSaysItDoesNotShowScenesYet) {
-  const auto run = runProgram({test::sourcePath("scenes/materials.json").string()});
-  EXPECT_EQ(run.exitCode, kExitInput) << run.output;
-  EXPECT_NE(run.output.find("is a scene file of several objects; the window does not show scenes yet"),
-            std::string::npos)
-      << run.output;
-  EXPECT_NE(run.output.find("render --scene"), std::string::npos) << run.output;
+// The window reads the scene file before it opens, so a file that is not
+// there or not a scene is refused in words with no display needed (the
+// window itself is tested in tests/gui/test_scene_window.cpp).
+TEST_F(SceneCommandTest, TheWindowRefusesABadSceneFileBeforeItOpens) {
+  const auto missing = runProgram({(dir_ / "nowhere.json").string()});
+  EXPECT_EQ(missing.exitCode, kExitInput) << missing.output;
+  EXPECT_NE(missing.output.find("nowhere.json"), std::string::npos) << missing.output;
+  std::ofstream(dir_ / "bad.json") << "{\"format\": 1, \"objects\": [{\"name\": x}]}";
+  const auto bad = runProgram({(dir_ / "bad.json").string()});
+  EXPECT_EQ(bad.exitCode, kExitInput) << bad.output;
+  EXPECT_NE(bad.output.find("bad.json:1:"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("not valid JSON"), std::string::npos) << bad.output;
 }
 
 // The shipped scenes render; each sphere of the materials row shows at its

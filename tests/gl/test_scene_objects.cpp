@@ -173,3 +173,54 @@ TEST(SceneFloating, AFloatingObjectRidesTheWavesOfItsWatersValues) {
 }
 
 }  // namespace
+
+namespace {
+
+// What File > Save scene writes (SceneObjects::currentFile): each object's
+// values, mesh and files as they are now, and the camera; written and read
+// back, the scene loads to the same values. A light uniform that still has
+// the light's value is left to the light.
+TEST(SceneSaving, TheSceneAsItIsNowReadsBackToTheSameValues) {
+  PS_REQUIRE_GL_CONTEXT();
+  const fs::path path = test::sourcePath("scenes/materials.json");
+  auto file = scene::loadSceneFile(path);
+  ASSERT_TRUE(file) << file.error();
+  live::SceneConfig shared;
+  shared.files.lightProbe = test::sourcePath("images/lightprobe.jpg");
+  shared.files.normalMap = test::sourcePath("images/normalmap.png");
+  auto objects = live::SceneObjects::load(*file, shared, io::loadImage);
+  ASSERT_TRUE(objects) << objects.error();
+  EXPECT_TRUE(objects->applySceneValues().empty());
+  auto& blue = objects->objects()[1]->session.shaders().uniforms();
+  ASSERT_TRUE(blue.set("shininess", {7.0}));
+  ASSERT_TRUE(blue.set("lightDiffuse", {0.5, 0.5, 0.5}));  // this object's own light colour
+  objects->objects()[2]->mesh = MeshKind::Cube;
+  scene::SceneCamera camera = file->camera;
+  camera.distance = 9.0f;
+
+  const scene::SceneFile now = objects->currentFile(camera);
+  auto back = scene::parseSceneFile(scene::sceneFileJson(now), path);
+  ASSERT_TRUE(back) << back.error();
+  EXPECT_FLOAT_EQ(back->camera.distance, 9.0f);
+  ASSERT_EQ(back->objects.size(), 3u);
+  EXPECT_EQ(back->objects[2].mesh, MeshKind::Cube);
+  EXPECT_EQ(back->objects[0].mesh, MeshKind::Sphere);
+  EXPECT_EQ(back->objects[0].normalMap, file->objects[0].normalMap);
+  EXPECT_EQ(back->objects[1].fragment, file->objects[1].fragment);
+  EXPECT_EQ(back->objects[1].uniforms.find("lightPosition"), std::string::npos) << back->objects[1].uniforms;
+
+  auto again = live::SceneObjects::load(*back, shared, io::loadImage);
+  ASSERT_TRUE(again) << again.error();
+  EXPECT_TRUE(again->applySceneValues().empty());
+  const auto value = [&](std::size_t i, const char* name) {
+    const live::UniformEntry* e = again->objects()[i]->session.shaders().uniforms().find(name);
+    return e == nullptr ? std::vector<double>{} : e->value;
+  };
+  EXPECT_EQ(value(1, "shininess"), std::vector<double>{7.0});
+  EXPECT_EQ(value(1, "lightDiffuse"), (std::vector<double>{0.5, 0.5, 0.5}));
+  EXPECT_EQ(value(1, "lightPosition"), (std::vector<double>{1.5, 2.5, 2.5})) << "the light's, from the light";
+  EXPECT_EQ(value(0, "shininess"), std::vector<double>{48.0});
+  EXPECT_EQ(value(0, "lightDiffuse"), (std::vector<double>{1.0, 1.0, 1.0}));
+}
+
+}  // namespace

@@ -1,0 +1,125 @@
+// IdeApp's objects: the command line's one, or a scene file's, every one
+// drawn and polled, and the panels showing the one selected in the Shaders
+// panel's object list. With one object the scene-only parts do nothing
+// (objects_ is null).
+#include <algorithm>
+#include <iostream>
+
+#include "scene/scene_file.h"
+#include "ui/ide_app.h"
+#include "watch/atomic_write.h"
+
+namespace ps::ui {
+
+bool IdeApp::pollObjects() {
+  bool rebuilt = false;
+  std::vector<std::filesystem::path> changed;
+  for (std::size_t i = 0; i < reloaders_.size(); ++i) {
+    const live::ReloadStep step = reloaders_[i]->poll();
+    rebuilt = rebuilt || step.shadersRebuilt;
+    changed.insert(changed.end(), step.changedFiles.begin(), step.changedFiles.end());
+    // Another object's image or mesh message names it: the Log shows the
+    // selected object's build, but every object's files.
+    const std::string who = i == selected_ || objects_ == nullptr ? "" : objects_->objects()[i]->where + ": ";
+    for (const auto& e : step.textureErrors) ws_.imageErrors.push_back(who + e);
+    if (i == selected_ && step.meshReloaded) {
+      ws_.meshMessages = step.meshWarnings;
+      ws_.meshFailed = false;
+    }
+    if (!step.meshError.empty()) {
+      if (i == selected_) {
+        ws_.meshMessages = {step.meshError + " (the last good mesh stays)"};
+        ws_.meshFailed = true;
+      } else {
+        ws_.imageErrors.push_back(who + step.meshError + " (the last good mesh stays)");
+      }
+    }
+    if (!step.texturesReloaded.empty() && step.textureErrors.empty()) ws_.imageErrors.clear();
+  }
+  if (!changed.empty()) {
+    // One file can be watched for several objects (a shared shader).
+    std::sort(changed.begin(), changed.end());
+    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+    ws_.onFilesChanged(changed);
+    framesPending_ = std::max(framesPending_, 2);
+  }
+  if (objects_ != nullptr) refreshObjectRows();
+  return rebuilt;
+}
+
+void IdeApp::selectObject(std::size_t index) {
+  ws_.selectObject.reset();
+  if (objects_ == nullptr || index >= sessions_.size()) return;
+  const bool changed = index != selected_ || ws_.objects.empty();
+  selected_ = index;
+  ws_.selectedObject = index;
+  ws_.scene = sessions_[index];
+  ws_.reloader = reloaders_[index].get();
+  ws_.mesh = objects_->objects()[index]->mesh;
+  if (!changed) return;
+  // The fields show the selected object's paths: emptied, they fill from
+  // its session when next drawn.
+  ws_.stageFields = {};
+  ws_.textureFields = {};
+  ws_.meshMessages = ws_.scene->meshWarnings();
+  ws_.meshFailed = false;
+  // Its fragment shader in the editor, as at the start: what is edited first.
+  ws_.open(ws_.scene->shaders().sources().fragment);
+  refreshObjectRows();
+  framesPending_ = std::max(framesPending_, 2);
+}
+
+void IdeApp::syncObjectMesh() {
+  if (objects_ == nullptr) return;
+  live::MeshKind& mesh = objects_->objects()[selected_]->mesh;
+  if (mesh == ws_.mesh) return;
+  mesh = ws_.mesh;
+  ++meshChanges_;
+}
+
+void IdeApp::refreshObjectRows() {
+  const auto& objects = objects_->objects();
+  ws_.objects.resize(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const auto& history = objects[i]->session.shaders().history();
+    ws_.objects[i] = {objects[i]->name, !history.empty() && history.back().ok};
+  }
+}
+
+glm::mat4 IdeApp::firstModel() const { return objects_ == nullptr ? glm::mat4(1.0f) : objects_->modelAt(0, params_.time); }
+
+std::vector<render::ObjectDraw> IdeApp::moreObjectDraws() const {
+  std::vector<render::ObjectDraw> out;
+  if (objects_ == nullptr) return out;
+  const auto& objects = objects_->objects();
+  for (std::size_t i = 1; i < objects.size(); ++i) {
+    live::SceneSession& s = objects[i]->session;
+    // The fallback program has none of the object's uniforms to set.
+    render::UniformHook hook;
+    if (s.shaders().state() != live::ProgramState::Fallback) {
+      const live::UniformTable& table = s.shaders().uniforms();
+      hook = [&table](const gl::Program& p) { table.apply(p); };
+    }
+    // Each object counts the frames of its own program (the contract's `frame`).
+    out.push_back({s.shaders().program(), s.mesh(objects[i]->mesh), s.textures(), objects_->modelAt(i, params_.time),
+                   s.shaders().nextFrame(), std::move(hook)});
+  }
+  return out;
+}
+
+void IdeApp::saveScene() {
+  if (objects_ == nullptr) return;
+  const scene::SceneCamera camera =
+      scene::sceneCameraOf(camera_.pose(), {camera_.fovY, camera_.nearPlane, camera_.farPlane});
+  const scene::SceneFile now = objects_->currentFile(camera);
+  // Atomic: an editor or a render reading the file never sees half of it,
+  // and a failed write leaves the old file whole.
+  if (auto written = live::writeFileAtomically(now.path, scene::sceneFileJson(now)); !written) {
+    ws_.warnings.push_back("cannot save the scene: " + written.error());
+    std::cerr << "ProgrammableShading: cannot save the scene: " << written.error() << std::endl;
+    return;
+  }
+  std::cout << "ProgrammableShading: saved the scene to " << now.path.string() << std::endl;
+}
+
+}  // namespace ps::ui

@@ -1,0 +1,157 @@
+// A scene file of several objects in the real window (issue 11): every
+// object is drawn with its own shaders and values, as `render --scene`
+// draws them; one object's broken shader leaves the others, and itself on
+// its last good program; the Shaders panel's object list selects whose
+// shaders the panels show; and File > Save scene writes the scene back.
+//
+// With PS_CAPTURE_DIR set, a capture of the window with the broken mirror
+// is copied there, to look at.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "file_helpers.h"
+#include "gui_test.h"
+#include "io/image_io.h"
+#include "scene/scene_file.h"
+
+namespace fs = std::filesystem;
+using ps::test::GuiSession;
+using ps::test::readFile;
+using ps::test::waitFor;
+using ps::test::writeFile;
+
+namespace {
+
+ps::Image load(const fs::path& p) {
+  auto image = ps::io::loadImage(p);
+  EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error());
+  return image.ok() ? std::move(*image) : ps::Image{};
+}
+
+// The mean difference over RGB, in [0, 1]; 1 for images of different sizes.
+double meanDifference(const ps::Image& a, const ps::Image& b) {
+  if (a.width != b.width || a.height != b.height || a.empty()) return 1.0;
+  double sum = 0.0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c) sum += std::abs(double(a.at(x, y)[c]) - double(b.at(x, y)[c]));
+  return sum / (3.0 * a.width * a.height);
+}
+
+class SceneWindow : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    PS_REQUIRE_GUI();
+    dir_ = fs::temp_directory_path() / ("ps-gui-scene-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const fs::path src(PS_SOURCE_DIR);
+    for (const char* folder : {"scenes", "shaders", "images"})
+      fs::copy(src / folder, dir_ / folder, fs::copy_options::recursive);
+    scene_ = dir_ / "scenes/materials.json";
+    mirror_ = dir_ / "shaders/lightprobe.frag";
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!HasFailure()) fs::remove_all(dir_, ec);
+  }
+  static void keep(const fs::path& png) {
+    const char* out = std::getenv("PS_CAPTURE_DIR");
+    if (out == nullptr || *out == '\0') return;
+    std::error_code ec;
+    fs::copy_file(png, fs::path(out) / ("scene_window_" + png.filename().string()),
+                  fs::copy_options::overwrite_existing, ec);
+  }
+  // "phong:ok,normal-mapped:ok,mirror:ok" and the selected row's index.
+  static std::string rows(const GuiSession& app) {
+    const std::string state = app.state("objects").value_or("");
+    const auto at = state.find("rows=");
+    return at == std::string::npos ? "" : state.substr(at + 5);
+  }
+  fs::path dir_, scene_, mirror_;
+};
+
+TEST_F(SceneWindow, DrawsEveryObjectKeepsABrokenOneAndSavesTheScene) {
+  const std::string render = "cd '" + dir_.string() + "' && '" + PS_BINARY +
+                             "' render --scene scenes/materials.json --size 1024x768 --out ref.png";
+  ASSERT_EQ(std::system(render.c_str()), 0) << render;
+  const ps::Image reference = load(dir_ / "ref.png");
+
+  GuiSession app(dir_, {"scenes/materials.json"});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:ok"; }, std::chrono::seconds(30)))
+      << rows(app) << "\n" << app.log();
+  EXPECT_EQ(app.state("objects").value_or("").rfind("selected=0 ", 0), 0u);
+
+  // The screenshot goes through the export path with every object, each
+  // with the scene's light and its own values, and the file's camera.
+  ASSERT_TRUE(app.screenshot(dir_ / "whole.jpg")) << app.log();
+  EXPECT_LT(meanDifference(load(dir_ / "whole.jpg"), reference), 0.01) << "the window's scene is not render --scene's";
+
+  // The mirror's shader alone breaks: it keeps its last good program, and
+  // the spheres that use phong.frag are not rebuilt at all.
+  const std::string good = readFile(mirror_);
+  writeFile(mirror_, good + "\nthis is not GLSL\n");
+  ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:failed"; }, std::chrono::seconds(30)))
+      << rows(app) << "\n" << app.log();
+  // The Log shows the selected object's build, and says the other one failed.
+  EXPECT_TRUE(waitFor(
+      [&] {
+        return app.state("log messages").value_or("").find("object: 'mirror' failed to build") != std::string::npos;
+      },
+      std::chrono::seconds(20)))
+      << app.state("log messages").value_or("");
+  if (app.capture(dir_ / "broken.png")) keep(dir_ / "broken.png");
+  ASSERT_TRUE(app.screenshot(dir_ / "broken.jpg")) << app.log();
+  EXPECT_LT(meanDifference(load(dir_ / "broken.jpg"), reference), 0.01)
+      << "a broken object did not keep its last good program, or took the others with it";
+
+  // Selecting the mirror shows its shader in the editor and its build.
+  ASSERT_TRUE(app.clickItem("mirror", "Shaders")) << app.log();
+  ASSERT_TRUE(waitFor([&] { return app.state("objects").value_or("").rfind("selected=2 ", 0) == 0; },
+                      std::chrono::seconds(20)))
+      << app.state("objects").value_or("");
+  EXPECT_TRUE(waitFor([&] { return app.state("tab lightprobe.frag").has_value(); }, std::chrono::seconds(20)));
+  EXPECT_NE(app.state("shaders").value_or("").find("ok=0"), std::string::npos) << app.state("shaders").value_or("");
+
+  writeFile(mirror_, good);
+  ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:ok"; }, std::chrono::seconds(30)))
+      << rows(app);
+
+  // `t` over the viewport turns the selected object's sphere into the
+  // plane; Save scene writes that, the values and the camera back.
+  const auto viewport = app.findWindow("Viewport");
+  ASSERT_TRUE(viewport.has_value());
+  app.moveMouse(viewport->centreX(), viewport->centreY());
+  app.drag(1, viewport->centreX(), viewport->centreY(), viewport->centreX(), viewport->centreY());
+  app.key("t");
+  ASSERT_TRUE(waitFor([&] { return app.state("mesh").value_or("").rfind("kind=plane", 0) == 0; },
+                      std::chrono::seconds(20)))
+      << app.state("mesh").value_or("");
+  const std::string before = readFile(scene_);
+  ASSERT_TRUE(app.clickItem("File")) << app.log();
+  ASSERT_TRUE(app.clickItem("Save scene")) << app.log();
+  ASSERT_TRUE(waitFor([&] { return readFile(scene_) != before; }, std::chrono::seconds(20))) << app.log();
+  auto saved = ps::scene::loadSceneFile(scene_);
+  ASSERT_TRUE(saved.ok()) << saved.error() << "\n" << readFile(scene_);
+  ASSERT_EQ(saved->objects.size(), 3u);
+  EXPECT_EQ(saved->objects[2].name, "mirror");
+  EXPECT_EQ(saved->objects[2].mesh, ps::MeshKind::Plane) << readFile(scene_);
+  EXPECT_EQ(saved->objects[0].mesh, ps::MeshKind::Sphere);
+  EXPECT_EQ(saved->objects[2].fragment, fs::weakly_canonical(mirror_));
+  EXPECT_NEAR(saved->camera.distance, 4.2f, 1e-4f);
+  const auto uniforms = nlohmann::json::parse(saved->objects[0].uniforms);
+  ASSERT_TRUE(uniforms.contains("materialDiffuse")) << uniforms.dump();
+  EXPECT_NEAR(uniforms["materialDiffuse"][0].get<double>(), 0.8, 1e-6) << uniforms.dump();
+  // The light's values stay the light's, not copied into each object.
+  EXPECT_FALSE(uniforms.contains("lightPosition")) << uniforms.dump();
+}
+
+}  // namespace
