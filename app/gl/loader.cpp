@@ -52,7 +52,14 @@ ContextInfo queryContext() {
 }
 
 std::string describe(const ContextInfo& info) {
-  return "OpenGL " + info.version + (info.core ? " (core profile)" : "") + " on " + info.renderer;
+  return "OpenGL " + info.version + (info.core ? " (core profile)" : " (compatibility profile)") + " on " +
+         info.renderer;
+}
+
+bool hasFixedFunctionState() {
+  GLint mask = 0;
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+  return (mask & GL_CONTEXT_COMPATIBILITY_PROFILE_BIT) != 0;
 }
 
 }  // namespace ps::gl

@@ -23,6 +23,10 @@ Status loadEntryPoints(ContextKind kind);
 
 ContextInfo queryContext();
 
+// True when the current context is a compatibility-profile one, which keeps
+// the fixed-function state that course shaders read (render/fixed_function.h).
+bool hasFixedFunctionState();
+
 // "OpenGL 4.5 (Core Profile) Mesa 22.3.6 on llvmpipe (LLVM 15.0.6, 256 bits)"
 std::string describe(const ContextInfo& info);
 

@@ -1,6 +1,9 @@
 #include "gl/program.h"
 
+#include <algorithm>
 #include <cassert>
+#include <string>
+#include <string_view>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -9,6 +12,40 @@ namespace ps::gl {
 namespace detail {
 void deleteProgram(GLuint id) { glDeleteProgram(id); }
 }  // namespace detail
+
+namespace {
+
+// Active built-in uniforms and conventional attributes: GL lists them with
+// their gl_ names (at location -1). The inputs every profile has
+// (gl_VertexID, gl_InstanceID, ...) are not fixed-function state.
+bool readsFixedFunction(GLuint id) {
+  const auto anyNamed = [id](GLenum countQuery, GLenum lengthQuery, auto getActive, auto isState) {
+    GLint count = 0, longest = 0;
+    glGetProgramiv(id, countQuery, &count);
+    glGetProgramiv(id, lengthQuery, &longest);
+    std::string name(std::size_t(std::max(longest, 1)), '\0');
+    for (GLint i = 0; i < count; ++i) {
+      GLsizei length = 0;
+      GLint size = 0;
+      GLenum type = 0;
+      getActive(id, GLuint(i), GLsizei(name.size()), &length, &size, &type, name.data());
+      if (isState(std::string_view(name.data(), std::size_t(length)))) return true;
+    }
+    return false;
+  };
+  // gl_DepthRange and gl_NumSamples are built-in uniforms of every profile.
+  const auto builtinUniform = [](std::string_view n) {
+    return n.starts_with("gl_") && !n.starts_with("gl_DepthRange") && n != "gl_NumSamples";
+  };
+  const auto conventionalAttribute = [](std::string_view n) {
+    return n.starts_with("gl_") && n != "gl_VertexID" && n != "gl_InstanceID" && n != "gl_DrawID" &&
+           n != "gl_BaseVertex" && n != "gl_BaseInstance";
+  };
+  return anyNamed(GL_ACTIVE_UNIFORMS, GL_ACTIVE_UNIFORM_MAX_LENGTH, glGetActiveUniform, builtinUniform) ||
+         anyNamed(GL_ACTIVE_ATTRIBUTES, GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, glGetActiveAttrib, conventionalAttribute);
+}
+
+}  // namespace
 
 Program::Linked Program::link(const std::vector<const Shader*>& shaders, const LinkOptions& options) {
   Program result;
@@ -36,7 +73,10 @@ Program::Linked Program::link(const std::vector<const Shader*>& shaders, const L
     glGetProgramInfoLog(id, logLength, nullptr, log.data());
     log.resize(log.size() - 1);
   }
-  if (status != GL_TRUE) result.handle_.reset();
+  if (status != GL_TRUE)
+    result.handle_.reset();
+  else
+    result.fixedFunction_ = readsFixedFunction(id);
   return Linked{std::move(result), std::move(log)};
 }
 

@@ -43,6 +43,13 @@ class Program {
   explicit operator bool() const { return bool(handle_); }
   void use() const;
 
+  // True when the program reads fixed-function state: a built-in uniform
+  // (gl_ModelViewMatrix, gl_LightSource, gl_FrontMaterial, ...) or a
+  // conventional attribute (gl_Vertex, gl_Normal, gl_MultiTexCoord0, ...),
+  // as course shaders written for #version 120 do. Only a
+  // compatibility-profile context keeps that state.
+  bool readsFixedFunctionState() const { return fixedFunction_; }
+
   // -1 when the program has no active uniform of that name.
   GLint uniformLocation(std::string_view name) const;
   bool has(std::string_view name) const { return uniformLocation(name) >= 0; }
@@ -73,6 +80,7 @@ class Program {
   // program is. std::string keys so string_view lookups need one copy only
   // the first time.
   mutable std::unordered_map<std::string, GLint> locations_;
+  bool fixedFunction_ = false;
 };
 
 struct Program::Linked {

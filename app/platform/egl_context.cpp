@@ -20,7 +20,7 @@ struct EglContext::State {
 
 namespace {
 
-// Makes a 3.3+ core context current on an initialised display, or explains why not.
+// Makes a 3.3+ context (compatibility profile where offered) current on an initialised display, or explains why not.
 Result<EGLContext> makeCoreContext(EGLDisplay display) {
   if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) return fail("the display has no desktop OpenGL API");
   const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
@@ -32,9 +32,18 @@ Result<EGLContext> makeCoreContext(EGLDisplay display) {
     // EGL_KHR_no_config_context; try that before giving up.
     config = EGL_NO_CONFIG_KHR;
   }
-  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                   EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-  EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
+  // The compatibility profile first: course shaders written for
+  // fixed-function OpenGL (#version 120, gl_ModelViewMatrix, gl_Vertex) then
+  // run as written (render/fixed_function.h feeds their state). A driver
+  // without one still gives the core profile, and the Log says what such a
+  // shader is missing (shader/legacy_builtins.h).
+  EGLContext context = EGL_NO_CONTEXT;
+  for (const EGLint profile : {EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT}) {
+    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, profile, EGL_NONE};
+    context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
+    if (context != EGL_NO_CONTEXT) break;
+  }
   if (context == EGL_NO_CONTEXT) return fail("no OpenGL 3.3 core context (EGL error " + std::to_string(eglGetError()) + ")");
   if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) != EGL_TRUE) {
     eglDestroyContext(display, context);

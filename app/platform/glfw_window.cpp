@@ -104,15 +104,21 @@ Result<GlfwWindow> GlfwWindow::create(const WindowConfig& config) {
   GlfwWindow result;
   result.state_ = std::make_unique<State>();  // from here on State terminates GLFW
 
-  glfwDefaultWindowHints();
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  // The scene has its own multisampled target; the window only shows it.
-  glfwWindowHint(GLFW_SAMPLES, 0);
-  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-  GLFWwindow* w = glfwCreateWindow(config.width, config.height, config.title.c_str(), nullptr, nullptr);
+  // The compatibility profile first, as the headless context does
+  // (egl_context.cpp says why); the core profile where there is none.
+  GLFWwindow* w = nullptr;
+  for (const bool compatibility : {true, false}) {
+    glfwDefaultWindowHints();
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, compatibility ? GLFW_OPENGL_COMPAT_PROFILE : GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, compatibility ? GLFW_FALSE : GLFW_TRUE);
+    // The scene has its own multisampled target; the window only shows it.
+    glfwWindowHint(GLFW_SAMPLES, 0);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    w = glfwCreateWindow(config.width, config.height, config.title.c_str(), nullptr, nullptr);
+    if (w != nullptr) break;
+  }
   if (!w) {
     const std::string why = lastGlfwError();
     return fail("ProgrammableShading needs OpenGL 3.3 core; this machine offers " + probeAvailableGl() + " (" +

@@ -2,6 +2,8 @@
 
 #include <cstddef>
 
+#include "gl/loader.h"
+
 namespace ps::render {
 
 GpuMesh GpuMesh::upload(const MeshData& mesh) {
@@ -25,6 +27,19 @@ GpuMesh GpuMesh::upload(const MeshData& mesh) {
   attribute(kAttribNormal, 3, offsetof(Vertex, normal));
   attribute(kAttribUv, 2, offsetof(Vertex, uv));
   attribute(kAttribTangent, 4, offsetof(Vertex, tangent));
+  // A compatibility-profile context also gives the same data to a course
+  // shader's gl_Vertex, gl_Normal and gl_MultiTexCoord0 (render/fixed_function.h);
+  // a core one has no such arrays.
+  if (gl::hasFixedFunctionState()) {
+    const auto at = [](std::size_t offset) { return reinterpret_cast<const void*>(offset); };
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, sizeof(Vertex), at(offsetof(Vertex, position)));
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, sizeof(Vertex), at(offsetof(Vertex, normal)));
+    glClientActiveTexture(GL_TEXTURE0);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), at(offsetof(Vertex, uv)));
+  }
   glBindVertexArray(0);
   return m;
 }

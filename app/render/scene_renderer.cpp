@@ -1,5 +1,7 @@
 #include "render/scene_renderer.h"
 
+#include "render/fixed_function.h"
+
 namespace ps::render {
 
 FrameValues cameraFrameValues(const OrbitCamera& camera, float time, float aspect, const glm::mat4& clipTransform) {
@@ -38,6 +40,7 @@ void drawObject(const ObjectDraw& o, FrameValues values, const SceneParams& para
     if (slot.texture != nullptr) slot.texture->bind(unit);
     o.program.set(slot.uniform, unit);
   }
+  if (o.program.readsFixedFunctionState()) feedFixedFunctionState(values, params);
   o.mesh.draw();
 }
 

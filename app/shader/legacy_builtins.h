@@ -3,10 +3,13 @@
 // fixed-function OpenGL) read state that a core-profile context does not
 // keep: gl_ModelViewMatrix, gl_NormalMatrix, gl_LightSource[0],
 // gl_FrontMaterial, and attributes other than the one aliased to generic
-// attribute 0. Mesa compiles them on a core context all the same, and the
+// attribute 0. The program asks for a compatibility-profile context first,
+// where that state is fed (render/fixed_function.h); where the driver gives
+// only a core one, Mesa compiles such shaders all the same, and the
 // matrices read as the identity, so the picture is wrong without a word.
-// Each use is therefore a warning at its file, line and column, naming what
-// the shader contract gives instead (shaders/README.md). gl_FragColor and
+// There each use is a warning at its file, line and column, naming what
+// the shader contract gives instead (shaders/README.md); the builder asks
+// for these only on such a context. gl_FragColor and
 // the gl_TexCoord varyings need no state and work as written: they are not
 // warned about.
 #include <vector>

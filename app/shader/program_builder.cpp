@@ -4,6 +4,7 @@
 #include <charconv>
 #include <chrono>
 
+#include "gl/loader.h"
 #include "shader/legacy_builtins.h"
 #include "shader/shader_source.h"
 #include "shader/tile_origin.h"
@@ -164,7 +165,10 @@ std::optional<gl::Shader> addStage(GLenum type, const Expanded& stage, const std
   addDependencies(out.dependencies, stage->dependencies);
   out.expanded.push_back(*stage);
   std::optional<gl::Shader> shader = compileStage(type, *stage, name, out, guard);
-  for (auto& d : legacyBuiltinWarnings(*stage)) out.diagnostics.push_back(std::move(d));
+  // A compatibility-profile context keeps the state those built-ins read
+  // (render/fixed_function.h feeds it); only a core one leaves them wrong.
+  if (!gl::hasFixedFunctionState())
+    for (auto& d : legacyBuiltinWarnings(*stage)) out.diagnostics.push_back(std::move(d));
   return shader;
 }
 
