@@ -401,6 +401,7 @@ live::SceneInputs IdeApp::sceneInputs() const {
     in.programRevision += shaders.programRevision();
     in.texturesRevision += s->texturesRevision();
   }
+  in.uniformsRevision += fixedFunctionRevision_;
   in.width = std::max(1, viewportWidth_);
   in.height = std::max(1, viewportHeight_);
   in.samples = samples_;
@@ -586,7 +587,8 @@ void IdeApp::drawRightColumnTabs() {
   }
   ImGui::End();
   if (!exportTab) {
-    if (drawUniformsPanel(ws_, time_, &dropTargets_)) {
+    if (drawUniformsPanel(ws_, time_, &dropTargets_, &params_)) {
+      ++fixedFunctionRevision_;  // the light or material may have changed: draw again
       framesPending_ = std::max(framesPending_, 2);
       if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) uniformDrag_ = true;  // a slider, not a typed value
     }

@@ -158,6 +158,7 @@ class IdeApp final : public platform::InputHandler {
   render::OrbitCamera camera_;
   ViewerControls controls_{camera_};
   render::SceneParams params_ = render::defaultSceneParams();
+  std::uint64_t fixedFunctionRevision_ = 0;  // edits of params_'s light and material
   // The contract's mouse: the left button over the viewport.
   render::ShaderMouse shaderMouse_;
   SceneView sceneView_;

@@ -11,6 +11,7 @@
 #include "uniforms/preset.h"
 #include "watch/content_hash.h"
 #include "ui/dock_layout.h"
+#include "ui/fixed_function_panel.h"
 #include "ui/texture_slot.h"
 #include "ui/time_panel.h"
 #include "ui/uniform_widgets.h"
@@ -171,7 +172,7 @@ void loadTextureField(Workspace& ws, std::size_t i, const std::string& file) {
   field.error = loaded ? "" : loaded.error();
 }
 
-bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drops) {
+bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drops, render::SceneParams* fixedFunction) {
   if (drops) *drops = {};
   bool changed = false;
   if (ImGui::Begin(panel::kUniforms, nullptr, ImGuiWindowFlags_NoCollapse)) {
@@ -182,6 +183,8 @@ bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drop
                                      drawTextureSlot(ws, e, drops);
                                      return ws.scene->texturesRevision() != before;
                                    });
+    if (fixedFunction != nullptr && shaders.program().readsFixedFunctionState())
+      changed |= drawFixedFunctionState(*fixedFunction);
     if (ImGui::CollapsingHeader("Textures")) drawTextures(ws, drops);
     if (ImGui::CollapsingHeader("Presets")) changed |= drawPresets(ws);
   }

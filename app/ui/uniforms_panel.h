@@ -4,6 +4,7 @@
 #include <string>
 
 #include "live/time_control.h"
+#include "render/scene_params.h"
 #include "ui/file_drop.h"
 #include "ui/workspace.h"
 
@@ -14,7 +15,10 @@ namespace ps::ui {
 // and preset save and load. Returns true when a value changed.
 // drops (if given) learns where the texture fields are, for files dropped
 // on the window.
-bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drops = nullptr);
+// fixedFunction (if given) is the light and material a course shader reads
+// from fixed-function state: shown as widgets when the program reads it.
+bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drops = nullptr,
+                       render::SceneParams* fixedFunction = nullptr);
 
 // Loads `file` into texture field i (0 normal map, 1 light probe) as typing
 // it there and pressing Enter does; the field shows the outcome.

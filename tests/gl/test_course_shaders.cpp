@@ -107,8 +107,8 @@ class CourseShaders : public test::GlTest {
   }
 
   // The largest channel difference, in 1/255 steps, and how many pixels are lit.
-  std::pair<double, int> compare(const render::GpuMesh& mesh, bool uv = false) {
-    const render::SceneParams params = render::defaultSceneParams();
+  std::pair<double, int> compare(const render::GpuMesh& mesh, bool uv = false,
+                                 const render::SceneParams& params = render::defaultSceneParams()) {
     const ps::Image a = test::renderFrame(uv ? *courseUv_ : *course_, mesh, camera_, params, textures_, kWidth, kHeight);
     const ps::Image b = test::renderFrame(uv ? *twinUv_ : *twin_, mesh, camera_, params, textures_, kWidth, kHeight);
     EXPECT_FALSE(a.empty());
@@ -154,6 +154,23 @@ namespace {
 TEST_F(CourseShaders, GlMultiTexCoord0IsTheMeshsUv) {
   for (const render::GpuMesh* mesh : {&*plane_, &*teapot_}) {
     const auto [worst, lit] = compare(*mesh, true);
+    EXPECT_LE(worst, 2.0) << "largest difference, in 1/255";
+    EXPECT_GT(lit, kWidth * kHeight / 8);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The light and material come from the scene's values (the Uniforms panel's
+// "Fixed-function state"), not from constants: other values, same match.
+TEST_F(CourseShaders, OtherLightAndMaterialValuesReachTheFixedFunctionState) {
+  render::SceneParams params = render::defaultSceneParams();
+  params.material = {{0.2f, 0.05f, 0.0f}, {0.9f, 0.3f, 0.1f}, {0.5f, 0.9f, 0.5f}, 90.0f};
+  params.light = {{-1.5f, 1.0f, 2.0f}, {0.1f, 0.2f, 0.3f}, {0.8f, 0.7f, 1.0f}, {1.0f, 0.6f, 0.2f}};
+  for (const render::GpuMesh* mesh : {&*plane_, &*teapot_}) {
+    const auto [worst, lit] = compare(*mesh, false, params);
     EXPECT_LE(worst, 2.0) << "largest difference, in 1/255";
     EXPECT_GT(lit, kWidth * kHeight / 8);
   }
