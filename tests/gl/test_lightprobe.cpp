@@ -22,6 +22,7 @@
 
 #include "gl_fixture.h"
 #include "render/plane.h"
+#include "render/shapes.h"
 #include "render/teapot.h"
 #include "base/probe_mapping.h"
 
@@ -291,6 +292,78 @@ TEST_F(EquirectProbeTest, OtherCameraPosesStillMatch) {
   render::OrbitCamera low;
   low.orbit(2.3f, -0.35f);
   expectMatches(renderAndCompare(low));
+}
+
+}  // namespace
+
+namespace {
+
+// A curved mirror does not sparkle: on a sphere, where one pixel's
+// reflection spans many probe texels, the sampler's mip level (from
+// texture()'s implicit derivatives of the probe uv) averages them. The
+// probe is a checkerboard of single black and white texels, whose average
+// is grey; neighbouring sphere pixels must then differ little. The same
+// frame with the probe's mipmaps turned off (GL_LINEAR) shows the sparkle
+// the test is about, so the test can tell the two apart.
+class ProbeSparkle : public GlTest {
+ protected:
+  static constexpr int kSize = 1024, kW = 160, kH = 120;
+  void SetUp() override {
+    GlTest::SetUp();
+    if (IsSkipped() || HasFatalFailure()) return;
+    auto built = test::buildShippedProgram("default.vert", "lightprobe.frag");
+    ASSERT_TRUE(built.has_value());
+    program_.emplace(std::move(*built));
+    sphere_.emplace(render::GpuMesh::upload(render::makeSphere()));
+    textures_.normalMap = test::flatNormalMap();
+    ps::Image checks(kSize, kSize, 4);
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        float* p = checks.at(x, y);
+        p[0] = p[1] = p[2] = float((x + y) % 2);
+        p[3] = 1.0f;
+      }
+    textures_.lightProbe = render::uploadTexture(checks, GL_CLAMP_TO_EDGE);
+  }
+  // The mean difference between horizontally neighbouring sphere pixels
+  // (both lit: the background is black), and how many pairs there were;
+  // meanGrey_ is the mean of those pixels (the probe's average is 0.5).
+  std::pair<double, int> neighbourDifference() {
+    render::OrbitCamera camera;
+    const ps::Image image =
+        test::renderFrame(*program_, *sphere_, camera, render::defaultSceneParams(), textures_, kW, kH);
+    double sum = 0.0, grey = 0.0;
+    int pairs = 0;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x + 1 < image.width; ++x) {
+        const glm::dvec4 a = test::pixel(image, x, y), b = test::pixel(image, x + 1, y);
+        if (a.r + a.g + a.b < 0.05 || b.r + b.g + b.b < 0.05) continue;
+        sum += std::abs(a.g - b.g);
+        grey += a.g;
+        ++pairs;
+      }
+    meanGrey_ = pairs > 0 ? grey / pairs : 0.0;
+    return {pairs > 0 ? sum / pairs : 1.0, pairs};
+  }
+  double meanGrey_ = 0.0;
+  std::optional<gl::Program> program_;
+  std::optional<render::GpuMesh> sphere_;
+  render::SceneTextures textures_;
+};
+
+TEST_F(ProbeSparkle, AMirrorSphereBlursAFineProbeInsteadOfSparkling) {
+  const auto [mipmapped, pairs] = neighbourDifference();
+  EXPECT_GT(pairs, 1000) << "too little of the sphere is on screen";
+  EXPECT_LT(mipmapped, 0.06) << "neighbouring pixels of the mirror differ: it sparkles";
+  EXPECT_NEAR(meanGrey_, 0.5, 0.1) << "the sphere does not show the probe's average";
+  // The control: the same probe without its mipmaps.
+  glBindTexture(GL_TEXTURE_2D, textures_.lightProbe.id());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  const auto [plain, plainPairs] = neighbourDifference();
+  EXPECT_GT(plain, 0.2) << "without mipmaps the sphere should sparkle; the measure cannot tell";
+  RecordProperty("mipmapped", std::to_string(mipmapped));
+  RecordProperty("withoutMipmaps", std::to_string(plain));
 }
 
 }  // namespace
