@@ -1,5 +1,9 @@
 #include "io/probe_convert.h"
 
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+
 #include "io/image_io.h"
 #include "base/probe_mapping.h"
 
@@ -226,6 +230,12 @@ Status convertProbeFile(const std::filesystem::path& in, const std::filesystem::
                         const ProbeSettings& settings) {
   auto equirect = loadImage(in);
   if (!equirect) return fail(equirect.error());
+  // A mirror-ball probe given by mistake (square) would convert to nonsense
+  // without a word. Stitched panoramas are often a pixel or so off 2:1.
+  const int off = std::abs(equirect->width - 2 * equirect->height);
+  if (off > std::max(2, equirect->width / 100))
+    return fail("cannot convert " + in.string() + ": it is " + std::to_string(equirect->width) + "x" +
+                std::to_string(equirect->height) + ", and an equirectangular image is twice as wide as it is tall");
   auto probe = equirectToProbe(*equirect, settings);
   if (!probe) return fail("cannot convert " + in.string() + ": " + probe.error());
   return writeImage(out, isFloatFormat(out) ? *probe : toneMapToDisplay(*probe));

@@ -71,6 +71,7 @@ IdeApp::IdeApp(platform::GlfwWindow& window, Drawn drawn, int samples, FrameOpti
   // Start with the fragment shader open: that is what people edit first.
   ws_.open(first().shaders().sources().fragment);
   window_.setInputHandler(this);
+  ws_.wake = [&window] { window.postEmptyEvent(); };
   // No upload before the Viewport is laid out: the window and its panels
   // come first, and the first scene frame takes what is decoded by then
   // (see drawPanels()).
@@ -217,6 +218,7 @@ void IdeApp::frame() {
   const auto start = std::chrono::steady_clock::now();
   if (ws_.selectObject) selectObject(*ws_.selectObject);
   const bool rebuilt = pollObjects();
+  if (finishProbeConversion(ws_)) framesPending_ = std::max(framesPending_, 2);
   stepSequence();
   const bool sceneDrawn = viewportSettled_ && drawScene();
   if (sceneDrawn) watchOverScene();
@@ -320,6 +322,7 @@ void IdeApp::writeItemMap() {
                   std::string("normalMap=") + live::stateName(shown.textureState(live::TextureSlot::NormalMap)) +
                       " lightProbe=" + live::stateName(shown.textureState(live::TextureSlot::LightProbe)) +
                       " revision=" + std::to_string(shown.texturesRevision()) +
+                      " lightProbeFile=" + shown.texturePath(live::TextureSlot::LightProbe).filename().string() +
                       " uploads=" + (uploadsHeld_ ? "held" : "open"));
   if (objects_ != nullptr) {
     std::string rows;

@@ -100,6 +100,23 @@ bool drawPresets(Workspace& ws) {
 constexpr std::pair<live::TextureSlot, const char*> kTextureSlots[] = {
     {live::TextureSlot::NormalMap, "normalMap (unit 0)"}, {live::TextureSlot::LightProbe, "lightProbe (unit 1)"}};
 
+// Under the light probe: make a mirror-ball probe of an equirectangular
+// image (ui/probe_conversion.h); finishProbeConversion loads it.
+void drawProbeConversion(Workspace& ws) {
+  if (ws.probeConversion.running()) {
+    ImGui::TextDisabled("making a mirror-ball probe...");
+    return;
+  }
+  if (ImGui::SmallButton("Make a mirror-ball probe")) {
+    const auto source = ws.scene->texturePath(live::TextureSlot::LightProbe);
+    if (auto started = ws.probeConversion.start(source, ws.wake); !started) ws.textureFields[1].error = started.error();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Turns this equirectangular image (twice as wide as it is tall) into the mirror-ball probe\n"
+                      "lightprobe.frag reads, saves it next to it as %s, and loads it here",
+                      mirrorBallNameFor(ws.scene->texturePath(live::TextureSlot::LightProbe)).filename().string().c_str());
+}
+
 // drops: where each field is drawn, thumbnail to Load button, as a drop
 // target for images.
 void drawTextures(Workspace& ws, DropTargets* drops) {
@@ -126,6 +143,7 @@ void drawTextures(Workspace& ws, DropTargets* drops) {
     const live::TextureState state = ws.scene->textureState(slot);
     if (state == live::TextureState::Loading) ImGui::TextDisabled("loading...");
     if (state == live::TextureState::Unused) ImGui::TextDisabled("not sampled by these shaders; read when one is");
+    if (slot == live::TextureSlot::LightProbe) drawProbeConversion(ws);
     ImGui::EndGroup();
     if (drops) {
       // Only the part on screen: a field scrolled out of view takes no drops.
@@ -163,6 +181,17 @@ bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, boo
   if (!timeShown && ImGui::CollapsingHeader(live::kGroupTime)) changed |= drawTimeControls(time, shaderUsesTime);
   ImGui::PopItemWidth();
   return changed;
+}
+
+bool finishProbeConversion(Workspace& ws) {
+  auto finished = ws.probeConversion.takeFinished();
+  if (!finished) return false;
+  if (!*finished) {
+    ws.textureFields[1].error = finished->error();
+    return true;
+  }
+  loadTextureField(ws, 1, (**finished).string());
+  return true;
 }
 
 void loadTextureField(Workspace& ws, std::size_t i, const std::string& file) {

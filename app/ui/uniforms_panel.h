@@ -24,6 +24,11 @@ bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drop
 // it there and pressing Enter does; the field shows the outcome.
 void loadTextureField(Workspace& ws, std::size_t i, const std::string& file);
 
+// Once the light probe's "Make a mirror-ball probe" is done, loads the new
+// file into the slot, or shows why there is none; true when it finished.
+// Call every frame: the Textures section may be closed meanwhile.
+bool finishProbeConversion(Workspace& ws);
+
 // Draws a sampler2D's texture slot (ui/texture_slot.h); true when it changed.
 using TextureSlotDrawer = std::function<bool(const live::UniformEntry&)>;
 

@@ -4,6 +4,7 @@
 // compiler diagnostics (image reloads, saves).
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "live/live_reloader.h"
 #include "live/scene_session.h"
 #include "ui/code_editor.h"
+#include "ui/probe_conversion.h"
 #include "watch/editor_buffer.h"
 
 namespace ps::ui {
@@ -74,6 +76,10 @@ struct Workspace {
   // A texture slot's Open... was pressed: the File commands open the dialog
   // for this sampler2D next.
   std::optional<std::string> textureBrowse;
+  // The light probe's "Make a mirror-ball probe" (ui/probe_conversion.h),
+  // and what wakes the frame loop when it is done.
+  ProbeConversion probeConversion;
+  std::function<void()> wake;
   ImFont* codeFont = nullptr;              // the editor's monospaced font (null: the UI's)
   std::string goToField;                   // the editor's Go to line box
   std::string goToError;
