@@ -72,6 +72,7 @@ IdeApp::IdeApp(platform::GlfwWindow& window, Drawn drawn, int samples, FrameOpti
   ws_.open(first().shaders().sources().fragment);
   window_.setInputHandler(this);
   ws_.wake = [&window] { window.postEmptyEvent(); };
+  examples_ = exampleScenes();
   // No upload before the Viewport is laid out: the window and its panels
   // come first, and the first scene frame takes what is decoded by then
   // (see drawPanels()).
@@ -188,6 +189,7 @@ int IdeApp::run() {
   for (const auto& place : startPlaces_) ws_.openAt(place.file, place.line, place.column);
   startPlaces_.clear();
   for (;;) {
+    if (nextScene_) break;
     if (window_.shouldClose()) {
       if (!ws_.anyDirty() || quitConfirmed_) break;
       // Unsaved edits: cancel the close and ask first.
@@ -463,9 +465,13 @@ void IdeApp::drawPanels() {
     MenuContext menu{ws_, files_, imgui_, dock_};
     MainMenuView menuShown = menuView(menu);
     if (objects_ != nullptr) menuShown.sceneFile = objects_->scene().path;
+    menuShown.examples = examples_;
     const MenuAction action = drawMainMenu(menuShown);
     if (action.kind == MenuAction::Kind::ViewportOnly) {
       toggleViewportOnly();
+    } else if (action.kind == MenuAction::Kind::OpenScene) {
+      openScene(action.file);
+      framesPending_ = std::max(framesPending_, 2);
     } else if (action.kind == MenuAction::Kind::SaveScene) {
       saveScene();
       framesPending_ = std::max(framesPending_, 2);
@@ -519,22 +525,31 @@ void IdeApp::drawQuitDialog() {
     askToQuit_ = false;
   }
   if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::TextUnformatted("Some files have unsaved edits. Quit anyway?");
-  if (ImGui::Button("Save all and quit")) {
-    if (ws_.saveAll()) {
-      quitConfirmed_ = true;
+  // The same question for quitting and for opening another scene.
+  const bool forScene = sceneAsked_.has_value();
+  const auto go = [&] {
+    if (forScene)
+      nextScene_ = sceneAsked_;
+    else
       window_.requestClose();
-    }
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Quit without saving")) {
     quitConfirmed_ = true;
-    window_.requestClose();
+  };
+  ImGui::TextUnformatted(forScene ? "Some files have unsaved edits. Open the scene anyway?"
+                                  : "Some files have unsaved edits. Quit anyway?");
+  if (ImGui::Button(forScene ? "Save all and open" : "Save all and quit")) {
+    if (ws_.saveAll()) go();
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  if (ImGui::Button(forScene ? "Open without saving" : "Quit without saving")) {
+    go();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) {
+    sceneAsked_.reset();
+    ImGui::CloseCurrentPopup();
+  }
   ImGui::EndPopup();
 }
 

@@ -50,6 +50,10 @@ struct FrameOptions {
   static constexpr double kDefaultWatchdogMs = 4000.0;
 };
 
+// The shipped scene files (scenes/*.json in the first data folder that has
+// any), for File > Examples.
+std::vector<std::filesystem::path> exampleScenes();
+
 class IdeApp final : public platform::InputHandler {
  public:
   IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples,
@@ -68,6 +72,9 @@ class IdeApp final : public platform::InputHandler {
   // A warning for the Log (a --set that did not apply, say).
   void addWarning(std::string text);
   int run();
+  // A scene the user chose to open instead (File > Examples): run() ended
+  // for it, and the caller shows it in the same window.
+  const std::optional<std::filesystem::path>& nextScene() const { return nextScene_; }
 
   // The window's raw events, ahead of ImGui's per-frame view of them.
   void onKey(platform::Key key, bool pressed, bool repeat) override;
@@ -112,6 +119,9 @@ class IdeApp final : public platform::InputHandler {
   std::vector<render::ObjectDraw> moreObjectDraws() const;
   glm::mat4 firstModel() const;
   void saveScene();
+  // File > Examples: ends run() for that scene once unsaved edits are
+  // saved or let go (the same question as quitting).
+  void openScene(const std::filesystem::path& file);
   void writeItemMap();
   // Draws the scene when its inputs changed; true when it drew.
   bool drawScene();
@@ -187,6 +197,9 @@ class IdeApp final : public platform::InputHandler {
   int uiFrames_ = 0;
   std::pair<int, int> sceneSize_{0, 0};  // of the latest scene draw, pixels
   bool showRawLog_ = false;
+  std::vector<std::filesystem::path> examples_;      // the shipped scene files
+  std::optional<std::filesystem::path> sceneAsked_;  // waiting on the unsaved-edits question
+  std::optional<std::filesystem::path> nextScene_;
   bool quitConfirmed_ = false;
   bool askToQuit_ = false;
   int framesPending_ = 2;

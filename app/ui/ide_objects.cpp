@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "cli/data_paths.h"
 #include "scene/scene_file.h"
 #include "ui/ide_app.h"
 #include "watch/atomic_write.h"
@@ -105,6 +106,35 @@ std::vector<render::ObjectDraw> IdeApp::moreObjectDraws() const {
                    s.shaders().nextFrame(), std::move(hook)});
   }
   return out;
+}
+
+std::vector<std::filesystem::path> exampleScenes() {
+  // The first data folder that has scenes: the source tree's, or the
+  // installed share folder (cli::defaultDataDirs).
+  std::vector<std::filesystem::path> out;
+  for (const auto& dir : cli::defaultDataDirs()) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir / "scenes", ec))
+      if (entry.path().extension() == ".json") out.push_back(entry.path());
+    if (!out.empty()) break;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void IdeApp::openScene(const std::filesystem::path& file) {
+  // Read first: a scene that does not parse is a Log warning, and this
+  // window stays as it is.
+  if (auto read = scene::loadSceneFile(file); !read) {
+    ws_.warnings.push_back(read.error());
+    return;
+  }
+  if (ws_.anyDirty()) {
+    sceneAsked_ = file;
+    askToQuit_ = true;
+    return;
+  }
+  nextScene_ = file;
 }
 
 void IdeApp::saveScene() {

@@ -36,6 +36,13 @@ void drawFileMenu(const MainMenuView& view, MenuAction& action) {
   ImGui::Separator();
   if (ImGui::MenuItem("Open...", "Ctrl+O")) action = {Kind::Open, {}, {}};
   drawRecent(view, action);
+  // One click to a shipped scene: the water with its boat, the row of materials.
+  if (ImGui::BeginMenu("Examples", !view.examples.empty())) {
+    for (const auto& file : view.examples)
+      if (ImGui::MenuItem(file.stem().string().c_str(), file.filename().string().c_str()))
+        action = {Kind::OpenScene, file, {}};
+    ImGui::EndMenu();
+  }
   if (!view.sceneFile.empty()) {
     ImGui::Separator();
     // The objects' shader files, meshes, images and uniform values, and the

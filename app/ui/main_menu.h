@@ -27,6 +27,7 @@ struct MenuAction {
     SetMesh,          // mesh: a built-in one, or Obj for the OBJ file already loaded
     OpenObj,          // the Open dialog for an OBJ file to draw
     SaveScene,        // write the scene file back (a scene file's window only)
+    OpenScene,        // file: a scene file to show in this window instead (File > Examples)
   };
   Kind kind = Kind::None;
   std::filesystem::path file;
@@ -43,6 +44,7 @@ struct MainMenuView {
   MeshKind mesh = MeshKind::Plane;  // the one drawn now
   std::filesystem::path objFile;    // the OBJ file loaded; empty: none
   std::filesystem::path sceneFile;  // the scene file shown; empty: none (no Save scene)
+  std::vector<std::filesystem::path> examples;  // the shipped scene files (File > Examples)
 };
 
 // Draws the bar; call before the dockspace, which fills the space below it.

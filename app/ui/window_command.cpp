@@ -57,39 +57,38 @@ std::vector<std::string> prepareObjects(live::SceneObjects& objects) {
   return warnings;
 }
 
+// How one IdeApp ended: its exit code, or the scene the user chose to open
+// next (File > Examples), which the same window then shows.
+struct WindowRun {
+  int code = 0;
+  std::optional<std::filesystem::path> next;
+};
+
+Result<scene::SceneFile> readScene(const std::string& name) {
+  auto found = cli::resolveDataPath(name, cli::defaultDataDirs());
+  if (!found) return fail(found.error());
+  return scene::loadSceneFile(*found);
+}
+
 // A scene file's objects in the window: each object loads, builds and is
 // watched on its own (live/scene_objects.h); the scene's camera is the
 // window's first.
-int runSceneWindow(const cli::WindowOptions& options, const live::SceneFiles& shared) {
-  auto found = cli::resolveDataPath(options.scene, cli::defaultDataDirs());
-  if (!found) {
-    std::cerr << "ProgrammableShading: " << found.error() << "\n";
-    return cli::kExitInput;
-  }
-  auto file = scene::loadSceneFile(*found);
-  if (!file) {
-    std::cerr << "ProgrammableShading: " << file.error() << "\n";
-    return cli::kExitInput;
-  }
+WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& shared,
+                     const scene::SceneFile& file) {
   auto frames = frameOptionsFor(options);
   if (!frames) {
     std::cerr << "ProgrammableShading: " << frames.error() << "\n";
-    return cli::kExitInput;
+    return {cli::kExitInput, {}};
   }
-  auto window = platform::GlfwWindow::create({"ProgrammableShading", options.windowSize.width, options.windowSize.height});
-  if (!window) {
-    std::cerr << "ProgrammableShading: " << window.error() << "\n";
-    return cli::kExitEnvironment;
-  }
-  platform::GlfwWindow* windowPtr = &*window;
-  auto objects = live::SceneObjects::load(*file,
+  platform::GlfwWindow* windowPtr = &window;
+  auto objects = live::SceneObjects::load(file,
                                           {.files = shared,
                                            .checkImage = io::checkImage,
                                            .streamTextures = [windowPtr] { windowPtr->postEmptyEvent(); }},
                                           io::loadImage);
   if (!objects) {
     std::cerr << "ProgrammableShading: " << objects.error() << "\n";
-    return cli::kExitInput;
+    return {cli::kExitInput, {}};
   }
   std::vector<std::string> warnings = prepareObjects(*objects);
   if (!options.uniforms.sets.empty() || !options.uniforms.preset.empty())
@@ -102,12 +101,32 @@ int runSceneWindow(const cli::WindowOptions& options, const live::SceneFiles& sh
     watchers.push_back(std::make_unique<live::FileWatcher>(watcherOptionsFor(options, windowPtr)));
     watching.push_back(watchers.back().get());
   }
-  IdeApp app(*window, *objects, watching, options.samples, std::move(*frames));
+  IdeApp app(window, *objects, watching, options.samples, std::move(*frames));
   for (auto& w : warnings) {
     std::cerr << "ProgrammableShading: warning: " << w << "\n";
     app.addWarning(std::move(w));
   }
-  return app.run();
+  const int code = app.run();
+  return {code, app.nextScene()};
+}
+
+WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files);
+
+// Scene after scene in one window, for as long as the user opens another.
+int runScenes(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& shared,
+              scene::SceneFile first) {
+  scene::SceneFile file = std::move(first);
+  for (;;) {
+    const WindowRun run = runSceneIn(window, options, shared, file);
+    if (!run.next) return run.code;
+    auto next = scene::loadSceneFile(*run.next);
+    // IdeApp read it before it asked to switch; this is a file changed since.
+    if (!next) {
+      std::cerr << "ProgrammableShading: " << next.error() << "\n";
+      return cli::kExitInput;
+    }
+    file = std::move(*next);
+  }
 }
 
 }  // namespace
@@ -121,20 +140,45 @@ int runWindow(const cli::WindowOptions& options) {
     std::cerr << "ProgrammableShading: " << files.error() << "\n";
     return cli::kExitInput;
   }
-  if (!options.scene.empty()) return runSceneWindow(options, *files);
+  // A scene file is read before the window opens: a bad one is refused
+  // without a display.
+  std::optional<scene::SceneFile> sceneFile;
+  if (!options.scene.empty()) {
+    auto read = readScene(options.scene);
+    if (!read) {
+      std::cerr << "ProgrammableShading: " << read.error() << "\n";
+      return cli::kExitInput;
+    }
+    sceneFile = std::move(*read);
+  }
   for (const auto& note : streams.notes()) std::cerr << "ProgrammableShading: " << note << "\n";
   auto window = platform::GlfwWindow::create({"ProgrammableShading", options.windowSize.width, options.windowSize.height});
   if (!window) {
     std::cerr << "ProgrammableShading: " << window.error() << "\n";
     return cli::kExitEnvironment;
   }
-  platform::GlfwWindow* windowPtr = &*window;
+  if (sceneFile) return runScenes(*window, options, *files, std::move(*sceneFile));
+  const WindowRun single = runSingleIn(*window, options, *files);
+  if (!single.next) return single.code;
+  auto next = scene::loadSceneFile(*single.next);
+  if (!next) {
+    std::cerr << "ProgrammableShading: " << next.error() << "\n";
+    return cli::kExitInput;
+  }
+  return runScenes(*window, options, *files, std::move(*next));
+}
+
+namespace {
+
+// The command line's one object: its shaders, mesh and images.
+WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files) {
+  platform::GlfwWindow* windowPtr = &window;
   live::FileWatcher watcher(watcherOptionsFor(options, windowPtr));
 
   // The window and its first frame wait for no image: they are decoded on
   // a worker, and the worker's wake-up brings the loop round to upload them.
   auto session = live::SceneSession::load(
-      {.files = *files,
+      {.files = files,
        .planeQuads = options.planeQuads,
        .fitMesh = options.fitMesh,
        .checkImage = io::checkImage,
@@ -142,7 +186,7 @@ int runWindow(const cli::WindowOptions& options) {
       io::loadImage);
   if (!session) {
     std::cerr << "ProgrammableShading: " << session.error() << "\n";
-    return cli::kExitInput;
+    return {cli::kExitInput, {}};
   }
   for (const auto& warning : session->meshWarnings()) std::cerr << "ProgrammableShading: warning: " << warning << "\n";
   std::cerr << session->shaders().lastOutcome().report();
@@ -167,16 +211,19 @@ int runWindow(const cli::WindowOptions& options) {
   auto frames = frameOptionsFor(options);
   if (!frames) {
     std::cerr << "ProgrammableShading: " << frames.error() << "\n";
-    return cli::kExitInput;
+    return {cli::kExitInput, {}};
   }
-  IdeApp app(*window, *session, watcher, options.samples, std::move(*frames));
+  IdeApp app(window, *session, watcher, options.samples, std::move(*frames));
   for (auto& w : startWarnings)
     if (!slotSays(w)) app.addWarning(std::move(w));
   for (const auto& place : options.edits) {
     if (auto opened = app.edit(place.file, place.line, place.column); !opened)
       std::cerr << "ProgrammableShading: --edit: " << opened.error() << "\n";
   }
-  return app.run();
+  const int code = app.run();
+  return {code, app.nextScene()};
 }
+
+}  // namespace
 
 }  // namespace ps::ui

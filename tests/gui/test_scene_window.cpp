@@ -12,7 +12,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -152,6 +154,34 @@ TEST_F(SceneWindow, DrawsEveryObjectKeepsABrokenOneAndSavesTheScene) {
   EXPECT_NEAR(uniforms["materialDiffuse"][0].get<double>(), 0.8, 1e-6) << uniforms.dump();
   // The light's values stay the light's, not copied into each object.
   EXPECT_FALSE(uniforms.contains("lightPosition")) << uniforms.dump();
+}
+
+// File > Examples opens a shipped scene in the same window, in one click;
+// with unsaved edits it asks first, and "Save all and open" saves them.
+TEST_F(SceneWindow, ExamplesOpenAShippedSceneAndUnsavedEditsAreSavedFirst) {
+  GuiSession app(dir_, {"--window-size", "1600x1000", "shaders/default.vert", "shaders/phong.frag"},
+                 GuiSession::Environment{{"PS_FONT", ""}});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  std::optional<ps::test::ScreenRect> code;
+  ASSERT_TRUE(waitFor([&] { return (code = app.findWindow("Editor/##code")).has_value(); }, std::chrono::seconds(30)));
+  app.moveMouse(code->centreX(), code->centreY());
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  app.drag(1, code->centreX(), code->centreY(), code->centreX(), code->centreY());
+  app.key("ctrl+Home");
+  app.typeBurst({"// kept\n"}, 20);
+  ASSERT_TRUE(waitFor([&] { return app.state("tab phong.frag").value_or("").find("dirty=1") != std::string::npos; },
+                      std::chrono::seconds(30)))
+      << app.state("tab phong.frag").value_or("");
+
+  ASSERT_TRUE(app.clickItem("File")) << app.log();
+  ASSERT_TRUE(app.clickItem("Examples")) << app.log();
+  ASSERT_TRUE(app.clickItem("materials")) << app.log();
+  ASSERT_TRUE(app.clickItem("Save all and open")) << "no question about the unsaved edit; log:\n" << app.log();
+  ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:ok"; }, std::chrono::seconds(60)))
+      << rows(app) << "\n" << app.log();
+  EXPECT_NE(readFile(dir_ / "shaders/phong.frag").find("// kept"), std::string::npos)
+      << "the edit was not saved first:\n" << readFile(dir_ / "shaders/phong.frag").substr(0, 120);
+  EXPECT_TRUE(app.hasWindow());
 }
 
 }  // namespace
