@@ -4,8 +4,8 @@
 // the handout's Step 2 describes.
 //
 // h is a function of the surface point, not of its uv: the point's x and z
-// stand where the plane's u and v would (x = 2u - 1, z = 1 - 2v), so on the
-// plane it is the handout's h(u, v) exactly. On a mesh whose uv squares meet
+// stand where the plane's u and v would (x = 2u - 1, z = 1 - 2v), and its y
+// is 0 on the plane, so there it is the handout's h(u, v) exactly. On a mesh whose uv squares meet
 // at seams (each teapot patch has its own) the two copies of a seam vertex
 // are at one point and move together, so no crack opens; and the waves keep
 // the plane's size on any mesh instead of repeating in every patch. The
@@ -38,13 +38,17 @@ vec2 planeUv(vec3 p) { return vec2(p.x * 0.5 + 0.5, 0.5 - p.z * 0.5); }
 
 // Four travelling waves of falling weight and rising frequency, each in its
 // own direction, so crests cross and no grid pattern shows. The weights sum
-// to 1, so |h| <= heightAmplitude.
+// to 1, so |h| <= heightAmplitude. Each wave also climbs with the point's
+// height y (in the same units as x and z), which is 0 all over the plane:
+// there h is the handout's h(u, v) unchanged, and on a curved mesh's upright
+// sides (the teapot's walls) the crests slant instead of standing as
+// vertical stripes.
 float height(vec3 p) {
-    vec2 q = planeUv(p) * heightFrequency;
-    float h = 0.50 * sin(TAU * dot(q, vec2(0.96, 0.28)) + 1.1 * time)
-            + 0.28 * sin(TAU * 1.7 * dot(q, vec2(-0.42, 0.91)) + 1.7 * time)
-            + 0.15 * sin(TAU * 2.9 * dot(q, vec2(0.64, -0.77)) + 2.3 * time + 1.3)
-            + 0.07 * sin(TAU * 5.3 * dot(q, vec2(-0.98, -0.20)) + 3.1 * time + 0.4);
+    vec3 q = vec3(planeUv(p), 0.5 * p.y) * heightFrequency;
+    float h = 0.50 * sin(TAU * dot(q, vec3(0.96, 0.28, 0.61)) + 1.1 * time)
+            + 0.28 * sin(TAU * 1.7 * dot(q, vec3(-0.42, 0.91, -0.55)) + 1.7 * time)
+            + 0.15 * sin(TAU * 2.9 * dot(q, vec3(0.64, -0.77, 0.83)) + 2.3 * time + 1.3)
+            + 0.07 * sin(TAU * 5.3 * dot(q, vec3(-0.98, -0.20, 0.47)) + 3.1 * time + 0.4);
     return heightAmplitude * h;
 }
 

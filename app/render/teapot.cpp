@@ -3,9 +3,14 @@
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
+#include <vector>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "render/bpt.h"
 #include "render/mesh_fit.h"
@@ -60,6 +65,36 @@ void appendPatchIndices(const std::vector<Vertex>& vertices, std::uint32_t first
   }
 }
 
+// The copies of one point on the patches' shared edges: within 1e-5 of
+// each other, in the fitted teapot's units (two across).
+using PointKey = std::tuple<long, long, long>;
+PointKey keyOf(const glm::vec3& p) {
+  const auto q = [](float v) { return long(std::lround(double(v) * 1e5)); };
+  return {q(p.x), q(p.y), q(p.z)};
+}
+
+// Gives every copy of a shared point the mean of their normals. Along the
+// seams the copies agree already (to under 0.05); at the handle's lower end
+// six patches meet with normals up to 1.68 apart, and a shader that moves
+// each copy along its own normal (displacement.vert) would open a hole
+// there. Averaged, every copy moves the same way and the surface stays
+// closed. The tangents are left: shaders take them perpendicular to the
+// normal (shaders/README.md).
+void weldSeamNormals(std::vector<Vertex>& vertices) {
+  std::map<PointKey, std::vector<std::size_t>> copies;
+  for (std::size_t i = 0; i < vertices.size(); ++i) copies[keyOf(vertices[i].position)].push_back(i);
+  for (const auto& [key, indices] : copies) {
+    if (indices.size() < 2) continue;
+    glm::vec3 sum(0.0f);
+    for (std::size_t i : indices) sum += vertices[i].normal;
+    // Copies facing opposite ways (a sheet seen from both sides) have no
+    // mean direction: they keep their own.
+    if (glm::length(sum) < 1e-3f) continue;
+    const glm::vec3 mean = glm::normalize(sum);
+    for (std::size_t i : indices) vertices[i].normal = mean;
+  }
+}
+
 }  // namespace
 
 MeshData tessellateTeapot(const std::vector<BezierPatch>& patches, int segmentsPerPatch) {
@@ -78,6 +113,7 @@ MeshData tessellateTeapot(const std::vector<BezierPatch>& patches, int segmentsP
   }
   [[maybe_unused]] const bool fitted = fitToPlane(mesh.vertices);
   assert(fitted);
+  weldSeamNormals(mesh.vertices);
   return mesh;
 }
 

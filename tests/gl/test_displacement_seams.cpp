@@ -91,10 +91,10 @@ class DisplacementSeamsTest : public GlTest {
 
 TEST_F(DisplacementSeamsTest, EveryCopyOfASeamVertexLandsOnTheSamePoint) {
   ASSERT_GT(copies_.size(), 500u) << "the teapot's patches should share their edges' vertices";
-  // One such point: the handle's lower end, where six patches meet with
-  // normals up to 1.68 apart. A gap of up to 1.68 |h| opens there, against
-  // the body's side.
-  EXPECT_LE(creases_.size(), 1u) << "more seam points than the handle's end have copies with different normals";
+  // None: the tessellator gives every copy the mean of their normals, so
+  // the handle's lower end, where six patches meet with normals up to 1.68
+  // apart, moves as one point too (render/teapot.cpp).
+  EXPECT_EQ(creases_.size(), 0u) << "seam points whose copies have different normals would move apart";
   // A pixel of a 1920-wide view of the 2-unit teapot is about 0.002 units.
   constexpr double kTolerance = 2e-4;
   for (float amplitude : {0.05f, 0.1f, 0.2f})
