@@ -8,6 +8,7 @@
 
 #include "base/output_spec.h"
 #include "base/scene_state.h"
+#include "cli/frame_range.h"
 #include "cli/edit_target.h"
 
 namespace ps::cli {
@@ -77,6 +78,7 @@ struct RenderOptions {
   int bits = 0;                // bits per channel; 0: the format's default
   int quality = 95;            // JPEG quality
   std::optional<int> frames;   // a sequence of this many frames
+  std::optional<FrameRange> frameRange;  // --frame-range: only these frames of it
   double fps = 30.0;
   ReadbackChoice readback = ReadbackChoice::Async;
   std::string fromImage;       // render again from this image's metadata

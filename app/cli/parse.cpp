@@ -106,8 +106,19 @@ void addExportOptions(CLI::App& cmd, RenderOptions& r) {
   cmd.add_option("--bits", r.bits, "bits per channel: PNG 8|16, EXR 16 (half)|32 (float), TIFF 8|16|32")
       ->check(oneOf({8, 16, 32}));
   cmd.add_option("--quality", r.quality, "JPEG quality")->check(CLI::Range(1, 100))->capture_default_str();
-  cmd.add_option("--frames", r.frames, "render a sequence of N frames; --out needs a frame number (%04d) or -")
-      ->check(CLI::Range(1, 1000000));
+  CLI::Option* frames =
+      cmd.add_option("--frames", r.frames, "render a sequence of N frames; --out needs a frame number (%04d) or -")
+          ->check(CLI::Range(1, 1000000));
+  cmd.add_option_function<std::string>(
+         "--frame-range", [&r](const std::string& text) { r.frameRange = parseFrameRange(text); },
+         "render only frames FIRST-LAST (from 0) of the --frames sequence, numbered and timed as in the whole one")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            std::string why;
+            return parseFrameRange(text, &why) ? std::string() : why;
+          },
+          "FIRST-LAST"))
+      ->needs(frames);
   cmd.add_option("--fps", r.fps, "frames per second of a sequence (time advances 1/fps per frame)")
       ->check(aboveZero())
       ->capture_default_str();

@@ -13,6 +13,10 @@ int runSequence(const cli::RenderOptions& options, const exporting::ExportSource
   exporting::SequenceRequest request;
   request.settings.out = options.out;
   request.settings.frames = options.frames.value_or(1);
+  if (options.frameRange) {
+    request.settings.first = options.frameRange->first;
+    request.settings.last = options.frameRange->last;
+  }
   request.settings.fps = options.fps;
   request.settings.readback =
       options.readback == cli::ReadbackChoice::Sync ? exporting::Readback::Sync : exporting::Readback::Async;

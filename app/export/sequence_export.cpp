@@ -22,6 +22,9 @@ constexpr int kReadbackDepth = 3;
 
 Status checkSettings(const SequenceSettings& s, const OutputSpec& o, const std::ostream* stream) {
   if (s.frames < 1) return fail("a sequence needs at least one frame, not " + std::to_string(s.frames));
+  if (s.first < 0 || s.end() > s.frames || s.first >= s.end())
+    return fail("frames " + std::to_string(s.first) + "-" + std::to_string(s.end() - 1) + " are not all in the " +
+                std::to_string(s.frames) + "-frame sequence (frames 0-" + std::to_string(s.frames - 1) + ")");
   if (!(s.fps > 0.0) || !std::isfinite(s.fps)) return fail("the frame rate must be above 0");
   if (o.supersample != 1 && o.supersample != 2 && o.supersample != 4)
     return fail("supersampling is 1, 2 or 4, not " + std::to_string(o.supersample));
@@ -56,7 +59,7 @@ std::chrono::duration<double> SequenceProgress::remaining() const {
 }
 
 SequenceExport::SequenceExport(SequenceSettings settings, SceneRecord record, std::ostream* stream)
-    : settings_(std::move(settings)), record_(std::move(record)), stream_(stream) {}
+    : settings_(std::move(settings)), record_(std::move(record)), stream_(stream), next_(settings_.first) {}
 
 SequenceExport::~SequenceExport() {
   // The encoders read record_ and write through stream_: stop them before
@@ -122,7 +125,7 @@ void SequenceExport::collect(bool wait) {
 }
 
 bool SequenceExport::step(const DrawAt& draw) {
-  if (cancelled_ || !error_.empty() || next_ >= settings_.frames || (pool_ && pool_->failed())) return false;
+  if (cancelled_ || !error_.empty() || next_ >= settings_.end() || (pool_ && pool_->failed())) return false;
   const int index = next_++;
   draw(index, float(record_.scene.time + double(index) / settings_.fps), *target_);
   if (!readback_) {
@@ -137,7 +140,7 @@ bool SequenceExport::step(const DrawAt& draw) {
     readback_->start(*target_, index);
     collect(false);
   }
-  return next_ < settings_.frames && error_.empty() && !(pool_ && pool_->failed());
+  return next_ < settings_.end() && error_.empty() && !(pool_ && pool_->failed());
 }
 
 void SequenceExport::cancel() {
@@ -156,8 +159,8 @@ Status SequenceExport::finish() {
 
 SequenceProgress SequenceExport::progress() const {
   SequenceProgress p;
-  p.total = settings_.frames;
-  p.drawn = next_;
+  p.total = settings_.end() - settings_.first;
+  p.drawn = next_ - settings_.first;
   p.written = pool_ ? pool_->written() : syncWritten_;
   p.elapsed = std::chrono::steady_clock::now() - started_;
   return p;

@@ -38,6 +38,12 @@ enum class Readback { Sync, Async };
 struct SequenceSettings {
   std::string out;        // pattern, or "-"
   int frames = 1;
+  // Only frames first..last (from 0) of the `frames`, each numbered, timed
+  // and recorded as in the whole sequence (`render --frame-range`); unset
+  // last: to the end.
+  int first = 0;
+  std::optional<int> last;
+  int end() const { return last ? *last + 1 : frames; }
   double fps = 30.0;
   Readback readback = Readback::Async;
   int encoderThreads = 0;  // 0: one per core, at least 1 (always 1 for a stream)

@@ -10,6 +10,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <cstdlib>
 #include <filesystem>
@@ -357,6 +358,50 @@ TEST_F(ExportCommandTest, ASequenceSaysTheCountAndThePatternUnlessQuiet) {
   EXPECT_TRUE(fs::exists(dir_ / "q_1.png"));
   EXPECT_EQ(run.output.find("wrote"), std::string::npos) << run.output;
   EXPECT_EQ(run.output.find("frames in"), std::string::npos) << "no progress line when quiet:\n" << run.output;
+}
+
+}  // namespace
+
+namespace {
+
+// A sequence split in two (`--frame-range`) over two runs writes the files
+// one run writes: the same names, the same pixels, the same record times.
+TEST(FrameRangeCommand, TwoHalvesEqualOneWholeRun) {
+  const fs::path dir = fs::temp_directory_path() / ("ps_frame_range_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string vert = test::sourcePath("shaders/displacement.vert").string();
+  const std::string frag = test::sourcePath("shaders/phong.frag").string();
+  const auto run = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args{"render", vert, frag, "--size", "64x48", "--frames", "6", "--fps", "4",
+                                  "--quiet", "--out", (dir / out).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return test::runProgram(args);
+  };
+  ASSERT_EQ(run("whole/f_%02d.png", {}).exitCode, 0);
+  ASSERT_EQ(run("split/f_%02d.png", {"--frame-range", "3-5"}).exitCode, 0);
+  EXPECT_FALSE(fs::exists(dir / "split/f_02.png")) << "the second half wrote a frame of the first";
+  ASSERT_EQ(run("split/f_%02d.png", {"--frame-range", "0-2"}).exitCode, 0);
+  for (int i = 0; i < 6; ++i) {
+    char name[16];
+    std::snprintf(name, sizeof name, "f_%02d.png", i);
+    auto whole = io::loadImage(dir / "whole" / name);
+    auto split = io::loadImage(dir / "split" / name);
+    ASSERT_TRUE(whole.ok() && split.ok()) << name;
+    EXPECT_EQ(whole->pixels, split->pixels) << name;
+    auto a = io::readImageMetadata(dir / "whole" / name), b = io::readImageMetadata(dir / "split" / name);
+    ASSERT_TRUE(a.ok() && b.ok()) << name;
+    EXPECT_EQ(a->at(exporting::kSceneRecordKey), b->at(exporting::kSceneRecordKey)) << name;
+  }
+  // The frames differ from one another: time moves, so the test compares something.
+  auto first = io::loadImage(dir / "whole/f_00.png"), last = io::loadImage(dir / "whole/f_05.png");
+  ASSERT_TRUE(first.ok() && last.ok());
+  EXPECT_NE(first->pixels, last->pixels);
+  const auto outside = run("x/f_%02d.png", {"--frame-range", "4-9"});
+  EXPECT_EQ(outside.exitCode, 2);
+  EXPECT_NE(outside.output.find("frames 4-9 are not all in the 6-frame sequence (frames 0-5)"), std::string::npos)
+      << outside.output;
+  fs::remove_all(dir);
 }
 
 }  // namespace
