@@ -85,6 +85,8 @@ IdeApp::IdeApp(platform::GlfwWindow& window, Drawn drawn, int samples, FrameOpti
     camera_.nearPlane = lens.nearPlane;
     camera_.farPlane = lens.farPlane;
     selectObject(0);
+    // An edit of the scene file in another editor opens it again.
+    reloaders_.front()->watchExtra(objects_->scene().path);
   }
 }
 

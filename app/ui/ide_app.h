@@ -119,6 +119,9 @@ class IdeApp final : public platform::InputHandler {
   std::vector<render::ObjectDraw> moreObjectDraws() const;
   glm::mat4 firstModel() const;
   void saveScene();
+  // The scene file changed on disk: open it again, unless it holds what
+  // Save scene wrote.
+  void sceneFileChanged();
   // File > Examples: ends run() for that scene once unsaved edits are
   // saved or let go (the same question as quitting).
   void openScene(const std::filesystem::path& file);
@@ -200,6 +203,7 @@ class IdeApp final : public platform::InputHandler {
   std::vector<std::filesystem::path> examples_;      // the shipped scene files
   std::optional<std::filesystem::path> sceneAsked_;  // waiting on the unsaved-edits question
   std::optional<std::filesystem::path> nextScene_;
+  std::string savedSceneText_;  // what Save scene last wrote
   bool quitConfirmed_ = false;
   bool askToQuit_ = false;
   int framesPending_ = 2;

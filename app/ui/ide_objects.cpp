@@ -9,6 +9,7 @@
 #include "scene/scene_file.h"
 #include "ui/ide_app.h"
 #include "watch/atomic_write.h"
+#include "watch/text_file.h"
 
 namespace ps::ui {
 
@@ -43,6 +44,8 @@ bool IdeApp::pollObjects() {
     changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
     ws_.onFilesChanged(changed);
     framesPending_ = std::max(framesPending_, 2);
+    if (objects_ != nullptr && std::find(changed.begin(), changed.end(), objects_->scene().path) != changed.end())
+      sceneFileChanged();
   }
   if (objects_ != nullptr) refreshObjectRows();
   return rebuilt;
@@ -137,6 +140,17 @@ void IdeApp::openScene(const std::filesystem::path& file) {
   nextScene_ = file;
 }
 
+void IdeApp::sceneFileChanged() {
+  // Our own Save scene is no change: the file holds what this window wrote.
+  const std::filesystem::path& path = objects_->scene().path;
+  auto now = live::readTextFile(path);
+  if (now && *now == savedSceneText_) return;
+  // Another editor's save: the window opens the scene again, as File >
+  // Examples would (asking first about unsaved shader edits). A file that
+  // does not parse is a Log warning, and the window stays as it is.
+  openScene(path);
+}
+
 void IdeApp::saveScene() {
   if (objects_ == nullptr) return;
   const scene::SceneCamera camera =
@@ -144,11 +158,13 @@ void IdeApp::saveScene() {
   const scene::SceneFile now = objects_->currentFile(camera);
   // Atomic: an editor or a render reading the file never sees half of it,
   // and a failed write leaves the old file whole.
-  if (auto written = live::writeFileAtomically(now.path, scene::sceneFileJson(now)); !written) {
+  const std::string text = scene::sceneFileJson(now);
+  if (auto written = live::writeFileAtomically(now.path, text); !written) {
     ws_.warnings.push_back("cannot save the scene: " + written.error());
     std::cerr << "ProgrammableShading: cannot save the scene: " << written.error() << std::endl;
     return;
   }
+  savedSceneText_ = text;
   std::cout << "ProgrammableShading: saved the scene to " << now.path.string() << std::endl;
 }
 

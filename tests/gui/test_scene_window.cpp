@@ -141,6 +141,10 @@ TEST_F(SceneWindow, DrawsEveryObjectKeepsABrokenOneAndSavesTheScene) {
   ASSERT_TRUE(app.clickItem("File")) << app.log();
   ASSERT_TRUE(app.clickItem("Save scene")) << app.log();
   ASSERT_TRUE(waitFor([&] { return readFile(scene_) != before; }, std::chrono::seconds(20))) << app.log();
+  // The window's own save is no outside edit: it does not open the scene
+  // again (which would select the first object).
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  EXPECT_EQ(app.state("objects").value_or("").rfind("selected=2 ", 0), 0u) << app.state("objects").value_or("");
   auto saved = ps::scene::loadSceneFile(scene_);
   ASSERT_TRUE(saved.ok()) << saved.error() << "\n" << readFile(scene_);
   ASSERT_EQ(saved->objects.size(), 3u);
@@ -181,6 +185,32 @@ TEST_F(SceneWindow, ExamplesOpenAShippedSceneAndUnsavedEditsAreSavedFirst) {
       << rows(app) << "\n" << app.log();
   EXPECT_NE(readFile(dir_ / "shaders/phong.frag").find("// kept"), std::string::npos)
       << "the edit was not saved first:\n" << readFile(dir_ / "shaders/phong.frag").substr(0, 120);
+  EXPECT_TRUE(app.hasWindow());
+}
+
+// The scene file is watched: another editor's save opens the scene again;
+// a save that does not parse is a Log warning and the window stays.
+TEST_F(SceneWindow, AnOutsideEditOfTheSceneFileOpensItAgain) {
+  GuiSession app(dir_, {"scenes/materials.json"});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:ok"; }, std::chrono::seconds(30)))
+      << rows(app) << "\n" << app.log();
+  const std::string original = readFile(scene_);
+  const auto save = [&](const std::string& text) {
+    writeFile(dir_ / "scenes/materials.json.tmp", text);
+    fs::rename(dir_ / "scenes/materials.json.tmp", scene_);
+  };
+  std::string renamed = original;
+  renamed.replace(renamed.find("\"mirror\""), 8, "\"chrome\"");
+  save(renamed);
+  ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,chrome:ok"; }, std::chrono::seconds(60)))
+      << rows(app) << "\n" << app.log();
+  save("{\"format\": 1, \"objects\": [");
+  ASSERT_TRUE(waitFor(
+      [&] { return app.state("log messages").value_or("").find("not valid JSON") != std::string::npos; },
+      std::chrono::seconds(30)))
+      << app.state("log messages").value_or("") << "\n" << app.log();
+  EXPECT_EQ(rows(app), "phong:ok,normal-mapped:ok,chrome:ok");
   EXPECT_TRUE(app.hasWindow());
 }
 
