@@ -105,7 +105,10 @@ if(PS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-install(DIRECTORY shaders images DESTINATION ${PS_INSTALL_DATADIR})
+# scenes/ for File > Examples; their paths reach ../shaders, ../images and
+# ../assets/meshes, so the installed folder keeps the same layout.
+install(DIRECTORY shaders images scenes DESTINATION ${PS_INSTALL_DATADIR})
+install(DIRECTORY assets/meshes DESTINATION ${PS_INSTALL_DATADIR}/assets)
 # The IDE's fonts (ui/font_files.h finds them in fonts/ of the data folder),
 # from the vendored ImGui; third_party/README.md names their licences.
 install(FILES third_party/imgui/misc/fonts/Roboto-Medium.ttf third_party/imgui/misc/fonts/Cousine-Regular.ttf

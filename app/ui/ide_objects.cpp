@@ -20,9 +20,9 @@ bool IdeApp::pollObjects() {
     const live::ReloadStep step = reloaders_[i]->poll();
     rebuilt = rebuilt || step.shadersRebuilt;
     changed.insert(changed.end(), step.changedFiles.begin(), step.changedFiles.end());
-    // Another object's image or mesh message names it: the Log shows the
+    // A scene object's image or mesh message names it: the Log shows the
     // selected object's build, but every object's files.
-    const std::string who = i == selected_ || objects_ == nullptr ? "" : objects_->objects()[i]->where + ": ";
+    const std::string who = objects_ == nullptr ? "" : objects_->objects()[i]->where + ": ";
     for (const auto& e : step.textureErrors) ws_.imageErrors.push_back(who + e);
     if (i == selected_ && step.meshReloaded) {
       ws_.meshMessages = step.meshWarnings;
@@ -36,7 +36,9 @@ bool IdeApp::pollObjects() {
         ws_.imageErrors.push_back(who + step.meshError + " (the last good mesh stays)");
       }
     }
-    if (!step.texturesReloaded.empty() && step.textureErrors.empty()) ws_.imageErrors.clear();
+    // An image read again clears that object's image errors, not another's.
+    if (!step.texturesReloaded.empty() && step.textureErrors.empty())
+      std::erase_if(ws_.imageErrors, [&who](const std::string& e) { return e.starts_with(who); });
   }
   if (!changed.empty()) {
     // One file can be watched for several objects (a shared shader).
