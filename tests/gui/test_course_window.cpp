@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "gui_test.h"
+#include "image_helpers.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -20,21 +21,6 @@ using ps::test::GuiSession;
 using ps::test::waitFor;
 
 namespace {
-
-ps::Image load(const fs::path& p) {
-  auto image = ps::io::loadImage(p);
-  EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error());
-  return image.ok() ? std::move(*image) : ps::Image{};
-}
-
-double meanDifference(const ps::Image& a, const ps::Image& b) {
-  if (a.width != b.width || a.height != b.height || a.empty()) return 1.0;
-  double sum = 0.0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x)
-      for (int c = 0; c < 3; ++c) sum += std::abs(double(a.at(x, y)[c]) - double(b.at(x, y)[c]));
-  return sum / (3.0 * a.width * a.height);
-}
 
 class CourseWindow : public ::testing::Test {
  protected:
@@ -63,8 +49,8 @@ TEST_F(CourseWindow, DrawsAsRenderDoesAndItsLightAndMaterialAreWidgets) {
       << "no Fixed-function state widgets; log:\n" << app.log();
   EXPECT_TRUE(app.findItem("Fixed-function state", "Uniforms").has_value());
   ASSERT_TRUE(app.screenshot(dir_ / "before.jpg")) << app.log();
-  const ps::Image before = load(dir_ / "before.jpg");
-  EXPECT_LT(meanDifference(before, load(dir_ / "ref.png")), 0.01) << "the window does not draw what render draws";
+  const ps::Image before = ps::test::loadPicture(dir_ / "before.jpg");
+  EXPECT_LT(ps::test::meanDifference(before, ps::test::loadPicture(dir_ / "ref.png")), 0.01) << "the window does not draw what render draws";
 
   // The shininess slider's far left: 0, so every lit point is as bright as
   // the highlight.
@@ -84,7 +70,7 @@ TEST_F(CourseWindow, DrawsAsRenderDoesAndItsLightAndMaterialAreWidgets) {
   ASSERT_TRUE(waitFor(
       [&] {
         if (!app.screenshot(dir_ / "after.jpg")) return false;
-        difference = meanDifference(load(dir_ / "after.jpg"), before);
+        difference = ps::test::meanDifference(ps::test::loadPicture(dir_ / "after.jpg"), before);
         return difference > 0.01;
       },
       std::chrono::seconds(30)))

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "gui_test.h"
+#include "image_helpers.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -29,22 +30,6 @@ uniform vec4 mouse;
 out vec4 fragColor;
 void main() { fragColor = vec4(mouse.xy / resolution, mouse.z > 0.0 ? 1.0 : 0.0, 1.0); }
 )glsl";
-
-ps::Image load(const fs::path& p) {
-  auto image = ps::io::loadImage(p);
-  EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error());
-  return image.ok() ? std::move(*image) : ps::Image{};
-}
-
-// The mean difference over RGB, in [0, 1]; 1 for images of different sizes.
-double meanDifference(const ps::Image& a, const ps::Image& b) {
-  if (a.width != b.width || a.height != b.height || a.empty()) return 1.0;
-  double sum = 0.0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x)
-      for (int c = 0; c < 3; ++c) sum += std::abs(double(a.at(x, y)[c]) - double(b.at(x, y)[c]));
-  return sum / (3.0 * a.width * a.height);
-}
 
 class MeshWindow : public ::testing::Test {
  protected:
@@ -63,14 +48,6 @@ class MeshWindow : public ::testing::Test {
                             " --size 1024x768 --out '" + out.string() + "'";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
-  // Copies a capture to PS_CAPTURE_DIR, when it is set.
-  static void keep(const fs::path& png) {
-    const char* out = std::getenv("PS_CAPTURE_DIR");
-    if (out == nullptr || *out == '\0') return;
-    std::error_code ec;
-    fs::copy_file(png, fs::path(out) / ("mesh_window_" + png.filename().string()), fs::copy_options::overwrite_existing,
-                  ec);
-  }
   fs::path dir_;
 };
 
@@ -81,12 +58,12 @@ TEST_F(MeshWindow, TheMeshMenuSwitchesToTheTorus) {
   ASSERT_TRUE(app.hasWindow()) << app.log();
   ASSERT_TRUE(app.clickItem("Mesh")) << app.log();
   ASSERT_TRUE(waitFor([&] { return app.findItem("Open OBJ...").has_value(); }, std::chrono::seconds(20))) << app.log();
-  if (app.capture(dir_ / "menu.png")) keep(dir_ / "menu.png");
+  if (app.capture(dir_ / "menu.png")) ps::test::keepCapture(dir_ / "menu.png", "mesh_window_");
   ASSERT_TRUE(app.clickItem("Torus")) << app.log();
   ASSERT_TRUE(app.screenshot(dir_ / "torus.jpg")) << app.log();
-  const ps::Image shot = load(dir_ / "torus.jpg");
-  EXPECT_LT(meanDifference(shot, load(dir_ / "ref_torus.png")), 0.01) << "the screenshot is not the torus";
-  EXPECT_GT(meanDifference(shot, load(dir_ / "ref_plane.png")), 0.02) << "the menu did not change the mesh";
+  const ps::Image shot = ps::test::loadPicture(dir_ / "torus.jpg");
+  EXPECT_LT(ps::test::meanDifference(shot, ps::test::loadPicture(dir_ / "ref_torus.png")), 0.01) << "the screenshot is not the torus";
+  EXPECT_GT(ps::test::meanDifference(shot, ps::test::loadPicture(dir_ / "ref_plane.png")), 0.02) << "the menu did not change the mesh";
 }
 
 TEST_F(MeshWindow, AFragmentShaderAloneSeesTheMouseOverTheViewport) {
@@ -109,12 +86,12 @@ TEST_F(MeshWindow, AFragmentShaderAloneSeesTheMouseOverTheViewport) {
   const bool seen = waitFor(
       [&] {
         if (!app.capture(png)) return false;
-        held = load(png);
+        held = ps::test::loadPicture(png);
         return !held.empty() && middle(held)[2] > 0.9f;
       },
       std::chrono::seconds(20));
   app.mouseUp(1);
-  keep(png);
+  ps::test::keepCapture(png, "mesh_window_");
   ASSERT_TRUE(seen) << "the shader never saw the button held; log:\n" << app.log();
   // The whole quad shows one colour: the cursor's place over the image.
   EXPECT_NEAR(middle(held)[0], 0.25f, 0.05f);
@@ -143,14 +120,14 @@ TEST_F(MeshWindow, AnObjMeshReloadsWhenSavedAndABrokenSaveKeepsIt) {
   ASSERT_TRUE(waitFor([&] { return state().find("revision=2 failed=0") != std::string::npos; }, std::chrono::seconds(20)))
       << state();
   ASSERT_TRUE(app.screenshot(dir_ / "square.jpg")) << app.log();
-  const ps::Image triangle = load(dir_ / "triangle.jpg"), square = load(dir_ / "square.jpg");
-  EXPECT_GT(meanDifference(triangle, square), 0.01) << "the saved mesh is not drawn";
+  const ps::Image triangle = ps::test::loadPicture(dir_ / "triangle.jpg"), square = ps::test::loadPicture(dir_ / "square.jpg");
+  EXPECT_GT(ps::test::meanDifference(triangle, square), 0.01) << "the saved mesh is not drawn";
 
   save("v 0 0 0\nf 1 2 3\n");
   ASSERT_TRUE(waitFor([&] { return state().find("revision=2 failed=1") != std::string::npos; }, std::chrono::seconds(20)))
       << state();
   ASSERT_TRUE(app.screenshot(dir_ / "kept.jpg")) << app.log();
-  EXPECT_LT(meanDifference(load(dir_ / "kept.jpg"), square), 0.005) << "a broken save changed the picture";
+  EXPECT_LT(ps::test::meanDifference(ps::test::loadPicture(dir_ / "kept.jpg"), square), 0.005) << "a broken save changed the picture";
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 
 #include "file_helpers.h"
 #include "gui_test.h"
+#include "image_helpers.h"
 #include "io/image_io.h"
 #include "scene/scene_file.h"
 
@@ -30,22 +31,6 @@ using ps::test::waitFor;
 using ps::test::writeFile;
 
 namespace {
-
-ps::Image load(const fs::path& p) {
-  auto image = ps::io::loadImage(p);
-  EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error());
-  return image.ok() ? std::move(*image) : ps::Image{};
-}
-
-// The mean difference over RGB, in [0, 1]; 1 for images of different sizes.
-double meanDifference(const ps::Image& a, const ps::Image& b) {
-  if (a.width != b.width || a.height != b.height || a.empty()) return 1.0;
-  double sum = 0.0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x)
-      for (int c = 0; c < 3; ++c) sum += std::abs(double(a.at(x, y)[c]) - double(b.at(x, y)[c]));
-  return sum / (3.0 * a.width * a.height);
-}
 
 class SceneWindow : public ::testing::Test {
  protected:
@@ -64,13 +49,6 @@ class SceneWindow : public ::testing::Test {
     std::error_code ec;
     if (!HasFailure()) fs::remove_all(dir_, ec);
   }
-  static void keep(const fs::path& png) {
-    const char* out = std::getenv("PS_CAPTURE_DIR");
-    if (out == nullptr || *out == '\0') return;
-    std::error_code ec;
-    fs::copy_file(png, fs::path(out) / ("scene_window_" + png.filename().string()),
-                  fs::copy_options::overwrite_existing, ec);
-  }
   // "phong:ok,normal-mapped:ok,mirror:ok" and the selected row's index.
   static std::string rows(const GuiSession& app) {
     const std::string state = app.state("objects").value_or("");
@@ -84,7 +62,7 @@ TEST_F(SceneWindow, DrawsEveryObjectKeepsABrokenOneAndSavesTheScene) {
   const std::string render = "cd '" + dir_.string() + "' && '" + PS_BINARY +
                              "' render --scene scenes/materials.json --size 1024x768 --out ref.png";
   ASSERT_EQ(std::system(render.c_str()), 0) << render;
-  const ps::Image reference = load(dir_ / "ref.png");
+  const ps::Image reference = ps::test::loadPicture(dir_ / "ref.png");
 
   GuiSession app(dir_, {"scenes/materials.json"});
   ASSERT_TRUE(app.hasWindow()) << app.log();
@@ -95,7 +73,7 @@ TEST_F(SceneWindow, DrawsEveryObjectKeepsABrokenOneAndSavesTheScene) {
   // The screenshot goes through the export path with every object, each
   // with the scene's light and its own values, and the file's camera.
   ASSERT_TRUE(app.screenshot(dir_ / "whole.jpg")) << app.log();
-  EXPECT_LT(meanDifference(load(dir_ / "whole.jpg"), reference), 0.01) << "the window's scene is not render --scene's";
+  EXPECT_LT(ps::test::meanDifference(ps::test::loadPicture(dir_ / "whole.jpg"), reference), 0.01) << "the window's scene is not render --scene's";
 
   // The mirror's shader alone breaks: it keeps its last good program, and
   // the spheres that use phong.frag are not rebuilt at all.
@@ -110,9 +88,9 @@ TEST_F(SceneWindow, DrawsEveryObjectKeepsABrokenOneAndSavesTheScene) {
       },
       std::chrono::seconds(20)))
       << app.state("log messages").value_or("");
-  if (app.capture(dir_ / "broken.png")) keep(dir_ / "broken.png");
+  if (app.capture(dir_ / "broken.png")) ps::test::keepCapture(dir_ / "broken.png", "scene_window_");
   ASSERT_TRUE(app.screenshot(dir_ / "broken.jpg")) << app.log();
-  EXPECT_LT(meanDifference(load(dir_ / "broken.jpg"), reference), 0.01)
+  EXPECT_LT(ps::test::meanDifference(ps::test::loadPicture(dir_ / "broken.jpg"), reference), 0.01)
       << "a broken object did not keep its last good program, or took the others with it";
 
   // Selecting the mirror shows its shader in the editor and its build.

@@ -16,6 +16,7 @@
 #include <glm/vec3.hpp>
 
 #include "gui_test.h"
+#include "image_helpers.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -53,13 +54,6 @@ class TextureSlotWindow : public ::testing::Test {
     std::error_code ec;
     if (!HasFailure()) fs::remove_all(dir_, ec);
   }
-  static void keep(const fs::path& png) {
-    const char* out = std::getenv("PS_CAPTURE_DIR");
-    if (out == nullptr || *out == '\0') return;
-    std::error_code ec;
-    fs::copy_file(png, fs::path(out) / ("texture_slot_" + png.filename().string()),
-                  fs::copy_options::overwrite_existing, ec);
-  }
   // The viewport's colour a quarter of the way in from a corner.
   static glm::vec3 at(const ps::Image& shot, const ps::test::ScreenRect& v, bool right, bool bottom) {
     const int x = int(right ? v.x1 - 0.25f * (v.x1 - v.x0) : v.x0 + 0.25f * (v.x1 - v.x0));
@@ -81,7 +75,7 @@ class TextureSlotWindow : public ::testing::Test {
           return std::abs(c.r - rgb.r) < 0.1f && std::abs(c.g - rgb.g) < 0.1f && std::abs(c.b - rgb.b) < 0.1f;
         },
         std::chrono::seconds(20));
-    keep(png);
+    ps::test::keepCapture(png, "texture_slot_");
     return seen;
   }
   fs::path dir_;
