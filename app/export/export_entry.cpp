@@ -37,19 +37,10 @@ Result<fs::path> makeFolderFor(const fs::path& file) {
   return dir;
 }
 
-// The objects after the first of a scene file, each with its table's
-// values; empty without one. The vector must outlive the draw.
+// The objects after the first of a scene file (SceneObjects::drawsAfterFirst);
+// empty without one. The vector must outlive the draw.
 std::vector<render::ObjectDraw> moreObjects(const ExportSource& source, int frame, float time) {
-  std::vector<render::ObjectDraw> out;
-  if (source.scene == nullptr) return out;
-  const auto& objects = source.scene->objects();
-  for (std::size_t i = 1; i < objects.size(); ++i) {
-    const live::SceneSession& s = objects[i]->session;
-    const live::UniformTable& table = s.shaders().uniforms();
-    out.push_back({s.shaders().program(), s.mesh(objects[i]->mesh), s.textures(), source.scene->modelAt(i, time), frame,
-                   [&table](const gl::Program& p) { table.apply(p); }});
-  }
-  return out;
+  return source.scene == nullptr ? std::vector<render::ObjectDraw>{} : source.scene->drawsAfterFirst(time, frame);
 }
 
 render::FrameInputs inputsFor(const ExportSource& source, const SceneState& scene, const render::OrbitCamera& camera,

@@ -85,6 +85,21 @@ std::vector<std::string> SceneObjects::applySceneValues(const std::vector<Record
   return problems;
 }
 
+std::vector<render::ObjectDraw> SceneObjects::drawsAfterFirst(float time, std::optional<int> frame) const {
+  std::vector<render::ObjectDraw> out;
+  for (std::size_t i = 1; i < objects_.size(); ++i) {
+    SceneSession& s = objects_[i]->session;
+    render::UniformHook hook;
+    if (s.shaders().state() != ProgramState::Fallback) {
+      const UniformTable& table = s.shaders().uniforms();
+      hook = [&table](const gl::Program& p) { table.apply(p); };
+    }
+    out.push_back({s.shaders().program(), s.mesh(objects_[i]->mesh), s.textures(), modelAt(i, time),
+                   frame ? *frame : s.shaders().nextFrame(), std::move(hook)});
+  }
+  return out;
+}
+
 std::vector<std::string> SceneObjects::buildFailures() const {
   std::vector<std::string> out;
   for (const auto& object : objects_) {

@@ -5,6 +5,7 @@
 // scene's environment images and its camera and light.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include "base/result.h"
 #include "live/scene_session.h"
+#include "render/scene_renderer.h"
 #include "scene/scene_file.h"
 
 namespace ps::live {
@@ -59,6 +61,15 @@ class SceneObjects {
   // (render/water_waves.h: the surface water.vert draws). An object named
   // to float on one whose shaders have no waves stays where it is.
   glm::mat4 modelAt(std::size_t i, float time) const;
+
+  // The draws of every object after the first (the first is the frame's
+  // own, render::FrameInputs), each with its mesh, textures, model matrix at
+  // `time` and its table's values (none for the fallback program, which has
+  // none of them). `frame` is the contract's frame for all of them (an
+  // export's index); unset, each object counts its own program's frames
+  // (ShaderSession::nextFrame, which the window's draws advance). The draws
+  // refer to the sessions: they must not outlive them.
+  std::vector<render::ObjectDraw> drawsAfterFirst(float time, std::optional<int> frame = std::nullopt) const;
 
   // The objects whose latest build failed, one line each with its report.
   std::vector<std::string> buildFailures() const;

@@ -369,7 +369,9 @@ bool IdeApp::drawScene() {
   in.frame = first().shaders().nextFrame();
   in.mouse = shaderMouse_.value();
   in.model = firstModel();
-  const std::vector<render::ObjectDraw> more = moreObjectDraws();
+  // Each object counts its own program's frames (the contract's `frame`).
+  const std::vector<render::ObjectDraw> more =
+      objects_ != nullptr ? objects_->drawsAfterFirst(params_.time) : std::vector<render::ObjectDraw>{};
   in.more = more;
   return sceneView_.draw(in, userUniforms(), inputs, plan);
 }

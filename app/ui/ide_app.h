@@ -116,7 +116,6 @@ class IdeApp final : public platform::InputHandler {
   // The Mesh menu and `t` change the selected object's mesh.
   void syncObjectMesh();
   void refreshObjectRows();
-  std::vector<render::ObjectDraw> moreObjectDraws() const;
   glm::mat4 firstModel() const;
   void saveScene();
   // The scene file changed on disk: open it again, unless it holds what

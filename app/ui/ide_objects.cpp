@@ -94,25 +94,6 @@ void IdeApp::refreshObjectRows() {
 
 glm::mat4 IdeApp::firstModel() const { return objects_ == nullptr ? glm::mat4(1.0f) : objects_->modelAt(0, params_.time); }
 
-std::vector<render::ObjectDraw> IdeApp::moreObjectDraws() const {
-  std::vector<render::ObjectDraw> out;
-  if (objects_ == nullptr) return out;
-  const auto& objects = objects_->objects();
-  for (std::size_t i = 1; i < objects.size(); ++i) {
-    live::SceneSession& s = objects[i]->session;
-    // The fallback program has none of the object's uniforms to set.
-    render::UniformHook hook;
-    if (s.shaders().state() != live::ProgramState::Fallback) {
-      const live::UniformTable& table = s.shaders().uniforms();
-      hook = [&table](const gl::Program& p) { table.apply(p); };
-    }
-    // Each object counts the frames of its own program (the contract's `frame`).
-    out.push_back({s.shaders().program(), s.mesh(objects[i]->mesh), s.textures(), objects_->modelAt(i, params_.time),
-                   s.shaders().nextFrame(), std::move(hook)});
-  }
-  return out;
-}
-
 std::vector<std::filesystem::path> exampleScenes() {
   // The first data folder that has scenes: the source tree's, or the
   // installed share folder (cli::defaultDataDirs).

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,23 @@ std::string solid(const char* rgb) {
   return std::string("#version 330 core\nout vec4 fragColor;\nvoid main() { fragColor = vec4(") + rgb + ", 1); }\n";
 }
 
+// The scene's objects, with the shipped probe and normal map where the scene
+// names none, and the scene's values applied; nullopt, with a failure
+// recorded, when they do not load or a value does not apply.
+std::optional<live::SceneObjects> loadObjects(const scene::SceneFile& scene) {
+  live::SceneConfig shared;
+  shared.files.lightProbe = test::sourcePath("images/lightprobe.jpg");
+  shared.files.normalMap = test::sourcePath("images/normalmap.png");
+  auto objects = live::SceneObjects::load(scene, shared, io::loadImage);
+  if (!objects) {
+    ADD_FAILURE() << objects.error();
+    return std::nullopt;
+  }
+  const auto problems = objects->applySceneValues();
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  return std::move(*objects);
+}
+
 class SceneObjectsTest : public test::GlTest {
  protected:
   void SetUp() override {
@@ -53,13 +71,8 @@ class SceneObjectsTest : public test::GlTest {
       ]})";
     auto scene = scene::parseSceneFile(text, dir_ / "scene.json");
     ASSERT_TRUE(scene) << scene.error();
-    live::SceneConfig shared;
-    shared.files.lightProbe = test::sourcePath("images/lightprobe.jpg");
-    shared.files.normalMap = test::sourcePath("images/normalmap.png");
-    auto objects = live::SceneObjects::load(*scene, shared, io::loadImage);
-    ASSERT_TRUE(objects) << objects.error();
-    objects_.emplace(std::move(*objects));
-    EXPECT_TRUE(objects_->applySceneValues().empty());
+    objects_ = loadObjects(*scene);
+    ASSERT_TRUE(objects_.has_value());
     camera_ = render::OrbitCamera(scene::cameraPose(scene->camera));
   }
   void TearDown() override {
@@ -144,12 +157,8 @@ TEST(SceneFloating, AFloatingObjectRidesTheWavesOfItsWatersValues) {
     ]})";
   auto scene = scene::parseSceneFile(text, dir / "scene.json");
   ASSERT_TRUE(scene) << scene.error();
-  live::SceneConfig shared;
-  shared.files.lightProbe = test::sourcePath("images/lightprobe.jpg");
-  shared.files.normalMap = test::sourcePath("images/normalmap.png");
-  auto objects = live::SceneObjects::load(*scene, shared, io::loadImage);
-  ASSERT_TRUE(objects) << objects.error();
-  EXPECT_TRUE(objects->applySceneValues().empty());
+  auto objects = loadObjects(*scene);
+  ASSERT_TRUE(objects.has_value());
 
   const render::WaterSettings sea{0.1, 3.0, 0.0, 10.0, 0.7};
   double lowest = 1e9, highest = -1e9;
@@ -185,12 +194,8 @@ TEST(SceneSaving, TheSceneAsItIsNowReadsBackToTheSameValues) {
   const fs::path path = test::sourcePath("scenes/materials.json");
   auto file = scene::loadSceneFile(path);
   ASSERT_TRUE(file) << file.error();
-  live::SceneConfig shared;
-  shared.files.lightProbe = test::sourcePath("images/lightprobe.jpg");
-  shared.files.normalMap = test::sourcePath("images/normalmap.png");
-  auto objects = live::SceneObjects::load(*file, shared, io::loadImage);
-  ASSERT_TRUE(objects) << objects.error();
-  EXPECT_TRUE(objects->applySceneValues().empty());
+  auto objects = loadObjects(*file);
+  ASSERT_TRUE(objects.has_value());
   auto& blue = objects->objects()[1]->session.shaders().uniforms();
   ASSERT_TRUE(blue.set("shininess", {7.0}));
   ASSERT_TRUE(blue.set("lightDiffuse", {0.5, 0.5, 0.5}));  // this object's own light colour
@@ -209,9 +214,8 @@ TEST(SceneSaving, TheSceneAsItIsNowReadsBackToTheSameValues) {
   EXPECT_EQ(back->objects[1].fragment, file->objects[1].fragment);
   EXPECT_EQ(back->objects[1].uniforms.find("lightPosition"), std::string::npos) << back->objects[1].uniforms;
 
-  auto again = live::SceneObjects::load(*back, shared, io::loadImage);
-  ASSERT_TRUE(again) << again.error();
-  EXPECT_TRUE(again->applySceneValues().empty());
+  auto again = loadObjects(*back);
+  ASSERT_TRUE(again.has_value());
   const auto value = [&](std::size_t i, const char* name) {
     const live::UniformEntry* e = again->objects()[i]->session.shaders().uniforms().find(name);
     return e == nullptr ? std::vector<double>{} : e->value;
