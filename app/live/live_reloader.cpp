@@ -68,9 +68,12 @@ ReloadStep LiveReloader::pollFiles() {
   for (const auto& e : events) {
     if (!containsPath(step.changedFiles, e.path)) step.changedFiles.push_back(e.path);
     if (!e.exists && !containsPath(step.deletedFiles, e.path)) step.deletedFiles.push_back(e.path);
-    if (isShaderDependency(e.path) && (!firstShaderEvent || e.firstSeen < *firstShaderEvent)) {
-      firstShaderEvent = e.firstSeen;
-      trigger = e.path.string();
+    if (isShaderDependency(e.path)) {
+      if (!firstShaderEvent || e.firstSeen < *firstShaderEvent) {
+        firstShaderEvent = e.firstSeen;
+        trigger = e.path.string();
+      }
+      if (!step.shaderSaveEnded || e.lastSeen > *step.shaderSaveEnded) step.shaderSaveEnded = e.lastSeen;
     }
     for (TextureSlot slot : {TextureSlot::NormalMap, TextureSlot::LightProbe}) {
       if (!e.exists || !samePath(e.path, scene_.texturePath(slot))) continue;

@@ -4,7 +4,9 @@
 // an image in place, and keeps the watcher's set in step with the include
 // graph. The window, the reload benchmark and the headless reload test all go
 // through here, so they measure and test the same path.
+#include <chrono>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,9 @@ namespace ps::live {
 
 struct ReloadStep {
   bool shadersRebuilt = false;
+  // With shadersRebuilt from a file change: the latest WatchEvent::lastSeen
+  // of the shader changes it took in, when their saves had ended.
+  std::optional<std::chrono::steady_clock::time_point> shaderSaveEnded;
   std::vector<std::filesystem::path> changedFiles;     // every event's path, in order, deduplicated
   std::vector<std::filesystem::path> deletedFiles;     // watched files that are gone
   // An image that failed to reload (old one kept), and those read again.

@@ -34,13 +34,17 @@ struct WatchEvent {
   // The first raw file-system event (or poll) of this change, so the app can
   // measure save-to-picture latency, debounce included.
   std::chrono::steady_clock::time_point firstSeen;
+  // The last raw event before the file was read: when the save ended (its
+  // close or rename). From firstSeen to here is the writer's own time.
+  std::chrono::steady_clock::time_point lastSeen;
 };
 
 enum class WatchMode { Inotify, Polling };
 
 struct WatcherOptions {
   // Quiet time after the last raw event before the file is read: coalesces
-  // truncate-then-write-in-pieces and rename dances into one event.
+  // truncate-then-write-in-pieces and rename dances into one event. After a
+  // close or rename that ends a save it is 1 ms (watched_file.h).
   std::chrono::milliseconds debounce{8};
   // The burst rule of watched_file.h (a change soon after the last event
   // waits longer, so a script's 50 writes give one event). False: every

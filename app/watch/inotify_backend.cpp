@@ -90,7 +90,10 @@ void InotifyBackend::decode(const char* buffer, std::size_t length, std::vector<
     } else if (header.len > 0) {
       const auto found = dirsOfWd_.find(header.wd);
       if (found == dirsOfWd_.end()) continue;
-      const auto kind = (header.mask & IN_MODIFY) ? DirectoryEvent::Kind::EntryWritten : DirectoryEvent::Kind::Entry;
+      using Kind = DirectoryEvent::Kind;
+      const Kind kind = (header.mask & IN_MODIFY)                        ? Kind::EntryWritten
+                        : (header.mask & (IN_CLOSE_WRITE | IN_MOVED_TO)) ? Kind::EntryCompleted
+                                                                         : Kind::Entry;
       for (const auto& dir : found->second) out.push_back({kind, dir / std::string(name)});
     }
   }

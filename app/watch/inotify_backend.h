@@ -16,8 +16,9 @@ namespace ps::live {
 
 struct DirectoryEvent {
   enum class Kind {
-    Entry,          // `path` (a directory entry) was closed after writing, created, moved, deleted, chmod-ed
-    EntryWritten,   // `path` was written to by a process that still has it open (IN_MODIFY)
+    Entry,           // `path` (a directory entry) was created, moved away, deleted or chmod-ed
+    EntryCompleted,  // `path` was closed after writing (IN_CLOSE_WRITE) or renamed into place (IN_MOVED_TO)
+    EntryWritten,    // `path` was written to by a process that still has it open (IN_MODIFY)
     DirectoryGone,  // `path` is a watched directory that was deleted or moved away
     Overflow,       // the kernel dropped events; anything may have changed
   };

@@ -15,6 +15,7 @@ constexpr int kBurstQuietFactor = 8;
 constexpr auto kMaxBurstQuiet = 250ms;
 constexpr auto kOpenWriterQuiet = 100ms;
 constexpr auto kTransientGrace = 50ms;
+constexpr auto kCompletedQuiet = 1ms;
 
 // The directory resolved, or as it is when it does not exist (yet).
 fs::path resolvedDirectory(const fs::path& dir) {
@@ -76,7 +77,9 @@ void WatchedFile::noteActivity(Clock::time_point now, Activity activity) {
     firstSeen_ = now;
   }
   lastActivity_ = now;
+  lastRaw_ = now;
   writerOpen_ = activity == Activity::Writing;
+  completed_ = activity == Activity::Completed;
   transient_ = false;  // it changed since: a later read must see it missing or empty afresh
 }
 
@@ -89,10 +92,13 @@ void WatchedFile::notePolled(const FileSnapshot& seen, Clock::time_point now) {
 }
 
 WatchedFile::Clock::time_point WatchedFile::deadline(std::chrono::milliseconds debounce, bool coalesceBursts) const {
-  std::chrono::milliseconds quiet = debounce;
+  std::chrono::milliseconds quiet = completed_ ? std::min(debounce, kCompletedQuiet) : debounce;
   if (coalesceBursts && lastEventAt_ && firstSeen_ - *lastEventAt_ < kBurstWindow) {
-    for (int i = 0; i < burstLevel_ && quiet < kMaxBurstQuiet; ++i) quiet *= kBurstQuietFactor;
-    quiet = std::max(debounce, std::min<std::chrono::milliseconds>(quiet, kMaxBurstQuiet));
+    // From the whole debounce even after a close: a second save this soon
+    // is a script's or a formatter's, and more may follow.
+    std::chrono::milliseconds burst = debounce;
+    for (int i = 0; i < burstLevel_ && burst < kMaxBurstQuiet; ++i) burst *= kBurstQuietFactor;
+    quiet = std::max(debounce, std::min<std::chrono::milliseconds>(burst, kMaxBurstQuiet));
   }
   if (writerOpen_) quiet = std::max<std::chrono::milliseconds>(quiet, kOpenWriterQuiet);
   const Clock::time_point quietEnds = lastActivity_ + quiet;
@@ -117,6 +123,7 @@ std::optional<WatchEvent> WatchedFile::settle(const FileSnapshot& seen, Clock::t
   }
   pending_ = false;
   writerOpen_ = false;
+  completed_ = false;
   transient_ = false;
   probe_.reset();
   if (seen.kind == FileSnapshot::Kind::Unreadable || seen.sameContent(reported_)) return std::nullopt;
@@ -128,7 +135,7 @@ std::optional<WatchEvent> WatchedFile::report(const FileSnapshot& seen, Clock::t
   burstLevel_ = inBurst ? burstLevel_ + 1 : 1;
   lastEventAt_ = now;
   reported_ = seen;
-  return WatchEvent{given_, seen.exists(), seen.exists() ? seen.hash : 0, firstSeen_};
+  return WatchEvent{given_, seen.exists(), seen.exists() ? seen.hash : 0, firstSeen_, lastRaw_};
 }
 
 }  // namespace ps::live

@@ -7,6 +7,11 @@
 // - `debounce` of quiet after the last raw event: an editor's save is several
 //   events (truncate, writes, close; or create, write, rename); reading after
 //   the first would see half a file.
+// - Only 1 ms of quiet (or `debounce`, if shorter) when that last event ends a
+//   save: a close after writing or a rename into place. The file is whole
+//   then, and the rest of the same save (a chmod, the editor's backup copy)
+//   comes within microseconds; a full debounce would only delay every save.
+//   A script's second write right after its first close is the burst rule's.
 // - While a writer has the file open (its last event was a write, not a
 //   close, rename, create or delete), the quiet is at least 100 ms: a writer
 //   that truncated and was then descheduled for a moment must not have its
@@ -42,8 +47,9 @@ class WatchedFile {
 
   // What a raw event says about the file.
   enum class Activity {
-    Changed,  // closed after writing, renamed, created, deleted, chmod-ed
-    Writing,  // written to by a process that has not closed it yet (IN_MODIFY)
+    Changed,    // created, moved away, deleted, chmod-ed, or seen changed by a poll
+    Completed,  // closed after writing, or renamed into place: a save ended
+    Writing,    // written to by a process that has not closed it yet (IN_MODIFY)
   };
 
   // `absolute` is the path made absolute but not normalized: "link/.." must
@@ -98,11 +104,13 @@ class WatchedFile {
 
   bool pending_ = false;
   bool writerOpen_ = false;  // the last raw event was a write, not a close
+  bool completed_ = false;   // the last raw event ended a save (Activity::Completed)
   // A read saw it missing or empty (at transientSince_): look again after the grace time.
   bool transient_ = false;
   Clock::time_point transientSince_{};
   Clock::time_point firstSeen_{};
   Clock::time_point lastActivity_{};
+  Clock::time_point lastRaw_{};  // the last raw event; lastActivity_ also moves when a read is retried
   std::optional<Clock::time_point> lastEventAt_;
   int burstLevel_ = 0;  // events in a row, each within the burst window of the one before
   std::optional<FileSnapshot> probe_;  // polling: the previous read, to agree with

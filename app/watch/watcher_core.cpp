@@ -119,12 +119,13 @@ void WatcherCore::readInotify(Clock::time_point now) {
   if (mode_ != WatchMode::Inotify) return;
   using Kind = DirectoryEvent::Kind;
   for (const auto& event : inotify_.drain()) {
-    const auto activity = event.kind == Kind::EntryWritten ? WatchedFile::Activity::Writing
-                                                           : WatchedFile::Activity::Changed;
+    const auto activity = event.kind == Kind::EntryWritten     ? WatchedFile::Activity::Writing
+                          : event.kind == Kind::EntryCompleted ? WatchedFile::Activity::Completed
+                                                               : WatchedFile::Activity::Changed;
     for (auto& entry : files_) {
       const bool concerns = event.kind == Kind::Overflow ||
                             (event.kind == Kind::DirectoryGone && entry.file.inDirectory(event.path)) ||
-                            ((event.kind == Kind::Entry || event.kind == Kind::EntryWritten) &&
+                            (event.kind != Kind::Overflow && event.kind != Kind::DirectoryGone &&
                              entry.file.matches(event.path));
       if (concerns) entry.file.noteActivity(now, activity);
     }

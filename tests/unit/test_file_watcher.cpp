@@ -226,6 +226,31 @@ TEST(FileWatcherDebounce, AnOpenWriterGetsTheLongerQuietUntilItCloses) {
   EXPECT_EQ(file.deadline(8ms), t0 + 13ms);
 }
 
+// A close after writing or a rename into place ends a save: 1 ms of quiet,
+// not the debounce. A create or delete is not the end of one.
+TEST(FileWatcherDebounce, TheEndOfASaveIsReadAfterOneMillisecond) {
+  WatchedFile file = watchedWith(readable("a"));
+  file.noteActivity(t0, WatchedFile::Activity::Writing);
+  file.noteActivity(t0 + 4ms, WatchedFile::Activity::Completed);
+  EXPECT_EQ(file.deadline(8ms), t0 + 5ms);
+  EXPECT_EQ(file.deadline(0ms), t0 + 4ms) << "a shorter debounce stays shorter";
+  const auto event = file.settle(readable("b"), t0 + 5ms);
+  ASSERT_TRUE(event.has_value());
+  EXPECT_EQ(event->firstSeen, t0);
+  EXPECT_EQ(event->lastSeen, t0 + 4ms) << "the save's end, which the reload benchmark measures from";
+
+  file.noteActivity(t0 + 400ms, WatchedFile::Activity::Changed);  // created: the writes are still to come
+  EXPECT_EQ(file.deadline(8ms), t0 + 408ms);
+}
+
+TEST(FileWatcherDebounce, ASaveSoonAfterTheLastStillWaitsTheBurstQuiet) {
+  WatchedFile file = watchedWith(readable("a"));
+  file.noteActivity(t0, WatchedFile::Activity::Completed);
+  ASSERT_TRUE(file.settle(readable("b"), t0 + 1ms).has_value());
+  file.noteActivity(t0 + 20ms, WatchedFile::Activity::Completed);  // a script's second write
+  EXPECT_EQ(file.deadline(8ms), t0 + 20ms + 64ms) << "8 times the debounce, as before";
+}
+
 TEST(FileWatcherDebounce, ReadCaughtChangingIsReadAgain) {
   WatchedFile file = watchedWith(readable("a"));
   file.noteActivity(t0);
