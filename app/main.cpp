@@ -11,14 +11,10 @@
 #include "commands/image_commands.h"
 #include "commands/render_command.h"
 #include "io/image_io.h"
+#include "shader/shader_cache.h"
 #include "ui/window_command.h"
 
 int main(int argc, char** argv) {
-  // Mesa's on-disk shader cache hands back a cached binary without the
-  // compiler's warnings, so a shader would warn once and then never again. A
-  // shader tool must show the driver's words every time; a user who prefers
-  // the cache can still set the variable themselves.
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
   const auto parsed = ps::cli::parseCommandLine(argc, argv);
   if (!parsed.command) {
     std::cout << parsed.output;
@@ -28,14 +24,18 @@ int main(int argc, char** argv) {
   return std::visit(
       [](const auto& options) {
         using T = std::decay_t<decltype(options)>;
-        if constexpr (std::is_same_v<T, ps::cli::RenderOptions>) return ps::commands::runRender(options);
+        // The two that build the user's shaders keep the driver's logs, so
+        // that Mesa's shader cache can be on (shader/shader_cache.h).
+        if constexpr (std::is_same_v<T, ps::cli::RenderOptions>)
+          return ps::commands::runRender(options, ps::live::setUpShaderCache());
         if constexpr (std::is_same_v<T, ps::cli::ProbeOptions>) return ps::commands::runProbe(options);
         if constexpr (std::is_same_v<T, ps::cli::NormalMapOptions>) return ps::commands::runNormalMap(options);
         if constexpr (std::is_same_v<T, ps::cli::BenchReloadOptions>)
           return ps::bench::runBenchReload(options, ps::io::loadImage);
         if constexpr (std::is_same_v<T, ps::cli::BenchStartupOptions>) return ps::bench::runBenchStartup(options);
         if constexpr (std::is_same_v<T, ps::cli::BenchFramesOptions>) return ps::bench::runBenchFrames(options);
-        if constexpr (std::is_same_v<T, ps::cli::WindowOptions>) return ps::ui::runWindow(options);
+        if constexpr (std::is_same_v<T, ps::cli::WindowOptions>)
+          return ps::ui::runWindow(options, ps::live::setUpShaderCache());
       },
       *parsed.command);
 }

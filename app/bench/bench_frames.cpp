@@ -14,6 +14,7 @@
 #include "live/mesh_file.h"
 #include "live/scene_session.h"
 #include "platform/egl_context.h"
+#include "shader/shader_cache.h"
 #include "render/plane.h"
 #include "render/scene_renderer.h"
 #include "render/shapes.h"
@@ -158,6 +159,9 @@ std::optional<Exit> report(const cli::BenchFramesOptions& options, const FramesR
 }  // namespace
 
 int runBenchFrames(const cli::BenchFramesOptions& options) {
+  // Each draw is warmed up before it is timed; a cache would only make the
+  // warm-up of ours and the floor's differ.
+  live::turnShaderCacheOff();
   auto context = platform::EglContext::create();
   if (!context) {
     std::cerr << kMe << context.error() << "\n";

@@ -22,8 +22,6 @@
 #include "cli/options.h"
 
 int main(int argc, char** argv) {
-  // As in the program: Mesa's shader cache would hide compile work.
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
   std::vector<const char*> args{"ProgrammableShading", "bench"};
   int first = 1;
   if (argc > 1 && (std::strcmp(argv[1], "frames") == 0 || std::strcmp(argv[1], "reload") == 0)) {

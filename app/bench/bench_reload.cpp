@@ -25,17 +25,9 @@ namespace fs = std::filesystem;
 
 constexpr const char* kMe = "ProgrammableShading bench reload: ";
 
-// The watcher's debounce: the quiet after a file's last raw event before it
-// is read. Every millisecond of it is in the overhead, because latency starts
-// at the first raw event. It only has to coalesce the events of one save that
-// arrive after the file is complete again (close, rename, create), which come
-// microseconds apart; the watcher's other rules already keep half-written
-// files out whatever the debounce (100 ms while a writer holds the file open,
-// 50 ms of grace for a missing or empty file, a re-check of inotify after each
-// read, the burst escalation). 2 ms coalesces all four styles into one
-// rebuild per save here (the run reports any split save as "extra"), while
-// the app's default of 8 ms costs 6 ms more on every save.
-constexpr std::chrono::milliseconds kDebounce{2};
+// The watcher as the window has it: its default debounce, which a save's
+// close or rename cuts to 1 ms (watch/watched_file.h).
+const std::chrono::milliseconds kDebounce = live::WatcherOptions{}.debounce;
 // Multisampling and tessellation as the window draws (its defaults).
 const int kSamples = cli::WindowOptions{}.samples;
 const int kPlaneQuads = cli::WindowOptions{}.planeQuads;
@@ -73,6 +65,18 @@ Result<live::SceneFiles> copyShaders(const live::SceneFiles& shipped, const fs::
   return files;
 }
 
+// Mesa's cache (and NVIDIA's, which has its own variable) in `dir`: what
+// the report says of it.
+std::string useFreshShaderCache(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir / "nvidia-cache", ec);
+  setenv("MESA_SHADER_CACHE_DISABLE", "false", 1);
+  setenv("MESA_SHADER_CACHE_DIR", (dir / "mesa-cache").c_str(), 1);
+  setenv("__GL_SHADER_DISK_CACHE", "1", 1);
+  setenv("__GL_SHADER_DISK_CACHE_PATH", (dir / "nvidia-cache").c_str(), 1);
+  return "on, empty at the start (" + dir.string() + ")";
+}
+
 std::string writeProblem(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
@@ -82,7 +86,7 @@ std::string writeProblem(const std::string& path, const std::string& text) {
 }
 
 RunDescription describeRun(const cli::BenchReloadOptions& options, const live::FileWatcher& watcher,
-                           const platform::EglContext& context) {
+                           const platform::EglContext& context, const std::string& shaderCache) {
   RunDescription run;
   run.saves = options.saves;
   run.width = options.size.width;
@@ -98,12 +102,14 @@ RunDescription describeRun(const cli::BenchReloadOptions& options, const live::F
   run.glVersion = context.info().version;
   run.glPlatform = context.platform();
   run.betweenSavesMs = ms(kBetweenSaves);
+  run.shaderCache = shaderCache;
   return run;
 }
 
 // Measures every save style, then reports. The scene is loaded and builds.
 int measureAndReport(const cli::BenchReloadOptions& options, live::SceneSession& scene, const std::string& baseText,
-                     const render::RenderTarget& target, const platform::EglContext& context) {
+                     const render::RenderTarget& target, const platform::EglContext& context,
+                     const std::string& shaderCache) {
   // The signal outlives the watcher, whose thread calls it.
   WakeSignal wake;
   live::WatcherOptions watcherOptions;
@@ -117,13 +123,14 @@ int measureAndReport(const cli::BenchReloadOptions& options, live::SceneSession&
   // The first frames JIT the program and fill caches; they are not measured.
   for (int i = 0; i < 3; ++i) bench.drawAndFinish();
 
-  RunDescription run = describeRun(options, watcher, context);
+  RunDescription run = describeRun(options, watcher, context, shaderCache);
   run.loadBefore = loadAverage();
   StyleRun styleRun{SaveStyle::InPlace, scene.files().fragment, baseText, std::random_device{}(), options.saves,
                     kSaveTimeout + 2 * std::chrono::milliseconds(options.pollMs.value_or(0))};
   std::vector<StyleResult> results;
-  std::cerr << "bench reload: " << options.saves << " saves x 4 styles, at least "
-            << int(std::lround(4.0 * options.saves * (ms(kBetweenSaves) + 20.0) / 1000.0)) << " s\n";
+  const double styles = double(std::size(kStyles));
+  std::cerr << "bench reload: " << options.saves << " saves x " << std::size(kStyles) << " styles, at least "
+            << int(std::lround(styles * options.saves * (ms(kBetweenSaves) + 20.0) / 1000.0)) << " s\n";
   for (SaveStyle style : kStyles) {
     styleRun.style = style;
     auto result = measureStyle(bench, styleRun);
@@ -166,15 +173,19 @@ int runBenchReload(const cli::BenchReloadOptions& options, const live::ImageLoad
     std::cerr << kMe << shipped.error() << "\n";
     return cli::kExitInput;
   }
-  auto context = platform::EglContext::create();
-  if (!context) {
-    std::cerr << kMe << context.error() << "\n";
-    return cli::kExitEnvironment;
-  }
   auto dir = ScratchDir::create();
   if (!dir) {
     std::cerr << kMe << dir.error() << "\n";
     return cli::kExitInput;
+  }
+  // Before the context: the driver's cache is on, as in the window, but
+  // empty at the start, so only the undo saves can find their text in it.
+  const std::string shaderCache = useFreshShaderCache(dir->path());
+  live::DriverLogMemory driverLogs(dir->path() / "driver-logs");
+  auto context = platform::EglContext::create();
+  if (!context) {
+    std::cerr << kMe << context.error() << "\n";
+    return cli::kExitEnvironment;
   }
   auto files = copyShaders(*shipped, dir->path());
   if (!files) {
@@ -186,7 +197,7 @@ int runBenchReload(const cli::BenchReloadOptions& options, const live::ImageLoad
     std::cerr << kMe << baseText.error() << "\n";
     return cli::kExitInput;
   }
-  auto scene = live::SceneSession::load({*files, kPlaneQuads}, loadImage);
+  auto scene = live::SceneSession::load({.files = *files, .planeQuads = kPlaneQuads, .driverLogs = &driverLogs}, loadImage);
   if (!scene) {
     std::cerr << kMe << scene.error() << "\n";
     return cli::kExitInput;
@@ -200,7 +211,7 @@ int runBenchReload(const cli::BenchReloadOptions& options, const live::ImageLoad
     std::cerr << kMe << target.error() << "\n";
     return cli::kExitInput;
   }
-  return measureAndReport(options, *scene, *baseText, *target, *context);
+  return measureAndReport(options, *scene, *baseText, *target, *context, shaderCache);
 }
 
 }  // namespace ps::bench

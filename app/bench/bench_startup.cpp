@@ -13,6 +13,7 @@
 #include "bench/scratch_dir.h"
 #include "cli/data_paths.h"
 #include "cli/exit_codes.h"
+#include "shader/shader_cache.h"
 
 namespace ps::bench {
 
@@ -144,6 +145,8 @@ nlohmann::json report(const std::vector<Pair>& measured) {
 }  // namespace
 
 int runBenchStartup(const cli::BenchStartupOptions& options) {
+  // The runs inherit it: every start compiles its shaders, as the floor's do.
+  live::turnShaderCacheOff();
   auto scratch = ScratchDir::create();
   if (!scratch) {
     std::cerr << kMe << scratch.error() << "\n";

@@ -49,6 +49,8 @@ std::optional<Sample> ReloadBench::awaitRebuild(Clock::time_point until, Clock::
       s.watcher = s.latency - ms(presented - pollStart);
       s.reloadRest = ms(pollEnd - pollStart) - s.compileLink;
       s.saveToFrame = ms(presented - saveStart);
+      s.ours = s.watcher + s.reloadRest;
+      s.oursAfterSave = ms(pollStart - step.shaderSaveEnded.value_or(pollStart)) + s.reloadRest;
       s.nextFrame = drawAndFinish();
       return s;
     }
@@ -70,8 +72,20 @@ Result<StyleResult> measureStyle(ReloadBench& bench, const StyleRun& run) {
   auto noteFirst = [&result](int save, const std::string& what) {
     if (result.firstFailure.empty()) result.firstFailure = "save " + std::to_string(save) + ": " + what;
   };
-  for (int i = 0; i < run.saves; ++i) {
-    const std::string text = savedText(run.baseText, run.run, run.style, i);
+  // An undo returns to a text built before: the two it alternates between
+  // are each built once, unmeasured.
+  const int unmeasured = run.style == SaveStyle::Undo ? 2 : 0;
+  for (int i = -unmeasured; i < run.saves; ++i) {
+    const std::string text = savedText(run.baseText, run.run, run.style, i + unmeasured);
+    if (i < 0) {
+      const auto start = Clock::now();
+      if (auto saved = save(run.style, run.file, text); !saved) return Error{saved.error()};
+      (void)bench.awaitRebuild(start + run.saveTimeout, start);
+      const auto gapEnd = Clock::now() + kBetweenSaves;
+      while (bench.awaitRebuild(gapEnd, gapEnd)) {
+      }
+      continue;
+    }
     const auto saveStart = Clock::now();
     if (auto saved = save(run.style, run.file, text); !saved) return Error{saved.error()};
     auto sample = bench.awaitRebuild(saveStart + run.saveTimeout, saveStart);

@@ -31,7 +31,9 @@ constexpr Metric kMetrics[] = {{"latency_ms", &Sample::latency},
                                {"overhead_reload_rest_ms", &Sample::reloadRest},
                                {"overhead_first_frame_ms", &Sample::frame},
                                {"next_frame_ms", &Sample::nextFrame},
-                               {"save_to_frame_ms", &Sample::saveToFrame}};
+                               {"save_to_frame_ms", &Sample::saveToFrame},
+                               {"ours_ms", &Sample::ours},
+                               {"ours_after_save_ms", &Sample::oursAfterSave}};
 
 // A style's results, or all styles' together.
 struct Row {
@@ -57,8 +59,8 @@ std::string cell(const Stats& s) {
 std::string tableRow(const Row& r) {
   std::ostringstream row;
   row << "| " << r.label << " | " << r.saves << " | " << r.timeouts << " | " << r.failed << " / " << r.extra << " | ";
-  for (double Sample::*field : {&Sample::latency, &Sample::compileLink, &Sample::overhead, &Sample::watcher,
-                                &Sample::frame, &Sample::nextFrame, &Sample::saveToFrame})
+  for (double Sample::*field : {&Sample::latency, &Sample::compileLink, &Sample::ours, &Sample::oursAfterSave,
+                                &Sample::watcher, &Sample::frame, &Sample::nextFrame, &Sample::saveToFrame})
     row << cell(statsOf(r.samples, field)) << " |" << (field == &Sample::saveToFrame ? "\n" : " ");
   return row.str();
 }
@@ -75,16 +77,19 @@ std::string tableHead(const RunDescription& run) {
   head << "reload latency: " << run.saves << " saves per style, frame " << run.width << "x" << run.height << " with "
        << run.samples << "x MSAA, plane of " << run.planeQuads << "x" << run.planeQuads << " quads\n";
   head << "watcher: " << run.watcherDescription << ", debounce " << run.debounce.count() << " ms\n";
+  head << "driver's shader cache: " << run.shaderCache << "\n";
   head << "GL renderer: " << run.glRenderer << " (OpenGL " << run.glVersion << ", " << run.glPlatform << ")\n";
   head << "CPU: " << std::thread::hardware_concurrency() << " threads, load average " << describeLoad(run.loadBefore)
        << " before, " << describeLoad(run.loadAfter) << " after\n";
-  head << "all times in ms, p50 / p99 (nearest rank); overhead = latency - compile+link, of which 'watcher' is\n"
-          "first file event -> the poll that rebuilt, and 'first frame' is drawing + glFinish of the frame after;\n"
-          "'next frame' is the frame after that, with no new program; 'save -> frame' starts when the save\n"
+  head << "all times in ms, p50 / p99 (nearest rank). 'ours' is the file's first raw event -> a linked program,\n"
+          "less the driver's compile+link: 'watcher' (first event -> the poll that rebuilt) plus reading and\n"
+          "expanding the files; 'ours after save' starts at the save's last raw event (its close or rename)\n"
+          "instead. 'first frame' is drawing + glFinish of the frame after (the driver's work: llvmpipe compiles\n"
+          "there), 'next frame' the frame after that, with no new program; 'save -> frame' starts when the save\n"
           "starts (so it includes the writer's own time and, when polling, the wait for the next poll)\n\n";
-  head << "| save style | saves | timeouts | failed / extra builds | latency | compile+link | overhead | "
+  head << "| save style | saves | timeouts | failed / extra builds | latency | compile+link | ours | ours after save | "
           "watcher | first frame | next frame | save -> frame |\n";
-  head << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  head << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   return head.str();
 }
 
@@ -101,6 +106,7 @@ Json runJson(const RunDescription& run) {
   j["gl"] = {{"renderer", run.glRenderer}, {"vendor", run.glVendor}, {"version", run.glVersion},
              {"platform", run.glPlatform}};
   j["between_saves_ms"] = run.betweenSavesMs;
+  j["shader_cache"] = run.shaderCache;
   j["cpu_threads"] = std::thread::hardware_concurrency();
   j["load_average"] = {{"before", run.loadBefore}, {"after", run.loadAfter}};
   return j;
@@ -128,15 +134,25 @@ Report makeReport(const RunDescription& run, const std::vector<StyleResult>& res
     extra += r.extraRebuilds;
   }
   const Row allRow{"all", "all", all, run.saves * int(results.size()), timeouts, failed, extra};
-  const Stats overheadAll = statsOf(all, &Sample::overhead);
-  const bool met = !all.empty() && overheadAll.p99 <= kTargetOverheadP99Ms;
+  // Met only if every style meets it; the figure shown is the worst style's.
+  bool met = !results.empty();
+  double worst = 0;
+  std::string worstStyle;
+  for (const auto& r : results) {
+    const double p99 = statsOf(r.samples, &Sample::oursAfterSave).p99;
+    met = met && !r.samples.empty() && p99 <= kTargetOursP99Ms;
+    if (p99 >= worst) {
+      worst = p99;
+      worstStyle = styleKey(r.style);
+    }
+  }
 
   std::string table = tableHead(run);
   for (const auto& row : rows) table += tableRow(row);
   table += tableRow(allRow);
-  char verdict[160];
-  std::snprintf(verdict, sizeof verdict, "\ntarget overhead p99 <= %.0f ms: %s (%.1f ms)\n", kTargetOverheadP99Ms,
-                met ? "met" : "missed", overheadAll.p99);
+  char verdict[200];
+  std::snprintf(verdict, sizeof verdict, "\ntarget: ours after save p99 <= %.0f ms in every style: %s (worst %.1f ms, %s)\n",
+                kTargetOursP99Ms, met ? "met" : "missed", worst, worstStyle.c_str());
   table += verdict;
   for (const auto& r : results)
     if (!r.firstFailure.empty()) table += std::string(styleKey(r.style)) + ": first problem: " + r.firstFailure + "\n";
@@ -145,7 +161,8 @@ Report makeReport(const RunDescription& run, const std::vector<StyleResult>& res
   j["styles"] = Json::array();
   for (const auto& row : rows) j["styles"].push_back(summary(row));
   j["all"] = summary(allRow);
-  j["target"] = {{"overhead_p99_ms", kTargetOverheadP99Ms}, {"met", met}};
+  j["target"] = {{"ours_after_save_p99_ms", kTargetOursP99Ms}, {"met", met}, {"worst_p99_ms", worst},
+                 {"worst_style", worstStyle}};
   return {table, j.dump(2) + "\n"};
 }
 

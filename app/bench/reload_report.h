@@ -21,9 +21,14 @@ struct RunDescription {
   std::string glRenderer, glVendor, glVersion, glPlatform;
   double betweenSavesMs = 0;
   std::vector<double> loadBefore, loadAfter;  // loadAverage(), empty when unknown
+  std::string shaderCache;  // where the driver's cache was, or "off"
 };
 
-inline constexpr double kTargetOverheadP99Ms = 5.0;
+// Issue 15's target: our share of a reload (the file event to a linked
+// program, less the driver's compile and link) at most this at p99, in
+// every save style. It is taken from the save's end (Sample::oursAfterSave):
+// a writer's own time between its first write and its close is not ours.
+inline constexpr double kTargetOursP99Ms = 5.0;
 
 // The 1-, 5- and 15-minute load averages: frames on llvmpipe share the CPU
 // cores with whatever else runs, so a figure means little without them.

@@ -17,6 +17,10 @@ struct Sample {
   double frame = 0;        // drawFrame + glFinish of the first frame after the rebuild
   double nextFrame = 0;    // the same for the frame after it (no new program)
   double saveToFrame = 0;  // the save call's start -> frame finished (includes a poll's wait)
+  // Ours, less the driver: watcher + reloadRest, from the first raw event,
+  // and from the save's end (its close or rename: ReloadStep::shaderSaveEnded).
+  double ours = 0;
+  double oursAfterSave = 0;
 };
 
 // One save style's run: the saves that reached the screen and those that did not.

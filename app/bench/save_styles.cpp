@@ -67,6 +67,7 @@ const char* styleKey(SaveStyle s) {
     case SaveStyle::Rename: return "rename";
     case SaveStyle::Pieces: return "pieces";
     case SaveStyle::Recreate: return "recreate";
+    case SaveStyle::Undo: return "undo";
   }
   return "?";
 }
@@ -77,6 +78,7 @@ const char* styleLabel(SaveStyle s) {
     case SaveStyle::Rename: return "temp file + rename";
     case SaveStyle::Pieces: return "truncate + 3 writes 2 ms apart";
     case SaveStyle::Recreate: return "delete + recreate";
+    case SaveStyle::Undo: return "undo: in place, back to a text seen before";
   }
   return "?";
 }
@@ -84,11 +86,12 @@ const char* styleLabel(SaveStyle s) {
 Status save(SaveStyle style, const fs::path& path, const std::string& text) {
   switch (style) {
     case SaveStyle::InPlace:
+    case SaveStyle::Undo:
     case SaveStyle::Pieces: {
       const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
       if (fd < 0) return fail(errnoText(path, "cannot open"));
-      return style == SaveStyle::InPlace ? writeAndClose(fd, path, text, 1, 0ms)
-                                         : writeAndClose(fd, path, text, 3, kPieceGap);
+      return style == SaveStyle::Pieces ? writeAndClose(fd, path, text, 3, kPieceGap)
+                                        : writeAndClose(fd, path, text, 1, 0ms);
     }
     case SaveStyle::Rename:
       return live::writeFileAtomically(path, text);
@@ -103,6 +106,7 @@ Status save(SaveStyle style, const fs::path& path, const std::string& text) {
 }
 
 std::string savedText(const std::string& base, std::uint32_t run, SaveStyle style, int save) {
+  if (style == SaveStyle::Undo) save %= 2;
   std::string text = base;
   const std::string stamp = "// bench reload: run " + std::to_string(run) + ", " + styleKey(style) + ", save " +
                             std::to_string(save) + "\n";

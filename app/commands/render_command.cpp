@@ -112,7 +112,7 @@ bool applySceneValues(live::SceneObjects& objects, const RenderJob& job) {
   return problems.empty();
 }
 
-int renderScene(const cli::RenderOptions& options, RenderJob& job) {
+int renderScene(const cli::RenderOptions& options, RenderJob& job, live::DriverLogMemory* driverLogs) {
   auto file = scene::loadSceneFile(job.sceneFile);
   if (!file) {
     say(file.error());
@@ -126,6 +126,7 @@ int renderScene(const cli::RenderOptions& options, RenderJob& job) {
   auto objects = live::SceneObjects::load(*file,
                                           {.files = job.files,
                                            .shaderReader = job.shaderReader,
+                                           .driverLogs = driverLogs,
                                            .textureDefaults = job.textureDefaults,
                                            .checkImage = io::checkImage},
                                           io::loadImage);
@@ -155,7 +156,10 @@ int renderScene(const cli::RenderOptions& options, RenderJob& job) {
 
 }  // namespace
 
-int runRender(const cli::RenderOptions& options) {
+int runRender(const cli::RenderOptions& options, const std::filesystem::path& driverLogs) {
+  std::optional<live::DriverLogMemory> logs;
+  if (!driverLogs.empty()) logs.emplace(driverLogs);
+  live::DriverLogMemory* const logsPtr = logs ? &*logs : nullptr;
   auto job = options.fromImage.empty() ? jobFromOptions(options) : jobFromImage(options);
   if (!job) {
     say(job.error());
@@ -166,7 +170,7 @@ int runRender(const cli::RenderOptions& options) {
     for (const auto& note : job->notes) say("using the " + note);
   if (!options.quiet && job->streams)
     for (const auto& note : job->streams->notes()) say(note);
-  if (!job->sceneFile.empty()) return renderScene(options, *job);
+  if (!job->sceneFile.empty()) return renderScene(options, *job, logsPtr);
   auto context = platform::EglContext::create();
   if (!context) {
     say(context.error());
@@ -176,6 +180,7 @@ int runRender(const cli::RenderOptions& options) {
       {.files = job->files,
        .planeQuads = job->scene.planeQuads,
        .shaderReader = job->shaderReader,
+       .driverLogs = logsPtr,
        .fitMesh = job->scene.fitMesh,
        .textureDefaults = job->textureDefaults,
        .checkImage = io::checkImage},

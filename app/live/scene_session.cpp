@@ -11,14 +11,16 @@
 
 namespace ps::live {
 
-SceneSession::SceneSession(SceneFiles files, TextureReaders readers, FileReader shaderReader)
+SceneSession::SceneSession(SceneFiles files, TextureReaders readers, FileReader shaderReader,
+                           DriverLogMemory* driverLogs)
     : files_(std::move(files)),
-      shaders_({files_.vertex, files_.fragment, std::move(shaderReader)}),
+      shaders_({files_.vertex, files_.fragment, std::move(shaderReader), {}, driverLogs}),
       textures_(readers),
       userTextures_(readers.load) {}
 
 Result<SceneSession> SceneSession::load(const SceneConfig& config, ImageLoader loadImage) {
-  SceneSession s(config.files, {std::move(loadImage), config.checkImage, config.streamTextures}, config.shaderReader);
+  SceneSession s(config.files, {std::move(loadImage), config.checkImage, config.streamTextures}, config.shaderReader,
+                 config.driverLogs);
   for (TextureSlot slot : {TextureSlot::NormalMap, TextureSlot::LightProbe}) {
     if (auto checked = s.textures_.checkAtStart(slot, s.texturePath(slot)); !checked) return Error{checked.error()};
   }

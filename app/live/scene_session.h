@@ -38,6 +38,7 @@ struct SceneConfig {
   SceneFiles files;
   int planeQuads = 256;
   FileReader shaderReader = {};  // empty: the usual one (ProgramSources::read)
+  DriverLogMemory* driverLogs = nullptr;  // ProgramSources::driverLogs
   bool fitMesh = true;  // the OBJ file (files.mesh) is centred and scaled to the plane's size
   // False: a texture slot starts empty instead of with its @texture default.
   // A render from an image's record binds exactly the images the record
@@ -130,7 +131,7 @@ class SceneSession {
  private:
   void refreshUserBindings();
 
-  SceneSession(SceneFiles files, TextureReaders readers, FileReader shaderReader);
+  SceneSession(SceneFiles files, TextureReaders readers, FileReader shaderReader, DriverLogMemory* driverLogs);
   std::array<std::filesystem::path, 2> texturePaths() const { return {files_.normalMap, files_.lightProbe}; }
   SceneFiles files_;
   ShaderSession shaders_;

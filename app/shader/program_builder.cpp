@@ -53,6 +53,35 @@ void addDependencies(std::vector<std::filesystem::path>& into, const std::vector
   }
 }
 
+// The driver's log of a compile or link that succeeded, through the memory
+// of driver logs when there is one (driver_log_memory.h): with Mesa's cache
+// on, a text it has seen compiles with an empty log.
+struct LogKeeper {
+  DriverLogMemory* memory = nullptr;
+  std::string driver;  // GL_RENDERER and GL_VERSION, when memory is set
+
+  std::string recall(std::string_view what, const std::vector<std::string>& texts, const std::string& fresh) const {
+    return memory ? memory->recall(DriverLogMemory::key(driver, what, texts), fresh) : fresh;
+  }
+};
+
+LogKeeper logKeeper(DriverLogMemory* memory) {
+  if (memory == nullptr) return {};
+  const auto text = [](GLenum name) {
+    const auto* s = reinterpret_cast<const char*>(glGetString(name));
+    return std::string(s ? s : "");
+  };
+  return {memory, text(GL_RENDERER) + "\n" + text(GL_VERSION)};
+}
+
+// A compile whose log goes through the keeper when it succeeds.
+gl::Shader::Compiled compileKept(GLenum stage, const std::vector<std::string>& text, const LogKeeper& logs,
+                                 std::string_view what) {
+  auto compiled = gl::Shader::compile(stage, text);
+  if (compiled.ok()) compiled.log = logs.recall(what, text, compiled.log);
+  return compiled;
+}
+
 // What the driver compiles: a fragment shader's gl_FragCoord counts from the
 // whole image's corner in the tiles of a large still (tile_origin.h).
 std::vector<std::string> stageText(GLenum stage, const ExpandedSource& source) {
@@ -63,7 +92,7 @@ std::vector<std::string> stageText(GLenum stage, const ExpandedSource& source) {
 // compiles; nullopt otherwise (with a note when a guard was asked for).
 // Its diagnostics are those of the text as the user wrote it.
 std::optional<gl::Shader> compileGuarded(GLenum stage, const ExpandedSource& source, const std::string& name,
-                                         const LoopGuardOptions& options, BuildOutcome& out) {
+                                         const LoopGuardOptions& options, const LogKeeper& logs, BuildOutcome& out) {
   LoopGuardOptions stageOptions = options;
   stageOptions.firstId = int(out.guardedLoops.size());
   const GuardedSource guarded = guardLoops(source, stageOptions);
@@ -73,7 +102,7 @@ std::optional<gl::Shader> compileGuarded(GLenum stage, const ExpandedSource& sou
   }
   ExpandedSource rewritten = source;
   rewritten.strings = guarded.strings;
-  auto compiled = gl::Shader::compile(stage, stageText(stage, rewritten));
+  auto compiled = compileKept(stage, stageText(stage, rewritten), logs, gl::stageName(stage));
   if (!compiled.ok()) {
     // Most often the user's own error; the unguarded build that follows
     // reports it exactly. The note matters only if that build succeeds.
@@ -88,7 +117,7 @@ std::optional<gl::Shader> compileGuarded(GLenum stage, const ExpandedSource& sou
   if (std::any_of(raw.begin(), raw.end(), [&](const Diagnostic& d) { return hasGuardOnLine(guarded, d.line); })) {
     // The driver's columns on a guarded line are not the user's; the text
     // as written says where (its program is not used).
-    log = gl::Shader::compile(stage, stageText(stage, source)).log;
+    log = compileKept(stage, stageText(stage, source), logs, gl::stageName(stage)).log;
   }
   for (auto& d : parseExpandedLog(log, source)) out.diagnostics.push_back(std::move(d));
   out.guardedLoops.insert(out.guardedLoops.end(), guarded.loops.begin(), guarded.loops.end());
@@ -98,7 +127,8 @@ std::optional<gl::Shader> compileGuarded(GLenum stage, const ExpandedSource& sou
 // Compiles one expanded stage, adding its diagnostics; a failed compile with
 // a log the parser could not place still yields one error naming the file.
 std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& source, const std::string& name,
-                                       BuildOutcome& out, const std::optional<LoopGuardOptions>& guard) {
+                                       BuildOutcome& out, const std::optional<LoopGuardOptions>& guard,
+                                       const LogKeeper& logs) {
   if (source.strings.empty()) {
     // An empty file: Mesa's only word for it is a syntax error at line 1.
     out.diagnostics.push_back({Severity::Error, name, 0, 0,
@@ -106,9 +136,9 @@ std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& sourc
     return std::nullopt;
   }
   if (guard) {
-    if (auto shader = compileGuarded(stage, source, name, *guard, out)) return shader;
+    if (auto shader = compileGuarded(stage, source, name, *guard, logs, out)) return shader;
   }
-  auto compiled = gl::Shader::compile(stage, stageText(stage, source));
+  auto compiled = compileKept(stage, stageText(stage, source), logs, gl::stageName(stage));
   if (!compiled.log.empty()) {
     out.rawLog += std::string(gl::stageName(stage)) + " shader " + name + ":\n" + compiled.log + "\n";
   }
@@ -129,9 +159,21 @@ std::optional<gl::Shader> compileStage(GLenum stage, const ExpandedSource& sourc
   return std::nullopt;
 }
 
+// The link's key: both stages' text as the user wrote it, whether a loop
+// guard rewrote it, and the captured varyings (the attribute locations are
+// always the contract's).
+std::vector<std::string> linkKeyTexts(const BuildOutcome& out, const gl::LinkOptions& extra) {
+  std::vector<std::string> texts;
+  for (const ExpandedSource& stage : out.expanded) texts.insert(texts.end(), stage.strings.begin(), stage.strings.end());
+  texts.push_back(out.guardedLoops.empty() ? "unguarded" : "guarded " + std::to_string(out.guardedLoops.size()));
+  texts.insert(texts.end(), extra.feedbackVaryings.begin(), extra.feedbackVaryings.end());
+  return texts;
+}
+
 void link(const gl::Shader& vertex, const gl::Shader& fragment, const std::string& pairName,
-          const gl::LinkOptions& extra, BuildOutcome& out) {
+          const gl::LinkOptions& extra, const LogKeeper& logs, BuildOutcome& out) {
   auto linked = gl::Program::link({&vertex, &fragment}, withContractAttributes(extra));
+  if (linked.ok()) linked.log = logs.recall("link", linkKeyTexts(out, extra), linked.log);
   if (!linked.log.empty()) out.rawLog += "link " + pairName + ":\n" + linked.log + "\n";
   for (auto& d : parseLinkLog(linked.log)) {
     // Link messages belong to the pair, not to one file.
@@ -157,14 +199,14 @@ using Expanded = Result<ExpandedSource>;
 // (what reflection scans), and its compiled shader; an #include that failed
 // is that stage's diagnostic instead.
 std::optional<gl::Shader> addStage(GLenum type, const Expanded& stage, const std::string& name, BuildOutcome& out,
-                                   const std::optional<LoopGuardOptions>& guard) {
+                                   const std::optional<LoopGuardOptions>& guard, const LogKeeper& logs) {
   if (!stage) {
     out.diagnostics.push_back(includeError(stage.error(), name));
     return std::nullopt;
   }
   addDependencies(out.dependencies, stage->dependencies);
   out.expanded.push_back(*stage);
-  std::optional<gl::Shader> shader = compileStage(type, *stage, name, out, guard);
+  std::optional<gl::Shader> shader = compileStage(type, *stage, name, out, guard, logs);
   // A compatibility-profile context keeps the state those built-ins read
   // (render/fixed_function.h feeds it); only a core one leaves them wrong.
   if (!gl::hasFixedFunctionState())
@@ -174,14 +216,15 @@ std::optional<gl::Shader> addStage(GLenum type, const Expanded& stage, const std
 
 BuildOutcome build(const Expanded& vertex, const std::string& vertexName, const Expanded& fragment,
                    const std::string& fragmentName, const gl::LinkOptions& extra,
-                   const std::optional<LoopGuardOptions>& guard = std::nullopt) {
+                   const std::optional<LoopGuardOptions>& guard = std::nullopt, DriverLogMemory* memory = nullptr) {
   BuildOutcome out;
   const auto start = std::chrono::steady_clock::now();
+  const LogKeeper logs = logKeeper(memory);
   // Both stages are tried even when one fails, so one build reports the
   // errors of both files.
-  const std::optional<gl::Shader> vs = addStage(GL_VERTEX_SHADER, vertex, vertexName, out, guard);
-  const std::optional<gl::Shader> fs = addStage(GL_FRAGMENT_SHADER, fragment, fragmentName, out, guard);
-  if (vs && fs) link(*vs, *fs, vertexName + " + " + fragmentName, extra, out);
+  const std::optional<gl::Shader> vs = addStage(GL_VERTEX_SHADER, vertex, vertexName, out, guard, logs);
+  const std::optional<gl::Shader> fs = addStage(GL_FRAGMENT_SHADER, fragment, fragmentName, out, guard, logs);
+  if (vs && fs) link(*vs, *fs, vertexName + " + " + fragmentName, extra, logs, out);
   for (const std::string& note : out.guardNotes) out.diagnostics.push_back({Severity::Note, "", 0, 0, note});
   out.compileLinkMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
@@ -213,7 +256,8 @@ bool loopGuardCanReport() {
 BuildOutcome buildProgram(const ProgramSources& sources, const gl::LinkOptions& extra) {
   const FileReader read = sources.read ? sources.read : FileReader(readGlslFile);
   auto out = build(expandIncludes(sources.vertex, read), sources.vertex.string(),
-                   expandIncludes(sources.fragment, read), sources.fragment.string(), extra, sources.loopGuard);
+                   expandIncludes(sources.fragment, read), sources.fragment.string(), extra, sources.loopGuard,
+                   sources.driverLogs);
   // Watch the shader files even when they could not be read, so that
   // creating or fixing them triggers a build.
   std::vector<std::filesystem::path> deps = {sources.vertex, sources.fragment};

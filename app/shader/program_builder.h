@@ -9,6 +9,7 @@
 
 #include "gl/program.h"
 #include "shader/diagnostics.h"
+#include "shader/driver_log_memory.h"
 #include "shader/loop_guard.h"
 #include "shader/shader_source.h"
 
@@ -25,6 +26,10 @@ struct ProgramSources {
   // the guard cannot rewrite, or whose rewritten text does not compile, is
   // built as written; BuildOutcome::guardNotes says so.
   std::optional<LoopGuardOptions> loopGuard = {};
+  // Where the driver's logs are kept (shader/driver_log_memory.h), so that a
+  // shader the driver's cache skips still shows its warnings; null where the
+  // cache is off (the tests) or nobody keeps them.
+  DriverLogMemory* driverLogs = nullptr;
 };
 
 struct BuildOutcome {

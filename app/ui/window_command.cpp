@@ -74,7 +74,7 @@ Result<scene::SceneFile> readScene(const std::string& name) {
 // watched on its own (live/scene_objects.h); the scene's camera is the
 // window's first.
 WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& shared,
-                     const scene::SceneFile& file) {
+                     const scene::SceneFile& file, live::DriverLogMemory* driverLogs) {
   auto frames = frameOptionsFor(options);
   if (!frames) {
     std::cerr << "ProgrammableShading: " << frames.error() << "\n";
@@ -83,6 +83,7 @@ WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& opt
   platform::GlfwWindow* windowPtr = &window;
   auto objects = live::SceneObjects::load(file,
                                           {.files = shared,
+                                           .driverLogs = driverLogs,
                                            .checkImage = io::checkImage,
                                            .streamTextures = [windowPtr] { windowPtr->postEmptyEvent(); }},
                                           io::loadImage);
@@ -110,14 +111,15 @@ WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& opt
   return {code, app.nextScene()};
 }
 
-WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files);
+WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files,
+                      live::DriverLogMemory* driverLogs);
 
 // Scene after scene in one window, for as long as the user opens another.
 int runScenes(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& shared,
-              scene::SceneFile first) {
+              scene::SceneFile first, live::DriverLogMemory* driverLogs) {
   scene::SceneFile file = std::move(first);
   for (;;) {
-    const WindowRun run = runSceneIn(window, options, shared, file);
+    const WindowRun run = runSceneIn(window, options, shared, file, driverLogs);
     if (!run.next) return run.code;
     auto next = scene::loadSceneFile(*run.next);
     // IdeApp read it before it asked to switch; this is a file changed since.
@@ -131,7 +133,11 @@ int runScenes(platform::GlfwWindow& window, const cli::WindowOptions& options, c
 
 }  // namespace
 
-int runWindow(const cli::WindowOptions& options) {
+int runWindow(const cli::WindowOptions& options, const std::filesystem::path& driverLogs) {
+  // Null when the shader cache is off: there is nothing to remember then.
+  std::optional<live::DriverLogMemory> logs;
+  if (!driverLogs.empty()) logs.emplace(driverLogs);
+  live::DriverLogMemory* const logsPtr = logs ? &*logs : nullptr;
   // Kept: the editor opens the copies, and what the user types into one
   // must outlive the session.
   auto streams = commands::StreamCopies::kept();
@@ -157,21 +163,22 @@ int runWindow(const cli::WindowOptions& options) {
     std::cerr << "ProgrammableShading: " << window.error() << "\n";
     return cli::kExitEnvironment;
   }
-  if (sceneFile) return runScenes(*window, options, *files, std::move(*sceneFile));
-  const WindowRun single = runSingleIn(*window, options, *files);
+  if (sceneFile) return runScenes(*window, options, *files, std::move(*sceneFile), logsPtr);
+  const WindowRun single = runSingleIn(*window, options, *files, logsPtr);
   if (!single.next) return single.code;
   auto next = scene::loadSceneFile(*single.next);
   if (!next) {
     std::cerr << "ProgrammableShading: " << next.error() << "\n";
     return cli::kExitInput;
   }
-  return runScenes(*window, options, *files, std::move(*next));
+  return runScenes(*window, options, *files, std::move(*next), logsPtr);
 }
 
 namespace {
 
 // The command line's one object: its shaders, mesh and images.
-WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files) {
+WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files,
+                      live::DriverLogMemory* driverLogs) {
   platform::GlfwWindow* windowPtr = &window;
   live::FileWatcher watcher(watcherOptionsFor(options, windowPtr));
 
@@ -180,6 +187,7 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
   auto session = live::SceneSession::load(
       {.files = files,
        .planeQuads = options.planeQuads,
+       .driverLogs = driverLogs,
        .fitMesh = options.fitMesh,
        .checkImage = io::checkImage,
        .streamTextures = [windowPtr] { windowPtr->postEmptyEvent(); }},
