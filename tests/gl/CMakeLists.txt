@@ -15,7 +15,7 @@ target_link_libraries(gl_tests PRIVATE ps_live ps_render ps_platform_egl ps_io p
 add_dependencies(gl_tests ProgrammableShading ProgrammableShadingBench)
 # One process for the whole binary: every process makes an EGL context,
 # which costs far more than most tests themselves.
-add_test(NAME gl_tests COMMAND gl_tests --gtest_filter=-Soak.*:BenchFrames.*)
+add_test(NAME gl_tests COMMAND gl_tests --gtest_filter=-Soak.*:BenchFrames.*:BenchReload.*)
 set_tests_properties(gl_tests PROPERTIES LABELS gl TIMEOUT 600)
 # The soak (test_soak.cpp) is minutes of reloads on its own, so it is a test
 # of its own that ctest -j runs beside the others.
@@ -25,3 +25,6 @@ set_tests_properties(gl_soak PROPERTIES LABELS "gl;soak" TIMEOUT 900)
 # its own entry, so that a benchmark that rots fails by name.
 add_test(NAME bench_frames COMMAND gl_tests --gtest_filter=BenchFrames.*)
 set_tests_properties(bench_frames PROPERTIES LABELS "gl;bench" TIMEOUT 120)
+# `bench reload --saves 2` in both binaries (test_bench_reload.cpp), the same way.
+add_test(NAME bench_reload COMMAND gl_tests --gtest_filter=BenchReload.*)
+set_tests_properties(bench_reload PROPERTIES LABELS "gl;bench" TIMEOUT 180)
