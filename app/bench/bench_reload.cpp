@@ -8,6 +8,7 @@
 #include <random>
 #include <utility>
 
+#include "bench/compile_measure.h"
 #include "bench/reload_measure.h"
 #include "bench/reload_report.h"
 #include "bench/scratch_dir.h"
@@ -31,6 +32,9 @@ const std::chrono::milliseconds kDebounce = live::WatcherOptions{}.debounce;
 // Multisampling and tessellation as the window draws (its defaults).
 const int kSamples = cli::WindowOptions{}.samples;
 const int kPlaneQuads = cli::WindowOptions{}.planeQuads;
+// Cold and warm builds of each shipped pair; each cold one costs a full
+// compile (some 150 ms on llvmpipe).
+constexpr int kCompileSamples = 5;
 
 // The shipped scene's four files, found as the program finds them.
 Result<live::SceneFiles> shippedSceneFiles() {
@@ -107,9 +111,18 @@ RunDescription describeRun(const cli::BenchReloadOptions& options, const live::F
 }
 
 // Measures every save style, then reports. The scene is loaded and builds.
+struct ReloadRun {
+  const platform::EglContext& context;
+  live::SceneFiles shipped;
+  std::string shaderCache;
+  fs::path scratch;
+  live::ImageLoader loadImage;
+  live::DriverLogMemory* driverLogs;
+};
+
 int measureAndReport(const cli::BenchReloadOptions& options, live::SceneSession& scene, const std::string& baseText,
-                     const render::RenderTarget& target, const platform::EglContext& context,
-                     const std::string& shaderCache) {
+                     const render::RenderTarget& target, const ReloadRun& setup) {
+  const auto& [context, shipped, shaderCache, scratch, loadImage, driverLogs] = setup;
   // The signal outlives the watcher, whose thread calls it.
   WakeSignal wake;
   live::WatcherOptions watcherOptions;
@@ -140,9 +153,14 @@ int measureAndReport(const cli::BenchReloadOptions& options, live::SceneSession&
     }
     results.push_back(std::move(*result));
   }
+  auto compiles = measureCompiles({shipped, scratch, loadImage, driverLogs, kCompileSamples}, target);
+  if (!compiles) {
+    std::cerr << kMe << compiles.error() << "\n";
+    return cli::kExitInput;
+  }
   run.loadAfter = loadAverage();
 
-  const Report report = makeReport(run, results);
+  const Report report = makeReport(run, results, *compiles);
   std::cout << report.table << "\n" << report.json;
   if (!options.json.empty()) {
     if (auto problem = writeProblem(options.json, report.json); !problem.empty()) {
@@ -211,7 +229,8 @@ int runBenchReload(const cli::BenchReloadOptions& options, const live::ImageLoad
     std::cerr << kMe << target.error() << "\n";
     return cli::kExitInput;
   }
-  return measureAndReport(options, *scene, *baseText, *target, *context, shaderCache);
+  return measureAndReport(options, *scene, *baseText, *target,
+                          {*context, *shipped, shaderCache, dir->path(), loadImage, &driverLogs});
 }
 
 }  // namespace ps::bench

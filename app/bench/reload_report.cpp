@@ -121,7 +121,40 @@ std::vector<double> loadAverage() {
   return in ? out : std::vector<double>{};
 }
 
-Report makeReport(const RunDescription& run, const std::vector<StyleResult>& results) {
+namespace {
+
+// The compile figures' table, under the reload table.
+std::string compileTable(const std::vector<CompileFigures>& compiles) {
+  if (compiles.empty()) return {};
+  std::ostringstream t;
+  t << "\ncompile+link of each shipped pair and the frame that first uses it, cold (a text the driver's cache has\n"
+       "not seen) and warm (the same text built again); 'later frame' is one with nothing new. ms, p50 / p99 of "
+    << compiles.front().samples << "\n\n";
+  t << "| shaders | cold: compile+link | cold: first frame | warm: compile+link | warm: first frame | later frame |\n";
+  t << "| --- | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const auto& c : compiles)
+    t << "| " << c.pair << " | " << cell(c.coldCompileLink) << " | " << cell(c.coldFirstFrame) << " | "
+      << cell(c.warmCompileLink) << " | " << cell(c.warmFirstFrame) << " | " << cell(c.laterFrame) << " |\n";
+  return t.str();
+}
+
+Json compileJson(const std::vector<CompileFigures>& compiles) {
+  Json all = Json::array();
+  for (const auto& c : compiles)
+    all.push_back({{"pair", c.pair},
+                   {"samples", c.samples},
+                   {"cold_compile_link_ms", toJson(c.coldCompileLink)},
+                   {"cold_first_frame_ms", toJson(c.coldFirstFrame)},
+                   {"warm_compile_link_ms", toJson(c.warmCompileLink)},
+                   {"warm_first_frame_ms", toJson(c.warmFirstFrame)},
+                   {"later_frame_ms", toJson(c.laterFrame)}});
+  return all;
+}
+
+}  // namespace
+
+Report makeReport(const RunDescription& run, const std::vector<StyleResult>& results,
+                  const std::vector<CompileFigures>& compiles) {
   std::vector<Sample> all;
   int timeouts = 0, failed = 0, extra = 0;
   std::vector<Row> rows;
@@ -156,11 +189,13 @@ Report makeReport(const RunDescription& run, const std::vector<StyleResult>& res
   table += verdict;
   for (const auto& r : results)
     if (!r.firstFailure.empty()) table += std::string(styleKey(r.style)) + ": first problem: " + r.firstFailure + "\n";
+  table += compileTable(compiles);
 
   Json j = runJson(run);
   j["styles"] = Json::array();
   for (const auto& row : rows) j["styles"].push_back(summary(row));
   j["all"] = summary(allRow);
+  j["compile"] = compileJson(compiles);
   j["target"] = {{"ours_after_save_p99_ms", kTargetOursP99Ms}, {"met", met}, {"worst_p99_ms", worst},
                  {"worst_style", worstStyle}};
   return {table, j.dump(2) + "\n"};

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/compile_measure.h"
 #include "bench/reload_stats.h"
 
 namespace ps::bench {
@@ -40,6 +41,7 @@ struct Report {
   std::string json;   // ends with a newline
 };
 
-Report makeReport(const RunDescription& run, const std::vector<StyleResult>& results);
+Report makeReport(const RunDescription& run, const std::vector<StyleResult>& results,
+                  const std::vector<CompileFigures>& compiles);
 
 }  // namespace ps::bench
