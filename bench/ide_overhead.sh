@@ -7,7 +7,9 @@
 # every frame draws it. Runs under its own Xvfb; prints the medians and
 # their ratio.
 #
-#   bench/ide_overhead.sh [PROGRAM] [FRAMES]   (defaults: build/app/ProgrammableShading, 100)
+#   bench/ide_overhead.sh [PROGRAM] [FRAMES] [QUALITY]
+#     defaults: build/app/ProgrammableShading, 100, full (--viewport-quality:
+#     full, fast or auto; full is the draw the figures in bench/README.md use)
 #
 # An animated scene is timed to glFinish once in so many frames
 # (live/scene_redraw.h), so the scene median is of fewer values than the
@@ -16,6 +18,7 @@ set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 program=${1:-$repo/build/app/ProgrammableShading}
 frames=${2:-100}
+quality=${3:-full}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # Fifty --set values that name no uniform: fifty warnings in the Log.
@@ -25,7 +28,8 @@ log=$work/frames.txt
 cd "$repo"
 xvfb-run -a -s "-screen 0 1920x1200x24" bash -c '
   # The shaders first: --set takes every value after it.
-  "$0" --window-size 1600x1000 --frame-log "$1" shaders/displacement.vert shaders/phong.frag "${@:4}" \
+  "$0" --window-size 1600x1000 --viewport-quality "$4" --frame-log "$1" shaders/displacement.vert shaders/phong.frag \
+    "${@:5}" \
     >"$2/program.log" 2>&1 &
   pid=$!
   for _ in $(seq 1 240); do
@@ -35,14 +39,14 @@ xvfb-run -a -s "-screen 0 1920x1200x24" bash -c '
   done
   kill $pid 2>/dev/null || true
   wait $pid 2>/dev/null || true
-' "$program" "$log" "$work" "$frames" "${sets[@]}"
+' "$program" "$log" "$work" "$frames" "$quality" "${sets[@]}"
 if [[ ! -s $log ]]; then
   echo "ide_overhead: the window wrote no frames; its log:" >&2
   cat "$work/program.log" >&2
   exit 1
 fi
 # Frames after the first ten (start-up, first builds), full size, with a scene draw.
-awk -v skip=10 '
+awk -v skip=10 -v q="$quality" '
   function median(a, n,   i, j, t) {
     for (i = 2; i <= n; i++) { t = a[i]; for (j = i - 1; j >= 1 && a[j] > t; j--) a[j + 1] = a[j]; a[j + 1] = t }
     return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
@@ -51,5 +55,5 @@ awk -v skip=10 '
   END {
     if (n < 5 || m < 2) { print "ide_overhead: too few timed frames (" n " frames, " m " scene timings)"; exit 1 }
     u = median(ui, n); s = median(scene, m)
-    printf "ide overhead: %d UI frames, median %.1f ms; %d scene draws timed, median %.1f ms; ratio %.3f\n", n, u, m, s, u / s
+    printf "ide overhead (viewport " q "): %d UI frames, median %.1f ms; %d scene draws timed, median %.1f ms; ratio %.3f\n", n, u, m, s, u / s
   }' "$log"

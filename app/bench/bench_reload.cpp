@@ -14,6 +14,7 @@
 #include "bench/scratch_dir.h"
 #include "cli/data_paths.h"
 #include "cli/exit_codes.h"
+#include "gl/loader.h"
 #include "platform/egl_context.h"
 #include "watch/file_watcher.h"
 #include "watch/text_file.h"
@@ -104,7 +105,8 @@ RunDescription describeRun(const cli::BenchReloadOptions& options, const live::F
   run.glRenderer = context.info().renderer;
   run.glVendor = context.info().vendor;
   run.glVersion = context.info().version;
-  run.glPlatform = context.platform();
+  // Which profile the context has: course shaders need the compatibility one.
+  run.glPlatform = context.platform() + (gl::hasFixedFunctionState() ? ", compatibility profile" : ", core profile");
   run.betweenSavesMs = ms(kBetweenSaves);
   run.shaderCache = shaderCache;
   return run;

@@ -93,7 +93,10 @@ Result<std::vector<Pair>> pairs(const fs::path& scratch, const std::string& prog
   if (display != nullptr && *display != '\0') {
     const fs::path log = scratch / "frames.txt";
     // Without multisampling, as the floor draws: the same scene work.
-    ProcessSpec window = spec({me, "--samples", "0", "--window-size", "640x480", "--frame-log", log.string()});
+    // The floor's target: RGBA16F, no multisampling (the full viewport at
+    // --samples 0, whatever the renderer would choose).
+    ProcessSpec window = spec({me, "--samples", "0", "--viewport-quality", "full", "--window-size", "640x480",
+                               "--frame-log", log.string()});
     // Its own config folder: the user's layout and scale stay out of it, and
     // nothing is written back into theirs.
     window.extraEnv = {"XDG_CONFIG_HOME=" + (scratch / "config").string()};

@@ -40,6 +40,12 @@ struct UniformOverrides {
 // every UI frame (the old loop, kept to measure the difference).
 enum class RedrawChoice { OnChange, Always };
 
+// What the viewport draws into (--viewport-quality): full, the export's
+// multisampling in RGBA16F; fast, RGBA8 without multisampling; auto, fast on
+// a software renderer and full on a GPU. Exports and screenshots are full
+// whatever the choice.
+enum class ViewportQualityChoice { Auto, Full, Fast };
+
 struct WindowOptions {
   SceneFiles files;
   UniformOverrides uniforms;
@@ -53,6 +59,7 @@ struct WindowOptions {
   // keyboard at the last one's place.
   std::vector<TextLocation> edits;
   RedrawChoice redrawScene = RedrawChoice::OnChange;
+  ViewportQualityChoice viewportQuality = ViewportQualityChoice::Auto;
   std::string frameLog;  // empty: none; else one line per UI frame (ui/frame_log.h)
   std::optional<int> watchdogMs;  // empty: the window's default (ui/ide_app.h)
   std::string scene;  // one argument ending in .json: a scene file (docs/scene-format.md)

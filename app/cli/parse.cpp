@@ -228,6 +228,12 @@ struct Parser {
     addNamedChoice(app, "--redraw-scene", window.redrawScene,
                    {{"on-change", RedrawChoice::OnChange}, {"always", RedrawChoice::Always}}, "redraw policy",
                    "draw the scene only when it changes (on-change, the default) or every UI frame (always)");
+    addNamedChoice(app, "--viewport-quality", window.viewportQuality,
+                   {{"auto", ViewportQualityChoice::Auto}, {"full", ViewportQualityChoice::Full},
+                    {"fast", ViewportQualityChoice::Fast}},
+                   "viewport quality",
+                   "the viewport in RGBA16F with --samples (full), in RGBA8 without multisampling (fast), or fast on a "
+                   "software renderer and full on a GPU (auto, the default); exports are full either way");
     app.add_option("--watchdog-ms", window.watchdogMs,
                    "drop the shaders for the fallback when one full scene frame takes over N ms (default 4000)")
         ->check(CLI::Range(50, 600000));

@@ -8,7 +8,7 @@ bool operator==(const SceneInputs& a, const SceneInputs& b) {
   return samePose && a.mesh == b.mesh && a.uniformsRevision == b.uniformsRevision &&
          a.programRevision == b.programRevision && a.texturesRevision == b.texturesRevision &&
          a.meshRevision == b.meshRevision && a.width == b.width &&
-         a.height == b.height && a.samples == b.samples && a.mouse == b.mouse && a.time == b.time &&
+         a.height == b.height && a.samples == b.samples && a.floatColour == b.floatColour && a.mouse == b.mouse && a.time == b.time &&
          a.animated == b.animated;
 }
 

@@ -33,6 +33,7 @@ struct SceneInputs {
   int width = 0;                       // the viewport, in framebuffer pixels
   int height = 0;
   int samples = 0;
+  bool floatColour = true;  // RGBA16F; false: RGBA8 (View > Viewport quality)
   glm::vec4 mouse{0.0f};  // the contract's `mouse`
   float time = 0.0f;      // the contract's `time`; the caller leaves 0 when the program does not read it
   // Time plays and the program reads `time` or `frame`: every frame differs.

@@ -6,7 +6,7 @@
 
 namespace ps::render {
 
-Result<RenderTarget> RenderTarget::create(int width, int height, int samples) {
+Result<RenderTarget> RenderTarget::create(int width, int height, int samples, TargetColour colour) {
   if (width <= 0 || height <= 0) return fail("render size must be positive, got " + std::to_string(width) + "x" + std::to_string(height));
   GLint maxSize = 0, maxSamples = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
@@ -24,12 +24,14 @@ Result<RenderTarget> RenderTarget::create(int width, int height, int samples) {
   t.width_ = width;
   t.height_ = height;
   t.samples_ = samples > 1 ? samples : 0;
-  t.resolved_ = gl::Texture2D::create({width, height, GL_RGBA16F, false, GL_CLAMP_TO_EDGE}, 4, nullptr);
+  t.colour_ = colour;
+  const GLenum format = colour == TargetColour::Float16 ? GL_RGBA16F : GL_RGBA8;
+  t.resolved_ = gl::Texture2D::create({width, height, format, false, GL_CLAMP_TO_EDGE}, 4, nullptr);
   t.resolvedFbo_ = gl::Framebuffer::create();
   t.resolvedFbo_.attach(GL_COLOR_ATTACHMENT0, t.resolved_);
   t.depth_ = gl::Renderbuffer::create(GL_DEPTH_COMPONENT24, width, height, t.samples_);
   if (t.samples_ > 0) {
-    t.msaaColor_ = gl::Renderbuffer::create(GL_RGBA16F, width, height, t.samples_);
+    t.msaaColor_ = gl::Renderbuffer::create(format, width, height, t.samples_);
     t.msaaFbo_ = gl::Framebuffer::create();
     t.msaaFbo_->attach(GL_COLOR_ATTACHMENT0, *t.msaaColor_);
     t.msaaFbo_->attach(GL_DEPTH_ATTACHMENT, t.depth_);

@@ -2,7 +2,8 @@
 // Where the scene is drawn: a multisampled RGBA16F colour buffer with depth,
 // resolved into a single-sampled RGBA16F texture. Float colour keeps values
 // above 1 for EXR output; nothing converts to sRGB, so what a shader writes
-// is what the image file holds.
+// is what the image file holds. RGBA8 is the cheaper choice for a viewport
+// on a software renderer (bench/README.md: the format is what costs there).
 #include <optional>
 
 #include "base/result.h"
@@ -11,15 +12,19 @@
 
 namespace ps::render {
 
+enum class TargetColour { Float16, Unorm8 };
+
 class RenderTarget {
  public:
   // samples 0 or 1 means no multisampling. Fails with a message when the size
   // or sample count is beyond what the driver offers.
-  static Result<RenderTarget> create(int width, int height, int samples);
+  static Result<RenderTarget> create(int width, int height, int samples,
+                                     TargetColour colour = TargetColour::Float16);
 
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }
+  TargetColour colour() const { return colour_; }
 
   // Binds the drawing framebuffer and sets the viewport to the whole target.
   void bindForDrawing() const;
@@ -35,6 +40,7 @@ class RenderTarget {
   int width_ = 0;
   int height_ = 0;
   int samples_ = 0;
+  TargetColour colour_ = TargetColour::Float16;
   std::optional<gl::Framebuffer> msaaFbo_;  // absent without multisampling
   std::optional<gl::Renderbuffer> msaaColor_;
   gl::Renderbuffer depth_;

@@ -67,6 +67,13 @@ IdeApp::IdeApp(platform::GlfwWindow& window, Drawn drawn, int samples, FrameOpti
       watchdogMs_(frames.watchdogMs),
       frameLog_(std::move(frames.log)) {
   ws_.mesh = frames.mesh;
+  ws_.viewport = initialViewportQuality(frames.viewportQuality, window.info().renderer, samples);
+  // Said once, on the terminal; the Status bar says it while it lasts. A
+  // dialog at every start on a software renderer would be a nag.
+  if (frames.viewportQuality == cli::ViewportQualityChoice::Auto && ws_.viewport.fast)
+    std::cerr << "ProgrammableShading: " << window.info().renderer << " draws in software: the Viewport is "
+              << describeViewportQuality(true, samples) << "; View > Viewport quality has the full one, and "
+              << "exports and screenshots are " << describeViewportQuality(false, samples) << "\n";
   ws_.meshMessages = first().meshWarnings();
   // Start with the fragment shader open: that is what people edit first.
   ws_.open(first().shaders().sources().fragment);
@@ -289,6 +296,8 @@ void IdeApp::writeItemMap() {
                         " revision=" + std::to_string(tab.buffer.diskRevision()) + " line=" + std::to_string(at.line) +
                         " column=" + std::to_string(at.column) + " deleted=" + std::to_string(tab.deletedOnDisk));
   }
+  itemMap_->state("viewport", std::string("fast=") + std::to_string(ws_.viewport.fast) +
+                                 " samples=" + std::to_string(ws_.viewport.samples()));
   itemMap_->state("mesh", std::string("kind=") + std::string(meshName(ws_.mesh)) +
                              " revision=" + std::to_string(ws_.scene->meshRevision()) +
                              " failed=" + std::to_string(ws_.meshFailed));
@@ -413,7 +422,8 @@ live::SceneInputs IdeApp::sceneInputs() const {
   in.uniformsRevision += fixedFunctionRevision_;
   in.width = std::max(1, viewportWidth_);
   in.height = std::max(1, viewportHeight_);
-  in.samples = samples_;
+  in.samples = ws_.viewport.samples();
+  in.floatColour = ws_.viewport.floatColour();
   in.mouse = shaderMouse_.value();
   in.time = readsTime ? params_.time : 0.0f;
   in.animated = time_.playing() && (readsTime || readsFrame);
@@ -517,7 +527,8 @@ void IdeApp::drawPanels() {
   }
   ws_.codeFont = imgui_.codeFont();
   drawEditorPanel(ws_);
-  drawStatusBar(stats_, {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs()},
+  drawStatusBar(stats_,
+                {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs(), ws_.viewport.fast},
                 ws_.scene->shaders());
   if (files_.dropsQueued()) files_.handleDrops(ws_, dropTargets_);
   files_.draw(ws_);

@@ -43,6 +43,7 @@ struct FrameOptions {
   RedrawPolicy redraw = RedrawPolicy::OnChange;
   std::optional<FrameLog> log;
   live::MeshKind mesh = live::MeshKind::Plane;  // the mesh shown first (--mesh)
+  cli::ViewportQualityChoice viewportQuality = cli::ViewportQualityChoice::Auto;  // --viewport-quality
   // The watchdog's limit for one full scene frame (--watchdog-ms). Over ten
   // times what a frame of the shipped shaders takes on llvmpipe at 1600x1000
   // (about 0.3 s), short enough that a stuck one is noticed.

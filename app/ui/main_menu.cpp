@@ -7,6 +7,7 @@
 #include <string>
 
 #include "base/mesh_kind.h"
+#include "ui/viewport_quality.h"
 
 namespace ps::ui {
 
@@ -89,6 +90,20 @@ void drawScaleMenu(const MainMenuView& view, MenuAction& action) {
 
 }  // namespace
 
+void drawViewportQualityMenu(const MainMenuView& view, MenuAction& action) {
+  if (!ImGui::BeginMenu("Viewport quality")) return;
+  for (bool fast : {false, true}) {
+    std::string label = describeViewportQuality(fast, view.fullSamples);
+    label[0] = char(std::toupper(static_cast<unsigned char>(label[0])));
+    if (ImGui::MenuItem(label.c_str(), nullptr, view.fastViewport == fast)) {
+      action = {Kind::SetViewportQuality, {}, {}};
+      action.fastViewport = fast;
+    }
+  }
+  ImGui::TextDisabled("Exports and screenshots are always full.");
+  ImGui::EndMenu();
+}
+
 MenuAction drawMainMenu(const MainMenuView& view) {
   MenuAction action;
   // Ctrl+O anywhere, as in other editors, even while typing in the editor
@@ -102,6 +117,7 @@ MenuAction drawMainMenu(const MainMenuView& view) {
     if (ImGui::MenuItem("Reset layout")) action = {Kind::ResetLayout, {}, {}};
     if (ImGui::MenuItem("Viewport only", "F11")) action = {Kind::ViewportOnly, {}, {}};
     drawScaleMenu(view, action);
+    drawViewportQualityMenu(view, action);
     // Where the arrangement is kept, so a user can copy or delete it.
     const char* ini = ImGui::GetIO().IniFilename;
     ImGui::TextDisabled("Layout file: %s", ini != nullptr ? ini : "none (not kept)");

@@ -28,11 +28,13 @@ struct MenuAction {
     OpenObj,          // the Open dialog for an OBJ file to draw
     SaveScene,        // write the scene file back (a scene file's window only)
     OpenScene,        // file: a scene file to show in this window instead (File > Examples)
+    SetViewportQuality,  // fastViewport: View > Viewport quality
   };
   Kind kind = Kind::None;
   std::filesystem::path file;
   UiScaleChoice scale;
   MeshKind mesh = MeshKind::Plane;
+  bool fastViewport = false;
 };
 
 // What the menus show besides their fixed items.
@@ -45,6 +47,8 @@ struct MainMenuView {
   std::filesystem::path objFile;    // the OBJ file loaded; empty: none
   std::filesystem::path sceneFile;  // the scene file shown; empty: none (no Save scene)
   std::vector<std::filesystem::path> examples;  // the shipped scene files (File > Examples)
+  bool fastViewport = false;  // the Viewport draws fast (ui/viewport_quality.h)
+  int fullSamples = 4;
 };
 
 // Draws the bar; call before the dockspace, which fills the space below it.

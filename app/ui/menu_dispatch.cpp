@@ -8,6 +8,8 @@ MainMenuView menuView(const MenuContext& c) {
   view.scale = c.imgui.scaleChoice();
   view.monitorScale = c.imgui.contentScale();
   view.mesh = c.ws.mesh;
+  view.fastViewport = c.ws.viewport.fast;
+  view.fullSamples = c.ws.viewport.fullSamples;
   if (c.ws.scene->hasObjMesh()) view.objFile = c.ws.scene->files().mesh;
   return view;
 }
@@ -26,6 +28,7 @@ bool dispatchMenu(const MenuAction& action, MenuContext& c) {
     case MenuAction::Kind::ResetLayout: c.dock.requestReset(); return true;
     case MenuAction::Kind::SetUiScale: c.imgui.setScaleChoice(action.scale); return true;
     case MenuAction::Kind::SetMesh: c.ws.mesh = action.mesh; return true;
+    case MenuAction::Kind::SetViewportQuality: c.ws.viewport.fast = action.fastViewport; return true;
     default: c.files.handle(action, c.ws); return true;
   }
 }

@@ -13,10 +13,13 @@ live::ScenePlan SceneView::plan(const live::SceneInputs& inputs, bool dragging) 
   return redraw_.plan(inputs, dragging);
 }
 
-bool SceneView::ensureTarget(std::optional<render::RenderTarget>& target, int width, int height, int samples) {
+bool SceneView::ensureTarget(std::optional<render::RenderTarget>& target, int width, int height, int samples,
+                             render::TargetColour colour) {
   const int wanted = samples > 1 ? samples : 0;
-  if (target && target->width() == width && target->height() == height && target->samples() == wanted) return true;
-  auto created = render::RenderTarget::create(width, height, samples);
+  if (target && target->width() == width && target->height() == height && target->samples() == wanted &&
+      target->colour() == colour)
+    return true;
+  auto created = render::RenderTarget::create(width, height, samples, colour);
   if (!created) {
     std::cerr << "ProgrammableShading: " << created.error() << "\n";
     return false;
@@ -31,7 +34,8 @@ bool SceneView::draw(const render::FrameInputs& in, const render::UniformHook& u
   const bool preview = divisor > 1;
   auto& target = preview ? preview_ : full_;
   const int width = std::max(1, inputs.width / divisor), height = std::max(1, inputs.height / divisor);
-  if (!ensureTarget(target, width, height, preview ? 0 : inputs.samples)) return false;
+  const auto colour = inputs.floatColour ? render::TargetColour::Float16 : render::TargetColour::Unorm8;
+  if (!ensureTarget(target, width, height, preview ? 0 : inputs.samples, colour)) return false;
   render::FrameInputs frame = in;
   // The contract's mouse is in target pixels: a smaller target, smaller numbers.
   if (preview) frame.mouse = in.mouse / float(divisor);

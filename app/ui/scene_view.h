@@ -40,7 +40,8 @@ class SceneView {
   std::optional<double> timedJustNow() const { return timedJustNow_; }
 
  private:
-  bool ensureTarget(std::optional<render::RenderTarget>& target, int width, int height, int samples);
+  bool ensureTarget(std::optional<render::RenderTarget>& target, int width, int height, int samples,
+                    render::TargetColour colour);
 
   RedrawPolicy policy_;
   live::SceneRedraw redraw_;

@@ -26,6 +26,12 @@ void drawStatusBar(const FrameStats& stats, const SceneStatus& scene, const live
       ImGui::SameLine(0.0f, 0.0f);
       ImGui::Text(" (full size %.0f ms)", *scene.lastFullMs);
     }
+    if (scene.fastViewport) {
+      // Said where the frame's cost is, so nobody takes the viewport's
+      // edges for what an export will look like; short, to fit 800 pixels.
+      ImGui::SameLine(0.0f, 0.0f);
+      ImGui::TextDisabled(" (fast: RGBA8, no MSAA)");
+    }
     if (const std::string note = previewNote(scene.divisor); !note.empty()) {
       ImGui::SameLine(0.0f, 24.0f);
       ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s", note.c_str());

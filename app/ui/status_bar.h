@@ -13,11 +13,12 @@ struct SceneStatus {
   std::uint64_t framesDrawn = 0;
   int divisor = 1;                    // > 1: a preview is on screen
   std::optional<double> lastFullMs;   // the last full frame's measured cost
+  bool fastViewport = false;          // View > Viewport quality is fast
 };
 
 // One line along the bottom: fps, frame time, how many scene frames were
 // drawn and what the last full one cost (the UI redraws without them), a
-// preview's resolution while one shows, and the last reload with its
+// fast viewport's format, a preview's resolution while one shows, and the last reload with its
 // latency from the file event to the first frame that showed it.
 void drawStatusBar(const FrameStats& stats, const SceneStatus& scene, const live::ShaderSession& shaders);
 

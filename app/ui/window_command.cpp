@@ -32,6 +32,7 @@ live::WatcherOptions watcherOptionsFor(const cli::WindowOptions& options, platfo
 Result<FrameOptions> frameOptionsFor(const cli::WindowOptions& options) {
   FrameOptions frames;
   frames.mesh = options.mesh;
+  frames.viewportQuality = options.viewportQuality;
   if (options.watchdogMs) frames.watchdogMs = *options.watchdogMs;
   frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
   if (!options.frameLog.empty()) {

@@ -12,6 +12,7 @@
 
 #include "live/live_reloader.h"
 #include "live/scene_session.h"
+#include "ui/viewport_quality.h"
 #include "ui/code_editor.h"
 #include "ui/probe_conversion.h"
 #include "watch/editor_buffer.h"
@@ -65,6 +66,7 @@ struct Workspace {
   // panel's texture slots: Log warnings, the session goes on.
   std::vector<std::string> warnings;
   live::MeshKind mesh = live::MeshKind::Plane;  // what the Viewport draws (Mesh menu, `t`, --mesh)
+  ViewportQuality viewport;  // what it draws into (View > Viewport quality, --viewport-quality)
   // The OBJ file's problems: why it did not load, or what it lacks (a
   // warning); shown in the Log until it next loads.
   std::vector<std::string> meshMessages;

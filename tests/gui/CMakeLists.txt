@@ -3,7 +3,8 @@
 add_executable(gui_tests test_viewer_window.cpp test_hostile_window.cpp test_ide_reload.cpp test_ide_idle.cpp test_uniforms_panel.cpp test_export_panel.cpp
   test_editor_typing.cpp test_editor_disk.cpp test_scene_redraw.cpp test_fits_window.cpp test_mesh_window.cpp
   test_texture_slot.cpp test_texture_streaming.cpp test_startup_frames.cpp test_hostile_files_window.cpp
-  test_gui_session.cpp test_scene_window.cpp test_course_window.cpp test_probe_button.cpp gui_session.cpp)
+  test_gui_session.cpp test_scene_window.cpp test_course_window.cpp test_probe_button.cpp test_viewport_quality.cpp
+  gui_session.cpp)
 ps_target_warnings(gui_tests)
 target_compile_definitions(gui_tests PRIVATE ${PS_TEST_DEFINITIONS}
   PS_BINARY="$<TARGET_FILE:ProgrammableShading>")

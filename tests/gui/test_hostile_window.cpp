@@ -115,12 +115,13 @@ TEST_F(HostileWindow, EveryBrokenSaveFailsInTheLogAndTheNextGoodSaveShows) {
 // --watchdog-ms is dropped for the fallback, and the next good save shows
 // again. The slow shader is a few seconds a frame on llvmpipe (a thousand
 // sines a pixel), well over the 2.5 s limit here and far under the wait;
-// the solid colours around it cost almost nothing.
+// the solid colours around it cost almost nothing. The viewport is full
+// quality (4x multisampling): the fast one's frame is a quarter of that.
 TEST_F(HostileWindow, AFrameOverTheWatchdogsLimitSwitchesToTheFallbackUntilTheNextGoodSave) {
   const fs::path src(PS_SOURCE_DIR);
   GuiSession app(dir_, {(dir_ / "default.vert").string(), (dir_ / "shader.frag").string(),
                         (src / "images/lightprobe.jpg").string(), (src / "images/normalmap.png").string(),
-                        "--watchdog-ms", "2500"});
+                        "--watchdog-ms", "2500", "--viewport-quality", "full"});
   ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
   std::string state = nextBuild(app, 0);
   ASSERT_EQ(field(state, "ok"), 1) << state << "\n" << app.log();

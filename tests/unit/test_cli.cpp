@@ -91,6 +91,17 @@ TEST(CliWindow, RedrawPolicyAndFrameLog) {
   EXPECT_NE(bad.error.find("on-change"), std::string::npos) << bad.error;
 }
 
+TEST(CliWindow, ViewportQuality) {
+  EXPECT_EQ(commandAs<WindowOptions>(parse({})).viewportQuality, ps::cli::ViewportQualityChoice::Auto);
+  EXPECT_EQ(commandAs<WindowOptions>(parse({"--viewport-quality", "fast"})).viewportQuality,
+            ps::cli::ViewportQualityChoice::Fast);
+  EXPECT_EQ(commandAs<WindowOptions>(parse({"--viewport-quality", "full"})).viewportQuality,
+            ps::cli::ViewportQualityChoice::Full);
+  const auto bad = parse({"--viewport-quality", "best"});
+  EXPECT_FALSE(bad.command);
+  EXPECT_NE(bad.error.find("fast"), std::string::npos) << bad.error;
+}
+
 TEST(CliWindow, FewerPositionalsKeepTheRestAtDefaults) {
   const auto one = commandAs<WindowOptions>(parse({"mine.vert"}));
   EXPECT_EQ(one.files.vertex, "mine.vert");
