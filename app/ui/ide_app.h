@@ -76,6 +76,8 @@ class IdeApp final : public platform::InputHandler {
   // A scene the user chose to open instead (File > Examples): run() ended
   // for it, and the caller shows it in the same window.
   const std::optional<std::filesystem::path>& nextScene() const { return nextScene_; }
+  // The Viewport's quality when it ended, for the next scene's window.
+  bool fastViewport() const { return ws_.viewport.fast; }
 
   // The window's raw events, ahead of ImGui's per-frame view of them.
   void onKey(platform::Key key, bool pressed, bool repeat) override;

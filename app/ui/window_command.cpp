@@ -63,7 +63,15 @@ std::vector<std::string> prepareObjects(live::SceneObjects& objects) {
 struct WindowRun {
   int code = 0;
   std::optional<std::filesystem::path> next;
+  bool fastViewport = false;  // View > Viewport quality at the end, kept for the next scene
 };
+
+// The options for the next scene in the same window: the user's choice of
+// viewport quality stays what it was.
+cli::WindowOptions keepingViewport(cli::WindowOptions options, const WindowRun& run) {
+  options.viewportQuality = run.fastViewport ? cli::ViewportQualityChoice::Fast : cli::ViewportQualityChoice::Full;
+  return options;
+}
 
 Result<scene::SceneFile> readScene(const std::string& name) {
   auto found = cli::resolveDataPath(name, cli::defaultDataDirs());
@@ -109,7 +117,7 @@ WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& opt
     app.addWarning(std::move(w));
   }
   const int code = app.run();
-  return {code, app.nextScene()};
+  return {code, app.nextScene(), app.fastViewport()};
 }
 
 WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files,
@@ -119,9 +127,11 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
 int runScenes(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& shared,
               scene::SceneFile first, live::DriverLogMemory* driverLogs) {
   scene::SceneFile file = std::move(first);
+  cli::WindowOptions current = options;
   for (;;) {
-    const WindowRun run = runSceneIn(window, options, shared, file, driverLogs);
+    const WindowRun run = runSceneIn(window, current, shared, file, driverLogs);
     if (!run.next) return run.code;
+    current = keepingViewport(current, run);
     auto next = scene::loadSceneFile(*run.next);
     // IdeApp read it before it asked to switch; this is a file changed since.
     if (!next) {
@@ -172,7 +182,7 @@ int runWindow(const cli::WindowOptions& options, const std::filesystem::path& dr
     std::cerr << "ProgrammableShading: " << next.error() << "\n";
     return cli::kExitInput;
   }
-  return runScenes(*window, options, *files, std::move(*next), logsPtr);
+  return runScenes(*window, keepingViewport(options, single), *files, std::move(*next), logsPtr);
 }
 
 namespace {
@@ -230,7 +240,7 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
       std::cerr << "ProgrammableShading: --edit: " << opened.error() << "\n";
   }
   const int code = app.run();
-  return {code, app.nextScene()};
+  return {code, app.nextScene(), app.fastViewport()};
 }
 
 }  // namespace

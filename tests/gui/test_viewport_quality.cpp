@@ -1,8 +1,9 @@
 // View > Viewport quality in the real window (ui/viewport_quality.h): on a
 // software renderer (the tests run on llvmpipe) the window starts fast and
 // says so in the Log; the menu's full choice draws the scene again in
-// RGBA16F with 4x multisampling, and the two pictures are the same scene;
-// --viewport-quality full starts full.
+// RGBA16F with 4x multisampling, the two pictures are the same scene, and
+// the choice outlives a switch to another scene; --viewport-quality full
+// starts full.
 //
 // With PS_CAPTURE_DIR set, both captures are copied there, to look at.
 #include <gtest/gtest.h>
@@ -96,6 +97,15 @@ TEST_F(ViewportQualityWindow, ASoftwareRendererStartsFastAndTheMenuDrawsFull) {
   const ps::Image drawnFull = viewportAfter(app, before, "full.png");
   // The same scene: only the plane's far edge and 8-bit rounding differ.
   EXPECT_LT(ps::test::meanDifference(fast, drawnFull), 0.01);
+
+  // A scene opened in the same window (File > Examples) keeps the choice.
+  ASSERT_TRUE(app.clickItem("File")) << app.log();
+  ASSERT_TRUE(app.clickItem("Examples")) << app.log();
+  ASSERT_TRUE(app.clickItem("materials")) << app.log();
+  ASSERT_TRUE(waitFor([&] { return app.state("objects").value_or("").find("rows=") != std::string::npos; },
+                      std::chrono::seconds(60)))
+      << app.log();
+  EXPECT_EQ(app.state("viewport").value_or("no state"), "fast=0 samples=4");
 }
 
 TEST_F(ViewportQualityWindow, TheCommandLineCanAskForFull) {
