@@ -64,6 +64,7 @@ struct WindowRun {
   int code = 0;
   std::optional<std::filesystem::path> next;
   bool fastViewport = false;  // View > Viewport quality at the end, kept for the next scene
+  std::string loadError;      // set when the scene did not load, so no window ran
 };
 
 // The options for the next scene in the same window: the user's choice of
@@ -83,11 +84,11 @@ Result<scene::SceneFile> readScene(const std::string& name) {
 // watched on its own (live/scene_objects.h); the scene's camera is the
 // window's first.
 WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& shared,
-                     const scene::SceneFile& file, live::DriverLogMemory* driverLogs) {
+                     const scene::SceneFile& file, live::DriverLogMemory* driverLogs, std::vector<std::string> carried) {
   auto frames = frameOptionsFor(options);
   if (!frames) {
     std::cerr << "ProgrammableShading: " << frames.error() << "\n";
-    return {cli::kExitInput, {}};
+    return {cli::kExitInput, {}, false, {}};
   }
   platform::GlfwWindow* windowPtr = &window;
   auto objects = live::SceneObjects::load(file,
@@ -98,9 +99,10 @@ WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& opt
                                           io::loadImage);
   if (!objects) {
     std::cerr << "ProgrammableShading: " << objects.error() << "\n";
-    return {cli::kExitInput, {}};
+    return {cli::kExitInput, {}, false, objects.error()};
   }
-  std::vector<std::string> warnings = prepareObjects(*objects);
+  std::vector<std::string> warnings = std::move(carried);
+  for (auto& w : prepareObjects(*objects)) warnings.push_back(std::move(w));
   if (!options.uniforms.sets.empty() || !options.uniforms.preset.empty())
     warnings.push_back("--set and --preset do not apply to a scene file's objects: set the values in the Uniforms panel "
                        "and File > Save scene, or in the scene file");
@@ -117,28 +119,49 @@ WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& opt
     app.addWarning(std::move(w));
   }
   const int code = app.run();
-  return {code, app.nextScene(), app.fastViewport()};
+  return {code, app.nextScene(), app.fastViewport(), {}};
 }
 
 WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files,
-                      live::DriverLogMemory* driverLogs);
+                      live::DriverLogMemory* driverLogs, std::vector<std::string> carried);
 
-// Scene after scene in one window, for as long as the user opens another.
-int runScenes(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& shared,
-              scene::SceneFile first, live::DriverLogMemory* driverLogs) {
-  scene::SceneFile file = std::move(first);
+// What the window shows, one after another for as long as the user opens
+// another scene (File > Examples, or the scene file saved from outside):
+// the command line's one object (no scene) or a scene file. A scene that
+// does not load after the first is a Log warning, and the window shows again
+// what it showed before; only the first one's failure ends the program.
+int showInWindow(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files,
+                 std::optional<scene::SceneFile> first, live::DriverLogMemory* driverLogs) {
+  std::optional<scene::SceneFile> shown = std::move(first);
+  std::optional<std::optional<scene::SceneFile>> good;  // the last one shown; unset before the first
   cli::WindowOptions current = options;
+  std::vector<std::string> carried;
+  bool retrying = false;
   for (;;) {
-    const WindowRun run = runSceneIn(window, current, shared, file, driverLogs);
+    const WindowRun run = shown ? runSceneIn(window, current, files, *shown, driverLogs, std::move(carried))
+                                : runSingleIn(window, current, files, driverLogs, std::move(carried));
+    carried.clear();
+    if (!run.loadError.empty()) {
+      // Nothing to go back to, or what was shown no longer loads either.
+      if (!good || retrying) return run.code;
+      const std::string name = shown ? shown->path.filename().string() : std::string("the command line's shaders");
+      carried.push_back("cannot open " + name + ": " + run.loadError + "; showing what was open before");
+      shown = *good;
+      retrying = true;
+      continue;
+    }
+    retrying = false;
     if (!run.next) return run.code;
     current = keepingViewport(current, run);
+    good = shown;
     auto next = scene::loadSceneFile(*run.next);
     // IdeApp read it before it asked to switch; this is a file changed since.
     if (!next) {
       std::cerr << "ProgrammableShading: " << next.error() << "\n";
-      return cli::kExitInput;
+      carried.push_back("cannot open " + run.next->filename().string() + ": " + next.error());
+      continue;
     }
-    file = std::move(*next);
+    shown = std::move(*next);
   }
 }
 
@@ -174,22 +197,14 @@ int runWindow(const cli::WindowOptions& options, const std::filesystem::path& dr
     std::cerr << "ProgrammableShading: " << window.error() << "\n";
     return cli::kExitEnvironment;
   }
-  if (sceneFile) return runScenes(*window, options, *files, std::move(*sceneFile), logsPtr);
-  const WindowRun single = runSingleIn(*window, options, *files, logsPtr);
-  if (!single.next) return single.code;
-  auto next = scene::loadSceneFile(*single.next);
-  if (!next) {
-    std::cerr << "ProgrammableShading: " << next.error() << "\n";
-    return cli::kExitInput;
-  }
-  return runScenes(*window, keepingViewport(options, single), *files, std::move(*next), logsPtr);
+  return showInWindow(*window, options, *files, std::move(sceneFile), logsPtr);
 }
 
 namespace {
 
 // The command line's one object: its shaders, mesh and images.
 WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files,
-                      live::DriverLogMemory* driverLogs) {
+                      live::DriverLogMemory* driverLogs, std::vector<std::string> carried) {
   platform::GlfwWindow* windowPtr = &window;
   live::FileWatcher watcher(watcherOptionsFor(options, windowPtr));
 
@@ -205,7 +220,7 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
       io::loadImage);
   if (!session) {
     std::cerr << "ProgrammableShading: " << session.error() << "\n";
-    return {cli::kExitInput, {}};
+    return {cli::kExitInput, {}, false, session.error()};
   }
   for (const auto& warning : session->meshWarnings()) std::cerr << "ProgrammableShading: warning: " << warning << "\n";
   std::cerr << session->shaders().lastOutcome().report();
@@ -215,7 +230,8 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
   // In the window a value or image that does not apply is a warning: the
   // session goes on, and the Log says it again.
   const commands::OverrideOutcome overrides = commands::applyUniformOverrides(options.uniforms, *session);
-  std::vector<std::string> startWarnings = overrides.problems;
+  std::vector<std::string> startWarnings = std::move(carried);
+  startWarnings.insert(startWarnings.end(), overrides.problems.begin(), overrides.problems.end());
   startWarnings.insert(startWarnings.end(), overrides.warnings.begin(), overrides.warnings.end());
   // A slot's own error (a @texture default that is missing, or what a --set
   // above already said) is in the Log as "texture": said once here too.
@@ -230,7 +246,7 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
   auto frames = frameOptionsFor(options);
   if (!frames) {
     std::cerr << "ProgrammableShading: " << frames.error() << "\n";
-    return {cli::kExitInput, {}};
+    return {cli::kExitInput, {}, false, {}};
   }
   IdeApp app(window, *session, watcher, options.samples, std::move(*frames));
   for (auto& w : startWarnings)
@@ -240,7 +256,7 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
       std::cerr << "ProgrammableShading: --edit: " << opened.error() << "\n";
   }
   const int code = app.run();
-  return {code, app.nextScene(), app.fastViewport()};
+  return {code, app.nextScene(), app.fastViewport(), {}};
 }
 
 }  // namespace

@@ -167,7 +167,8 @@ TEST_F(SceneWindow, ExamplesOpenAShippedSceneAndUnsavedEditsAreSavedFirst) {
 }
 
 // The scene file is watched: another editor's save opens the scene again;
-// a save that does not parse is a Log warning and the window stays.
+// a save that does not parse, or names an image that is not there, is a
+// Log warning and the window stays on the scene it had.
 TEST_F(SceneWindow, AnOutsideEditOfTheSceneFileOpensItAgain) {
   GuiSession app(dir_, {"scenes/materials.json"});
   ASSERT_TRUE(app.hasWindow()) << app.log();
@@ -188,6 +189,23 @@ TEST_F(SceneWindow, AnOutsideEditOfTheSceneFileOpensItAgain) {
       [&] { return app.state("log messages").value_or("").find("not valid JSON") != std::string::npos; },
       std::chrono::seconds(30)))
       << app.state("log messages").value_or("") << "\n" << app.log();
+  EXPECT_EQ(rows(app), "phong:ok,normal-mapped:ok,chrome:ok");
+  EXPECT_TRUE(app.hasWindow());
+
+  // A save that parses but does not load (its probe is not there): the
+  // window shows the scene it had, and the Log says why.
+  std::string missing = renamed;
+  const std::string probe = "../images/lightprobe.jpg";
+  missing.replace(missing.find(probe), probe.size(), "../images/nowhere.jpg");
+  save(missing);
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return app.state("log messages").value_or("").find("cannot open materials.json") != std::string::npos;
+      },
+      std::chrono::seconds(60)))
+      << app.state("log messages").value_or("") << "\n" << app.log();
+  EXPECT_NE(app.state("log messages").value_or("").find("nowhere.jpg"), std::string::npos)
+      << app.state("log messages").value_or("");
   EXPECT_EQ(rows(app), "phong:ok,normal-mapped:ok,chrome:ok");
   EXPECT_TRUE(app.hasWindow());
 }
