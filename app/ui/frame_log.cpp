@@ -2,9 +2,9 @@
 
 namespace ps::ui {
 
-Result<FrameLog> FrameLog::open(const std::filesystem::path& file) {
+Result<FrameLog> FrameLog::open(const std::filesystem::path& file, bool append) {
   FrameLog log;
-  log.out_.open(file, std::ios::out | std::ios::trunc);
+  log.out_.open(file, std::ios::out | (append ? std::ios::app : std::ios::trunc));
   if (!log.out_) return fail("cannot write the frame log " + file.string());
   log.out_ << "# frame ui_ms scene_drawn scene_frames divisor last_full_scene_ms textures_loading scene_width scene_height" << std::endl;
   return log;

@@ -32,7 +32,9 @@ struct FrameRecord {
 
 class FrameLog {
  public:
-  static Result<FrameLog> open(const std::filesystem::path& file);
+  // append: after the lines already there (the same window's next scene),
+  // which a header line (a comment) separates.
+  static Result<FrameLog> open(const std::filesystem::path& file, bool append = false);
   void write(const FrameRecord& record);
 
  private:

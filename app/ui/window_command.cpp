@@ -29,14 +29,20 @@ live::WatcherOptions watcherOptionsFor(const cli::WindowOptions& options, platfo
   return watcherOptions;
 }
 
-Result<FrameOptions> frameOptionsFor(const cli::WindowOptions& options) {
+// What one scene's window hands to the next in the same window.
+struct Carried {
+  std::vector<std::string> warnings;  // for the next one's Log
+  bool appendFrameLog = false;        // the frame log goes on, not emptied
+};
+
+Result<FrameOptions> frameOptionsFor(const cli::WindowOptions& options, bool appendFrameLog) {
   FrameOptions frames;
   frames.mesh = options.mesh;
   frames.viewportQuality = options.viewportQuality;
   if (options.watchdogMs) frames.watchdogMs = *options.watchdogMs;
   frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
   if (!options.frameLog.empty()) {
-    auto log = FrameLog::open(options.frameLog);
+    auto log = FrameLog::open(options.frameLog, appendFrameLog);
     if (!log) return fail(log.error());
     frames.log = std::move(*log);
   }
@@ -84,8 +90,8 @@ Result<scene::SceneFile> readScene(const std::string& name) {
 // watched on its own (live/scene_objects.h); the scene's camera is the
 // window's first.
 WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& shared,
-                     const scene::SceneFile& file, live::DriverLogMemory* driverLogs, std::vector<std::string> carried) {
-  auto frames = frameOptionsFor(options);
+                     const scene::SceneFile& file, live::DriverLogMemory* driverLogs, Carried carried) {
+  auto frames = frameOptionsFor(options, carried.appendFrameLog);
   if (!frames) {
     std::cerr << "ProgrammableShading: " << frames.error() << "\n";
     return {cli::kExitInput, {}, false, {}};
@@ -101,7 +107,7 @@ WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& opt
     std::cerr << "ProgrammableShading: " << objects.error() << "\n";
     return {cli::kExitInput, {}, false, objects.error()};
   }
-  std::vector<std::string> warnings = std::move(carried);
+  std::vector<std::string> warnings = std::move(carried.warnings);
   for (auto& w : prepareObjects(*objects)) warnings.push_back(std::move(w));
   if (!options.uniforms.sets.empty() || !options.uniforms.preset.empty())
     warnings.push_back("--set and --preset do not apply to a scene file's objects: set the values in the Uniforms panel "
@@ -123,7 +129,7 @@ WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& opt
 }
 
 WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files,
-                      live::DriverLogMemory* driverLogs, std::vector<std::string> carried);
+                      live::DriverLogMemory* driverLogs, Carried carried);
 
 // What the window shows, one after another for as long as the user opens
 // another scene (File > Examples, or the scene file saved from outside):
@@ -135,17 +141,17 @@ int showInWindow(platform::GlfwWindow& window, const cli::WindowOptions& options
   std::optional<scene::SceneFile> shown = std::move(first);
   std::optional<std::optional<scene::SceneFile>> good;  // the last one shown; unset before the first
   cli::WindowOptions current = options;
-  std::vector<std::string> carried;
+  Carried carried;
   bool retrying = false;
   for (;;) {
     const WindowRun run = shown ? runSceneIn(window, current, files, *shown, driverLogs, std::move(carried))
                                 : runSingleIn(window, current, files, driverLogs, std::move(carried));
-    carried.clear();
+    carried = Carried{{}, true};
     if (!run.loadError.empty()) {
       // Nothing to go back to, or what was shown no longer loads either.
       if (!good || retrying) return run.code;
       const std::string name = shown ? shown->path.filename().string() : std::string("the command line's shaders");
-      carried.push_back("cannot open " + name + ": " + run.loadError + "; showing what was open before");
+      carried.warnings.push_back("cannot open " + name + ": " + run.loadError + "; showing what was open before");
       shown = *good;
       retrying = true;
       continue;
@@ -158,7 +164,7 @@ int showInWindow(platform::GlfwWindow& window, const cli::WindowOptions& options
     // IdeApp read it before it asked to switch; this is a file changed since.
     if (!next) {
       std::cerr << "ProgrammableShading: " << next.error() << "\n";
-      carried.push_back("cannot open " + run.next->filename().string() + ": " + next.error());
+      carried.warnings.push_back("cannot open " + run.next->filename().string() + ": " + next.error());
       continue;
     }
     shown = std::move(*next);
@@ -204,7 +210,7 @@ namespace {
 
 // The command line's one object: its shaders, mesh and images.
 WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files,
-                      live::DriverLogMemory* driverLogs, std::vector<std::string> carried) {
+                      live::DriverLogMemory* driverLogs, Carried carried) {
   platform::GlfwWindow* windowPtr = &window;
   live::FileWatcher watcher(watcherOptionsFor(options, windowPtr));
 
@@ -230,7 +236,7 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
   // In the window a value or image that does not apply is a warning: the
   // session goes on, and the Log says it again.
   const commands::OverrideOutcome overrides = commands::applyUniformOverrides(options.uniforms, *session);
-  std::vector<std::string> startWarnings = std::move(carried);
+  std::vector<std::string> startWarnings = std::move(carried.warnings);
   startWarnings.insert(startWarnings.end(), overrides.problems.begin(), overrides.problems.end());
   startWarnings.insert(startWarnings.end(), overrides.warnings.begin(), overrides.warnings.end());
   // A slot's own error (a @texture default that is missing, or what a --set
@@ -243,7 +249,7 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
   for (const auto& e : slotErrors)
     if (std::none_of(startWarnings.begin(), startWarnings.end(), [&](const std::string& w) { return w.ends_with(e); }))
       std::cerr << "ProgrammableShading: warning: " << e << "\n";
-  auto frames = frameOptionsFor(options);
+  auto frames = frameOptionsFor(options, carried.appendFrameLog);
   if (!frames) {
     std::cerr << "ProgrammableShading: " << frames.error() << "\n";
     return {cli::kExitInput, {}, false, {}};

@@ -2,7 +2,8 @@
 // software renderer (the tests run on llvmpipe) the window starts fast and
 // says so in the Log; the menu's full choice draws the scene again in
 // RGBA16F with 4x multisampling, the two pictures are the same scene, and
-// the choice outlives a switch to another scene; --viewport-quality full
+// the choice (and the frame log) outlives a switch to another scene;
+// --viewport-quality full
 // starts full.
 //
 // With PS_CAPTURE_DIR set, both captures are copied there, to look at.
@@ -106,6 +107,12 @@ TEST_F(ViewportQualityWindow, ASoftwareRendererStartsFastAndTheMenuDrawsFull) {
                       std::chrono::seconds(60)))
       << app.log();
   EXPECT_EQ(app.state("viewport").value_or("no state"), "fast=0 samples=4");
+  // The frame log goes on after the switch: both scenes' frames, each under its header.
+  std::ifstream in(dir_ / "frames.txt");
+  int headers = 0, frames = 0;
+  for (std::string line; std::getline(in, line);) (line.starts_with("# frame") ? headers : frames) += 1;
+  EXPECT_EQ(headers, 2);
+  EXPECT_GT(frames, 4);
 }
 
 TEST_F(ViewportQualityWindow, TheCommandLineCanAskForFull) {
