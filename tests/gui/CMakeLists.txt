@@ -17,10 +17,13 @@ add_dependencies(gui_tests ProgrammableShading)
 
 # The tests get their own X server from xvfb-run, so they never touch a real
 # display; its screen fits the typing test's 1600x1000 window. Without
-# xvfb-run they look for $DISPLAY and skip (fail under CI).
+# xvfb-run they look for $DISPLAY and skip (fail under CI). -noreset: an X
+# server resets when its last client leaves, which is between every two
+# tests here, and a window opened during the reset fails with "Failed to
+# open display" (EditorDisk.CleanFocusedBufferFollowsTheDisk failed so, twice).
 find_program(PS_XVFB_RUN xvfb-run)
 if(PS_XVFB_RUN)
-  add_test(NAME gui_tests COMMAND ${PS_XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:gui_tests>)
+  add_test(NAME gui_tests COMMAND ${PS_XVFB_RUN} -a -s "-screen 0 1920x1200x24 -noreset" $<TARGET_FILE:gui_tests>)
 else()
   add_test(NAME gui_tests COMMAND gui_tests)
 endif()
