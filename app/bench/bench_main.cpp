@@ -3,7 +3,7 @@
 // a GPU machine that has none of the IDE's other libraries (OpenImageIO
 // alone pulls in hundreds).
 //
-//   ProgrammableShadingBench [reload] [--saves N] [--json FILE] [--poll-ms N] [--size WxH]
+//   ProgrammableShadingBench [reload] [--saves N] [--json FILE] [--poll-ms N] [--size WxH] [--build-thread on|off]
 //   ProgrammableShadingBench frames [--json FILE] [--size WxH] [--frames N] [--quick]
 //
 // The same options and output as `ProgrammableShading bench reload` and

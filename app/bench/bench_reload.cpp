@@ -16,6 +16,8 @@
 #include "cli/exit_codes.h"
 #include "gl/loader.h"
 #include "platform/egl_context.h"
+#include "render/warm_up.h"
+#include "shader/build_worker.h"
 #include "watch/file_watcher.h"
 #include "watch/text_file.h"
 
@@ -112,6 +114,14 @@ RunDescription describeRun(const cli::BenchReloadOptions& options, const live::F
   return run;
 }
 
+// The build thread, on a second context of the bench's; its wake-up is the
+// watcher's, so that a save's poll loop sees the build come back.
+Result<std::unique_ptr<live::BuildWorker>> startWorker(const platform::EglContext& context, WakeSignal& wake) {
+  auto shared = context.createShared();
+  if (!shared) return Error{shared.error()};
+  return live::BuildWorker::start(std::move(*shared), [&wake] { wake.notify(); });
+}
+
 // Measures every save style, then reports. The scene is loaded and builds.
 struct ReloadRun {
   const platform::EglContext& context;
@@ -132,13 +142,32 @@ int measureAndReport(const cli::BenchReloadOptions& options, live::SceneSession&
   if (options.pollMs) watcherOptions.pollInterval = std::chrono::milliseconds(*options.pollMs);
   watcherOptions.wake = [&wake] { wake.notify(); };
   live::FileWatcher watcher(std::move(watcherOptions));
+  // Before the reloader, which tells it to forget its builds as it goes.
+  std::unique_ptr<live::BuildWorker> worker;
+  if (options.buildThread == cli::BuildThreadChoice::On) {
+    auto started = startWorker(context, wake);
+    if (!started) {
+      std::cerr << kMe << started.error() << "\n";
+      return cli::kExitEnvironment;
+    }
+    worker = std::move(*started);
+  }
   live::LiveReloader reloader(scene, watcher);
+  if (worker) {
+    // The warm-up as the window's: the plane and the scene's textures, in the measured frame's format.
+    const render::WarmUpState state =
+        render::warmUpStateOf(scene.mesh(live::MeshKind::Plane), scene.textures(), target.colour(), target.samples());
+    reloader.buildEditsOn(worker.get(), [state] {
+      return [state](const gl::Program& program) { (void)render::warmUpDraw(program, state); };
+    });
+  }
 
   ReloadBench bench{scene, reloader, wake, target, render::OrbitCamera{}, render::defaultSceneParams()};
   // The first frames JIT the program and fill caches; they are not measured.
   for (int i = 0; i < 3; ++i) bench.drawAndFinish();
 
   RunDescription run = describeRun(options, watcher, context, shaderCache);
+  run.buildThread = worker != nullptr;
   run.loadBefore = loadAverage();
   StyleRun styleRun{SaveStyle::InPlace, scene.files().fragment, baseText, std::random_device{}(), options.saves,
                     kSaveTimeout + 2 * std::chrono::milliseconds(options.pollMs.value_or(0))};

@@ -46,11 +46,13 @@ std::optional<Sample> ReloadBench::awaitRebuild(Clock::time_point until, Clock::
       s.latency = record.latencyMs.value_or(0.0);
       s.compileLink = record.compileLinkMs;
       s.overhead = s.latency - s.compileLink;
-      s.watcher = s.latency - ms(presented - pollStart);
+      s.worker = step.workerMs.value_or(0.0);
+      s.watcher = s.latency - ms(presented - pollStart) - s.worker;
+      s.stall = ms(presented - pollStart);
       s.reloadRest = ms(pollEnd - pollStart) - s.compileLink;
       s.saveToFrame = ms(presented - saveStart);
       s.ours = s.watcher + s.reloadRest;
-      s.oursAfterSave = ms(pollStart - step.shaderSaveEnded.value_or(pollStart)) + s.reloadRest;
+      s.oursAfterSave = ms(pollStart - step.shaderSaveEnded.value_or(pollStart)) - s.worker + s.reloadRest;
       s.nextFrame = drawAndFinish();
       return s;
     }

@@ -33,7 +33,9 @@ constexpr Metric kMetrics[] = {{"latency_ms", &Sample::latency},
                                {"next_frame_ms", &Sample::nextFrame},
                                {"save_to_frame_ms", &Sample::saveToFrame},
                                {"ours_ms", &Sample::ours},
-                               {"ours_after_save_ms", &Sample::oursAfterSave}};
+                               {"ours_after_save_ms", &Sample::oursAfterSave},
+                               {"build_thread_ms", &Sample::worker},
+                               {"render_thread_stall_ms", &Sample::stall}};
 
 // A style's results, or all styles' together.
 struct Row {
@@ -60,7 +62,8 @@ std::string tableRow(const Row& r) {
   std::ostringstream row;
   row << "| " << r.label << " | " << r.saves << " | " << r.timeouts << " | " << r.failed << " / " << r.extra << " | ";
   for (double Sample::*field : {&Sample::latency, &Sample::compileLink, &Sample::ours, &Sample::oursAfterSave,
-                                &Sample::watcher, &Sample::frame, &Sample::nextFrame, &Sample::saveToFrame})
+                                &Sample::watcher, &Sample::worker, &Sample::frame, &Sample::stall, &Sample::nextFrame,
+                                &Sample::saveToFrame})
     row << cell(statsOf(r.samples, field)) << " |" << (field == &Sample::saveToFrame ? "\n" : " ");
   return row.str();
 }
@@ -78,6 +81,11 @@ std::string tableHead(const RunDescription& run) {
        << run.samples << "x MSAA, plane of " << run.planeQuads << "x" << run.planeQuads << " quads\n";
   head << "watcher: " << run.watcherDescription << ", debounce " << run.debounce.count() << " ms\n";
   head << "driver's shader cache: " << run.shaderCache << "\n";
+  head << "build thread: "
+       << (run.buildThread ? "on (compile+link and a warm-up draw on a second context; the render thread then builds "
+                             "the same text, from the cache)"
+                           : "off (the render thread compiles)")
+       << "\n";
   head << "GL renderer: " << run.glRenderer << " (OpenGL " << run.glVersion << ", " << run.glPlatform << ")\n";
   head << "CPU: " << std::thread::hardware_concurrency() << " threads, load average " << describeLoad(run.loadBefore)
        << " before, " << describeLoad(run.loadAfter) << " after\n";
@@ -86,10 +94,12 @@ std::string tableHead(const RunDescription& run) {
           "expanding the files; 'ours after save' starts at the save's last raw event (its close or rename)\n"
           "instead. 'first frame' is drawing + glFinish of the frame after (the driver's work: llvmpipe compiles\n"
           "there), 'next frame' the frame after that, with no new program; 'save -> frame' starts when the save\n"
-          "starts (so it includes the writer's own time and, when polling, the wait for the next poll)\n\n";
+          "starts (so it includes the writer's own time and, when polling, the wait for the next poll).\n"
+          "'build thread' is the driver's compile+link and warm-up there, which 'watcher' leaves out; 'stall' is\n"
+          "the render thread's own time for the save: the poll that took the program in, and the first frame\n\n";
   head << "| save style | saves | timeouts | failed / extra builds | latency | compile+link | ours | ours after save | "
-          "watcher | first frame | next frame | save -> frame |\n";
-  head << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+          "watcher | build thread | first frame | stall | next frame | save -> frame |\n";
+  head << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   return head.str();
 }
 
@@ -107,6 +117,7 @@ Json runJson(const RunDescription& run) {
              {"platform", run.glPlatform}};
   j["between_saves_ms"] = run.betweenSavesMs;
   j["shader_cache"] = run.shaderCache;
+  j["build_thread"] = run.buildThread;
   j["cpu_threads"] = std::thread::hardware_concurrency();
   j["load_average"] = {{"before", run.loadBefore}, {"after", run.loadAfter}};
   return j;

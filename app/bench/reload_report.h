@@ -23,6 +23,7 @@ struct RunDescription {
   double betweenSavesMs = 0;
   std::vector<double> loadBefore, loadAfter;  // loadAverage(), empty when unknown
   std::string shaderCache;  // where the driver's cache was, or "off"
+  bool buildThread = false;  // an edit built on a second context first (live::BuildWorker)
 };
 
 // Issue 15's target: our share of a reload (the file event to a linked

@@ -21,6 +21,13 @@ struct Sample {
   // and from the save's end (its close or rename: ReloadStep::shaderSaveEnded).
   double ours = 0;
   double oursAfterSave = 0;
+  // With the build thread (bench reload --build-thread on): its compile+link
+  // and warm-up, which 'watcher' and 'ours' leave out as the driver's work.
+  double worker = 0;
+  // The render thread's time for the save: the poll that took the program
+  // in (its own compile+link included) and the first frame. Without the
+  // build thread the driver's whole compile is in it.
+  double stall = 0;
 };
 
 // One save style's run: the saves that reached the screen and those that did not.

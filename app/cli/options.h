@@ -46,6 +46,11 @@ enum class RedrawChoice { OnChange, Always };
 // whatever the choice.
 enum class ViewportQualityChoice { Auto, Full, Fast };
 
+// Where an edit's shaders are built (--build-thread): on a thread of their
+// own with a second context (on, the default), or on the window's (off, the
+// old way, kept to measure the difference).
+enum class BuildThreadChoice { On, Off };
+
 struct WindowOptions {
   SceneFiles files;
   UniformOverrides uniforms;
@@ -60,6 +65,7 @@ struct WindowOptions {
   std::vector<TextLocation> edits;
   RedrawChoice redrawScene = RedrawChoice::OnChange;
   ViewportQualityChoice viewportQuality = ViewportQualityChoice::Auto;
+  BuildThreadChoice buildThread = BuildThreadChoice::On;
   std::string frameLog;  // empty: none; else one line per UI frame (ui/frame_log.h)
   std::optional<int> watchdogMs;  // empty: the window's default (ui/ide_app.h)
   std::string scene;  // one argument ending in .json: a scene file (docs/scene-format.md)
@@ -120,6 +126,8 @@ struct BenchReloadOptions {
   std::string json;           // also write the JSON here when not empty
   std::optional<int> pollMs;  // poll every N ms instead of using inotify
   Size size{256, 256};        // the frame drawn after each reload
+  // Builds on a second context first, as the window does (live::BuildWorker).
+  BuildThreadChoice buildThread = BuildThreadChoice::On;
 };
 
 // `bench startup`: whole-process start times against floors (app/bench/bench_startup.h).

@@ -234,6 +234,10 @@ struct Parser {
                    "viewport quality",
                    "the viewport in RGBA16F with --samples (full), in RGBA8 without multisampling (fast), or fast on a "
                    "software renderer and full on a GPU (auto, the default); exports are full either way");
+    addNamedChoice(app, "--build-thread", window.buildThread,
+                   {{"on", BuildThreadChoice::On}, {"off", BuildThreadChoice::Off}}, "build thread",
+                   "build an edit's shaders on a thread of their own while the window goes on drawing (on, the "
+                   "default), or on the window's thread (off)");
     app.add_option("--watchdog-ms", window.watchdogMs,
                    "drop the shaders for the fallback when one full scene frame takes over N ms (default 4000)")
         ->check(CLI::Range(50, 600000));
@@ -285,6 +289,10 @@ struct Parser {
             "poll the files every N ms instead of using inotify")
         ->check(CLI::Range(1, 60000));
     addSize(*benchReloadCmd, "--size", benchReload.size, "size of the frame drawn after each reload (default 256x256)");
+    addNamedChoice(*benchReloadCmd, "--build-thread", benchReload.buildThread,
+                   {{"on", BuildThreadChoice::On}, {"off", BuildThreadChoice::Off}}, "build thread",
+                   "build each save on a second context first, as the window does (on, the default), or on the "
+                   "render thread only (off)");
     benchStartupCmd = benchCmd->add_subcommand(
         "startup", "time whole starts (--help, a 64x64 render, the window's first frame) against floors");
     benchStartupCmd->add_option("--runs", benchStartup.runs, "runs of each pair")

@@ -23,6 +23,55 @@ LiveReloader::LiveReloader(SceneSession& scene, FileWatcher& watcher) : scene_(s
   updateWatchSet();
 }
 
+LiveReloader::~LiveReloader() { dropQueuedBuilds(); }
+
+void LiveReloader::buildEditsOn(BuildWorker* worker, std::function<BuildWorker::WarmUp()> warmUp) {
+  dropQueuedBuilds();
+  worker_ = worker;
+  warmUpFor_ = std::move(warmUp);
+}
+
+void LiveReloader::dropQueuedBuilds() {
+  if (worker_ != nullptr) worker_->forget(this);
+  queued_.clear();
+}
+
+void LiveReloader::queueBuild(const std::string& trigger, Clock::time_point firstEvent,
+                              std::optional<Clock::time_point> saveEnded) {
+  ProgramSources sources = scene_.shaders().sourcesFor(BuildCause::Edit);
+  const std::uint64_t ticket = worker_->submit(this, std::move(sources), warmUpFor_ ? warmUpFor_() : BuildWorker::WarmUp{});
+  queued_.push_back({ticket, trigger, firstEvent, saveEnded});
+}
+
+void LiveReloader::takeFinishedBuild(ReloadStep& step) {
+  // While a newer save is on the worker, an older result waits for it:
+  // built here, the older text would cost a compile the cache has not seen,
+  // and the newer would follow at once.
+  if (worker_ == nullptr || queued_.empty() || worker_->pending(this)) return;
+  std::optional<FinishedBuild> done = worker_->take(this);
+  if (!done) return;
+  // The save that waits longest is the one this build puts on screen.
+  const QueuedBuild first = queued_.front();
+  std::optional<Clock::time_point> saveEnded;
+  while (!queued_.empty() && queued_.front().ticket <= done->ticket) {
+    saveEnded = queued_.front().saveEnded;
+    queued_.pop_front();
+  }
+  const auto before = scene_.shaders().dependencies();
+  if (done->linked) {
+    // Built again here from the files, which the driver's cache makes a
+    // lookup of what the worker compiled (shader/build_worker.h says why).
+    scene_.shaders().reload(first.trigger, first.firstEvent, BuildCause::Edit);
+  } else {
+    scene_.shaders().adopt(std::move(done->outcome), done->sources, first.trigger, first.firstEvent);
+  }
+  step.shadersRebuilt = true;
+  step.shaderSaveEnded = saveEnded;
+  step.workerMs = done->outcome.compileLinkMs + done->warmUpMs;
+  if (scene_.shaders().dependencies() != before) updateWatchSet();
+  afterBuild(&step);
+}
+
 void LiveReloader::updateWatchSet() {
   std::vector<std::filesystem::path> files = scene_.shaders().dependencies();
   files.push_back(scene_.texturePath(TextureSlot::NormalMap));
@@ -45,6 +94,7 @@ void LiveReloader::watchExtra(const std::filesystem::path& file) {
 
 ReloadStep LiveReloader::poll() {
   ReloadStep step = pollFiles();
+  takeFinishedBuild(step);
   // After the files: a rebuild above may sample an image not read yet.
   for (auto& e : scene_.updateTextures()) {
     if (e.status) {
@@ -98,7 +148,10 @@ ReloadStep LiveReloader::pollFiles() {
       step.meshError = loaded.error();
     }
   }
-  if (firstShaderEvent) {
+  if (firstShaderEvent && worker_ != nullptr) {
+    queueBuild(trigger, *firstShaderEvent, step.shaderSaveEnded);
+    step.shaderSaveEnded.reset();  // it goes with the build, when that is taken in
+  } else if (firstShaderEvent) {
     const auto before = scene_.shaders().dependencies();
     scene_.shaders().reload(trigger, *firstShaderEvent, BuildCause::Edit);
     step.shadersRebuilt = true;
@@ -143,6 +196,7 @@ void LiveReloader::clearUserTexture(const std::string& uniform) {
 }
 
 void LiveReloader::setShaderSources(const ProgramSources& sources) {
+  dropQueuedBuilds();
   scene_.shaders().setSources(sources);
   scene_.shaders().reload("opened " + sources.vertex.filename().string() + " + " + sources.fragment.filename().string());
   updateWatchSet();
@@ -162,6 +216,7 @@ Status LiveReloader::setMeshFile(const std::filesystem::path& file) {
 }
 
 void LiveReloader::rebuildNow(const std::string& why) {
+  dropQueuedBuilds();
   scene_.shaders().reload(why);
   updateWatchSet();
   afterBuild(nullptr);

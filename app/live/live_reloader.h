@@ -5,13 +5,17 @@
 // graph. The window, the reload benchmark and the headless reload test all go
 // through here, so they measure and test the same path.
 #include <chrono>
+#include <cstdint>
+#include <deque>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "watch/file_watcher.h"
 #include "live/scene_session.h"
+#include "shader/build_worker.h"
+#include "watch/file_watcher.h"
 
 namespace ps::live {
 
@@ -20,6 +24,9 @@ struct ReloadStep {
   // With shadersRebuilt from a file change: the latest WatchEvent::lastSeen
   // of the shader changes it took in, when their saves had ended.
   std::optional<std::chrono::steady_clock::time_point> shaderSaveEnded;
+  // With shadersRebuilt from the build thread (buildEditsOn): the driver's
+  // time there, compile+link and the warm-up, inside the latency.
+  std::optional<double> workerMs;
   std::vector<std::filesystem::path> changedFiles;     // every event's path, in order, deduplicated
   std::vector<std::filesystem::path> deletedFiles;     // watched files that are gone
   // An image that failed to reload (old one kept), and those read again.
@@ -42,6 +49,22 @@ struct ReloadStep {
 class LiveReloader {
  public:
   LiveReloader(SceneSession& scene, FileWatcher& watcher);
+  LiveReloader(const LiveReloader&) = delete;
+  LiveReloader& operator=(const LiveReloader&) = delete;
+  ~LiveReloader();
+
+  // An edit's build goes to the worker (shader/build_worker.h) first: poll()
+  // queues it, and the frames go on with the old program. At a later poll,
+  // once the worker is done, a build that linked is built again here (a
+  // lookup in the driver's cache by then), and a failed one's diagnostics
+  // are taken in.
+  // warmUp, when given, is asked on this thread for each build's warm-up
+  // (render/warm_up.h). Null builds here again. A build asked for by the
+  // user (the Shaders panel's files, the reload button) is built here, at
+  // once, and wins over one still on the worker.
+  void buildEditsOn(BuildWorker* worker, std::function<BuildWorker::WarmUp()> warmUp = {});
+  // An edit's build is on the worker, not taken in yet.
+  bool buildPending() const { return !queued_.empty(); }
 
   // Call once per frame on the render thread; it also reads the images a
   // new program samples and uploads what was decoded meanwhile
@@ -74,10 +97,27 @@ class LiveReloader {
   void afterBuild(ReloadStep* step);
   void reloadUserTextures(const std::filesystem::path& changed, ReloadStep& step);
   bool isShaderDependency(const std::filesystem::path& p) const;
+  void queueBuild(const std::string& trigger, Clock::time_point firstEvent,
+                  std::optional<Clock::time_point> saveEnded);
+  // Takes in the worker's finished build, if any, into step.
+  void takeFinishedBuild(ReloadStep& step);
+  void dropQueuedBuilds();
 
   SceneSession& scene_;
   FileWatcher& watcher_;
   std::vector<std::filesystem::path> extra_;
+  BuildWorker* worker_ = nullptr;
+  std::function<BuildWorker::WarmUp()> warmUpFor_;
+  // The builds sent to the worker and not taken in, oldest first. A build
+  // the worker replaced before it began is never taken in; the one taken in
+  // after it carries its save's latency.
+  struct QueuedBuild {
+    std::uint64_t ticket = 0;
+    std::string trigger;
+    Clock::time_point firstEvent;
+    std::optional<Clock::time_point> saveEnded;
+  };
+  std::deque<QueuedBuild> queued_;
 };
 
 }  // namespace ps::live

@@ -28,12 +28,22 @@ ShaderSession::ShaderSession(ProgramSources sources) : sources_(std::move(source
 
 const ReloadRecord& ShaderSession::reload(const std::string& trigger, Clock::time_point triggerTime,
                                           BuildCause cause) {
+  const ProgramSources sources = sourcesFor(cause);
+  return adopt(buildProgram(sources), sources, trigger, triggerTime);
+}
+
+ProgramSources ShaderSession::sourcesFor(BuildCause cause) const {
   ProgramSources sources = sources_;
   if (cause == BuildCause::Edit && guardForEdits_) {
     sources.loopGuard = guardForEdits_;
     sources.loopGuard->report = guardForEdits_->report && loopGuardCanReport();
   }
-  last_ = buildProgram(sources);
+  return sources;
+}
+
+const ReloadRecord& ShaderSession::adopt(BuildOutcome built, const ProgramSources& sources, const std::string& trigger,
+                                         Clock::time_point triggerTime) {
+  last_ = std::move(built);
   if (!last_.dependencies.empty()) dependencies_ = last_.dependencies;
   ReloadRecord record;
   record.trigger = trigger;

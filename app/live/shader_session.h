@@ -47,6 +47,12 @@ class ShaderSession {
   // it is the start of the reload's latency.
   const ReloadRecord& reload(const std::string& trigger, Clock::time_point triggerTime = Clock::now(),
                              BuildCause cause = BuildCause::Open);
+  // The same in two halves, for a build made on another thread
+  // (shader/build_worker.h): what to build for this cause (the sources, with
+  // the loop guard for an edit), and taking in what was built from them.
+  ProgramSources sourcesFor(BuildCause cause) const;
+  const ReloadRecord& adopt(BuildOutcome built, const ProgramSources& from, const std::string& trigger,
+                            Clock::time_point triggerTime);
 
   // The loop guard for builds an edit starts; nullopt (the default) for
   // none. Its `report` is turned off where the context cannot report.

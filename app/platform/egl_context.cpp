@@ -10,6 +10,8 @@ namespace ps::platform {
 struct EglContext::State {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
+  EGLConfig config = nullptr;
+  EGLint profile = 0;  // the profile mask the context was made with
   ~State() {
     if (display == EGL_NO_DISPLAY) return;
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
@@ -20,8 +22,36 @@ struct EglContext::State {
 
 namespace {
 
+struct Made {
+  EGLContext context;
+  EGLConfig config;
+  EGLint profile;
+};
+
+EGLContext makeContext(EGLDisplay display, EGLConfig config, EGLint profile, EGLContext share) {
+  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                   EGL_CONTEXT_OPENGL_PROFILE_MASK, profile, EGL_NONE};
+  return eglCreateContext(display, config, share, contextAttribs);
+}
+
+class SharedContext final : public gl::ThreadContext {
+ public:
+  SharedContext(EGLDisplay display, EGLContext context) : display_(display), context_(context) {}
+  ~SharedContext() override { eglDestroyContext(display_, context_); }
+  bool makeCurrent() override {
+    // The bound API is the calling thread's own.
+    return eglBindAPI(EGL_OPENGL_API) == EGL_TRUE &&
+           eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE;
+  }
+  void release() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
+
+ private:
+  EGLDisplay display_;
+  EGLContext context_;
+};
+
 // Makes a 3.3+ context (compatibility profile where offered) current on an initialised display, or explains why not.
-Result<EGLContext> makeCoreContext(EGLDisplay display) {
+Result<Made> makeCoreContext(EGLDisplay display) {
   if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) return fail("the display has no desktop OpenGL API");
   const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
                                   EGL_BLUE_SIZE, 8, EGL_NONE};
@@ -38,10 +68,10 @@ Result<EGLContext> makeCoreContext(EGLDisplay display) {
   // without one still gives the core profile, and the Log says what such a
   // shader is missing (shader/legacy_builtins.h).
   EGLContext context = EGL_NO_CONTEXT;
+  EGLint made = 0;
   for (const EGLint profile : {EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT}) {
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, profile, EGL_NONE};
-    context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
+    context = makeContext(display, config, profile, EGL_NO_CONTEXT);
+    made = profile;
     if (context != EGL_NO_CONTEXT) break;
   }
   if (context == EGL_NO_CONTEXT) return fail("no OpenGL 3.3 core context (EGL error " + std::to_string(eglGetError()) + ")");
@@ -49,7 +79,7 @@ Result<EGLContext> makeCoreContext(EGLDisplay display) {
     eglDestroyContext(display, context);
     return fail("cannot make a surfaceless context current (EGL error " + std::to_string(eglGetError()) + ")");
   }
-  return context;
+  return Made{context, config, made};
 }
 
 struct Attempt {
@@ -97,7 +127,9 @@ Result<EglContext> EglContext::create() {
     EglContext result;
     result.state_ = std::make_unique<State>();
     result.state_->display = attempt.display;
-    result.state_->context = *context;
+    result.state_->context = context->context;
+    result.state_->config = context->config;
+    result.state_->profile = context->profile;
     result.platform_ = attempt.name;
     if (auto loaded = gl::loadEntryPoints(gl::ContextKind::Egl); !loaded) {
       reasons += "\n  " + attempt.name + ": " + loaded.error();
@@ -112,6 +144,14 @@ Result<EglContext> EglContext::create() {
   }
   if (reasons.empty()) reasons = "\n  no EGL device and no Mesa surfaceless platform were found";
   return fail("cannot create a headless OpenGL context:" + reasons);
+}
+
+Result<std::unique_ptr<gl::ThreadContext>> EglContext::createShared() const {
+  EGLContext shared = makeContext(state_->display, state_->config, state_->profile, state_->context);
+  if (shared == EGL_NO_CONTEXT)
+    return fail("cannot make a second OpenGL context to build shaders on (EGL error " + std::to_string(eglGetError()) +
+                ")");
+  return std::unique_ptr<gl::ThreadContext>(std::make_unique<SharedContext>(state_->display, shared));
 }
 
 EglContext::EglContext(EglContext&&) noexcept = default;

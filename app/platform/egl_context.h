@@ -6,6 +6,7 @@
 
 #include "base/result.h"
 #include "gl/loader.h"
+#include "gl/thread_context.h"
 
 namespace ps::platform {
 
@@ -23,6 +24,10 @@ class EglContext {
   const gl::ContextInfo& info() const { return info_; }
   // Which route gave the context: "EGL device 0", "Mesa surfaceless".
   const std::string& platform() const { return platform_; }
+
+  // A context in this one's share group, of the same version and profile,
+  // for a thread of its own (shader/build_worker.h); destroy it before this.
+  Result<std::unique_ptr<gl::ThreadContext>> createShared() const;
 
  private:
   struct State;

@@ -10,6 +10,7 @@ namespace ps::platform {
 
 struct GlfwWindow::State {
   GLFWwindow* window = nullptr;
+  bool compatibility = false;  // the profile the window's context has
   InputHandler* handler = nullptr;
   ~State() {
     if (window) glfwDestroyWindow(window);
@@ -18,6 +19,29 @@ struct GlfwWindow::State {
 };
 
 namespace {
+
+// The hints of the window's context: 3.3, compatibility or core profile.
+void contextHints(bool compatibility) {
+  glfwDefaultWindowHints();
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, compatibility ? GLFW_OPENGL_COMPAT_PROFILE : GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, compatibility ? GLFW_FALSE : GLFW_TRUE);
+}
+
+class SharedContext final : public gl::ThreadContext {
+ public:
+  explicit SharedContext(GLFWwindow* window) : window_(window) {}
+  ~SharedContext() override { glfwDestroyWindow(window_); }
+  bool makeCurrent() override {
+    glfwMakeContextCurrent(window_);
+    return glfwGetCurrentContext() == window_;
+  }
+  void release() override { glfwMakeContextCurrent(nullptr); }
+
+ private:
+  GLFWwindow* window_;
+};
 
 std::string lastGlfwError() {
   const char* description = nullptr;
@@ -108,15 +132,12 @@ Result<GlfwWindow> GlfwWindow::create(const WindowConfig& config) {
   // (egl_context.cpp says why); the core profile where there is none.
   GLFWwindow* w = nullptr;
   for (const bool compatibility : {true, false}) {
-    glfwDefaultWindowHints();
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, compatibility ? GLFW_OPENGL_COMPAT_PROFILE : GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, compatibility ? GLFW_FALSE : GLFW_TRUE);
+    contextHints(compatibility);
     // The scene has its own multisampled target; the window only shows it.
     glfwWindowHint(GLFW_SAMPLES, 0);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
     w = glfwCreateWindow(config.width, config.height, config.title.c_str(), nullptr, nullptr);
+    result.state_->compatibility = compatibility;
     if (w != nullptr) break;
   }
   if (!w) {
@@ -156,6 +177,18 @@ void GlfwWindow::framebufferSize(int& width, int& height) const {
   glfwGetFramebufferSize(state_->window, &width, &height);
 }
 GLFWwindow* GlfwWindow::native() const { return state_->window; }
+
+Result<std::unique_ptr<gl::ThreadContext>> GlfwWindow::createSharedContext() const {
+  contextHints(state_->compatibility);
+  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+  glfwWindowHint(GLFW_FOCUSED, GLFW_FALSE);
+  GLFWwindow* w = glfwCreateWindow(1, 1, "ProgrammableShading build thread", nullptr, state_->window);
+  // Creating a window may leave its context current; the window's own stays
+  // this thread's.
+  glfwMakeContextCurrent(state_->window);
+  if (w == nullptr) return fail("cannot make a second OpenGL context to build shaders on: " + lastGlfwError());
+  return std::unique_ptr<gl::ThreadContext>(std::make_unique<SharedContext>(w));
+}
 float GlfwWindow::contentScale() const {
   float x = 1.0f, y = 1.0f;
   glfwGetWindowContentScale(state_->window, &x, &y);

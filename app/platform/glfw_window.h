@@ -7,6 +7,7 @@
 
 #include "base/result.h"
 #include "gl/loader.h"
+#include "gl/thread_context.h"
 #include "platform/input.h"
 
 struct GLFWwindow;
@@ -50,6 +51,12 @@ class GlfwWindow {
   float contentScale() const;
   const gl::ContextInfo& info() const { return info_; }
   GLFWwindow* native() const;
+
+  // A context in this window's share group, of the same version and
+  // profile, for a thread of its own (shader/build_worker.h). It lives in a
+  // hidden window, as X11 has no context without one. Call it on this
+  // window's thread and destroy it there, before the window.
+  Result<std::unique_ptr<gl::ThreadContext>> createSharedContext() const;
 
  private:
   struct State;

@@ -6,19 +6,7 @@
 
 namespace ps::render {
 
-GpuMesh GpuMesh::upload(const MeshData& mesh) {
-  GpuMesh m;
-  m.vao_ = gl::VertexArray::create();
-  m.vertices_ = gl::Buffer::create();
-  m.indices_ = gl::Buffer::create();
-  m.vertexCount_ = mesh.vertices.size();
-  m.indexCount_ = mesh.indices.size();
-
-  m.vao_.bind();
-  m.vertices_.upload(GL_ARRAY_BUFFER, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex), GL_STATIC_DRAW);
-  // The element buffer binding is VAO state, so it is recorded here.
-  m.indices_.upload(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t),
-                    GL_STATIC_DRAW);
+void bindContractLayout() {
   auto attribute = [](GLuint location, GLint size, std::size_t offset) {
     glEnableVertexAttribArray(location);
     glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offset));
@@ -40,6 +28,22 @@ GpuMesh GpuMesh::upload(const MeshData& mesh) {
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
     glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), at(offsetof(Vertex, uv)));
   }
+}
+
+GpuMesh GpuMesh::upload(const MeshData& mesh) {
+  GpuMesh m;
+  m.vao_ = gl::VertexArray::create();
+  m.vertices_ = gl::Buffer::create();
+  m.indices_ = gl::Buffer::create();
+  m.vertexCount_ = mesh.vertices.size();
+  m.indexCount_ = mesh.indices.size();
+
+  m.vao_.bind();
+  m.vertices_.upload(GL_ARRAY_BUFFER, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex), GL_STATIC_DRAW);
+  // The element buffer binding is VAO state, so it is recorded here.
+  m.indices_.upload(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t),
+                    GL_STATIC_DRAW);
+  bindContractLayout();
   glBindVertexArray(0);
   return m;
 }

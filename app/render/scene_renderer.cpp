@@ -46,9 +46,9 @@ void drawObject(const ObjectDraw& o, FrameValues values, const SceneParams& para
 
 }  // namespace
 
-void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms) {
+void prepareTarget(const RenderTarget& target, const glm::vec4& clearColor) {
   target.bindForDrawing();
-  glClearColor(in.clearColor.r, in.clearColor.g, in.clearColor.b, in.clearColor.a);
+  glClearColor(clearColor.r, clearColor.g, clearColor.b, clearColor.a);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -59,7 +59,10 @@ void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformH
   glDisable(GL_BLEND);
   glDisable(GL_FRAMEBUFFER_SRGB);
   if (target.samples() > 0) glEnable(GL_MULTISAMPLE);
+}
 
+void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms) {
+  prepareTarget(target, in.clearColor);
   const glm::vec2 targetSize(float(target.width()), float(target.height()));
   const float aspect = in.aspect > 0.0f ? in.aspect : targetSize.x / targetSize.y;
   FrameValues values = cameraFrameValues(in.camera, in.params.time, aspect, in.clipTransform);

@@ -72,6 +72,12 @@ struct FrameInputs {
 FrameValues cameraFrameValues(const OrbitCamera& camera, float time, float aspect,
                               const glm::mat4& clipTransform = glm::mat4(1.0f));
 
+// Binds the target, clears it and sets the state every object is drawn
+// with (depth test, no culling, no blending). drawFrame starts here, and so
+// does the warm-up draw (render/warm_up.h), so that the driver sees the
+// state of a frame in both.
+void prepareTarget(const RenderTarget& target, const glm::vec4& clearColor);
+
 // Draws into the target and resolves it, ready to read or present: the
 // first object, then in.more. For each object each uniform is set once: the contract's Program rows from the inputs, then
 // the uniforms the user sets by userUniforms (the uniform table, with the

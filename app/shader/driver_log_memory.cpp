@@ -32,6 +32,7 @@ std::filesystem::path DriverLogMemory::fileFor(std::uint64_t key) const {
 }
 
 std::string DriverLogMemory::recall(std::uint64_t key, const std::string& fresh) {
+  std::lock_guard lock(mutex_);
   const std::filesystem::path file = fileFor(key);
   std::error_code ec;
   if (!fresh.empty()) {

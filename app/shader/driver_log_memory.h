@@ -10,9 +10,11 @@
 // compile again. So each compile's log is filed under a key of the driver
 // and the exact text, and a compile that comes back empty gets the log filed
 // under its key, if any. One small file per key, written atomically, so
-// several windows may share the directory.
+// several windows may share the directory. The window's build thread
+// (shader/build_worker.h) and its render thread may both recall at once.
 #include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,13 +39,17 @@ class DriverLogMemory {
   std::string recall(std::uint64_t key, const std::string& fresh);
 
   // The last file that could not be written or read, in words; empty if none.
-  const std::string& lastProblem() const { return lastProblem_; }
+  std::string lastProblem() const {
+    std::lock_guard lock(mutex_);
+    return lastProblem_;
+  }
   const std::filesystem::path& directory() const { return dir_; }
 
  private:
   std::filesystem::path fileFor(std::uint64_t key) const;
 
   std::filesystem::path dir_;
+  mutable std::mutex mutex_;  // guards lastProblem_ and each file's read and write
   std::string lastProblem_;
 };
 

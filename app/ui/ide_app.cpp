@@ -11,6 +11,7 @@
 #include "base/mesh_kind.h"
 #include "watch/text_file.h"
 #include "render/scene_renderer.h"
+#include "render/warm_up.h"
 #include "render/window_frame.h"
 #include "ui/editor_panel.h"
 #include "ui/log_panel.h"
@@ -95,6 +96,37 @@ IdeApp::IdeApp(platform::GlfwWindow& window, Drawn drawn, int samples, FrameOpti
     // An edit of the scene file in another editor opens it again.
     reloaders_.front()->watchExtra(objects_->scene().path);
   }
+  if (frames.buildThread) startBuildWorker();
+}
+
+void IdeApp::startBuildWorker() {
+  // The worker's compile reaches the window through the driver's shader
+  // cache (shader/build_worker.h); with the cache off (driverLogs is null
+  // then) it would only do the work twice.
+  if (first().shaders().sources().driverLogs == nullptr) return;
+  auto context = window_.createSharedContext();
+  if (!context) {
+    std::cerr << "ProgrammableShading: " << context.error() << "; shaders are built on the window's thread\n";
+    return;
+  }
+  auto worker = live::BuildWorker::start(std::move(*context), [&window = window_] { window.postEmptyEvent(); });
+  if (!worker) {
+    std::cerr << "ProgrammableShading: " << worker.error() << "; shaders are built on the window's thread\n";
+    return;
+  }
+  buildWorker_ = std::move(*worker);
+  for (std::size_t i = 0; i < reloaders_.size(); ++i)
+    reloaders_[i]->buildEditsOn(buildWorker_.get(), [this, i] { return warmUpFor(i); });
+}
+
+live::BuildWorker::WarmUp IdeApp::warmUpFor(std::size_t i) const {
+  const live::MeshKind mesh = objects_ != nullptr ? objects_->objects()[i]->mesh : ws_.mesh;
+  const live::SceneSession& s = *sessions_[i];
+  const render::WarmUpState state =
+      render::warmUpStateOf(s.mesh(mesh), s.textures(), ws_.viewport.floatColour() ? render::TargetColour::Float16
+                                                                                    : render::TargetColour::Unorm8,
+                            ws_.viewport.samples());
+  return [state](const gl::Program& program) { (void)render::warmUpDraw(program, state); };
 }
 
 IdeApp::~IdeApp() { window_.setInputHandler(nullptr); }

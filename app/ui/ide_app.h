@@ -44,6 +44,7 @@ struct FrameOptions {
   std::optional<FrameLog> log;
   live::MeshKind mesh = live::MeshKind::Plane;  // the mesh shown first (--mesh)
   cli::ViewportQualityChoice viewportQuality = cli::ViewportQualityChoice::Auto;  // --viewport-quality
+  bool buildThread = true;  // --build-thread: an edit's build on a thread of its own
   // The watchdog's limit for one full scene frame (--watchdog-ms). Over ten
   // times what a frame of the shipped shaders takes on llvmpipe at 1600x1000
   // (about 0.3 s), short enough that a stuck one is noticed.
@@ -154,6 +155,12 @@ class IdeApp final : public platform::InputHandler {
   void saveScreenshot();
   std::string bannerText() const;
   render::UniformHook userUniforms() const;
+  // The build thread with a context shared with the window's, or a line on
+  // the terminal saying why there is none.
+  void startBuildWorker();
+  // What object i's next build warms up with: its mesh and textures, in the
+  // Viewport's format.
+  live::BuildWorker::WarmUp warmUpFor(std::size_t i) const;
 
   platform::GlfwWindow& window_;
   // Every object the window draws: the command line's one, or a scene
@@ -162,6 +169,9 @@ class IdeApp final : public platform::InputHandler {
   // selected one (ws_.scene).
   live::SceneObjects* objects_;  // null: the command line's one object
   std::vector<live::SceneSession*> sessions_;
+  // Builds the edits' shaders (null: on this thread). Before reloaders_,
+  // which tell it to forget their builds as they go.
+  std::unique_ptr<live::BuildWorker> buildWorker_;
   std::vector<std::unique_ptr<live::LiveReloader>> reloaders_;
   std::size_t selected_ = 0;
   std::uint64_t meshChanges_ = 0;  // objects' meshes chosen in the window

@@ -39,6 +39,7 @@ Result<FrameOptions> frameOptionsFor(const cli::WindowOptions& options, bool app
   FrameOptions frames;
   frames.mesh = options.mesh;
   frames.viewportQuality = options.viewportQuality;
+  frames.buildThread = options.buildThread == cli::BuildThreadChoice::On;
   if (options.watchdogMs) frames.watchdogMs = *options.watchdogMs;
   frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
   if (!options.frameLog.empty()) {

@@ -52,6 +52,16 @@ bool ensureGlContext(std::string* whyNot) {
   return bool(s.context);
 }
 
+std::unique_ptr<gl::ThreadContext> sharedGlContext(std::string* whyNot) {
+  if (!ensureGlContext(whyNot)) return nullptr;
+  auto shared = contextState().context->createShared();
+  if (!shared) {
+    *whyNot = shared.error();
+    return nullptr;
+  }
+  return std::move(*shared);
+}
+
 bool runningUnderCi() {
   const char* ci = std::getenv("CI");
   return ci != nullptr && std::string(ci) == "true";

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "gl/gl.h"
 #include "gl/program.h"
 #include "gl/texture.h"
+#include "gl/thread_context.h"
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
 #include "base/image.h"
@@ -35,6 +37,10 @@ bool ensureGlContext(std::string* whyNot = nullptr);
 
 // CI=true in the environment.
 bool runningUnderCi();
+
+// A second context in the share group of ensureGlContext()'s, for a thread
+// of its own; null, with the reason in *whyNot, when none can be made.
+std::unique_ptr<gl::ThreadContext> sharedGlContext(std::string* whyNot);
 
 // In a test body or SetUp: returns from it, skipping (or, under CI, failing)
 // the test, when no context can be made.

@@ -21,8 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void expectQuickReload(const nlohmann::json& report) {
+void expectQuickReload(const nlohmann::json& report, bool buildThread) {
   ASSERT_TRUE(report.is_object()) << report.dump();
+  EXPECT_EQ(report.at("build_thread").get<bool>(), buildThread);
   EXPECT_EQ(report.at("saves_per_style").get<int>(), 2);
   EXPECT_TRUE(report.at("shader_cache").get<std::string>().starts_with("on")) << report.at("shader_cache");
   EXPECT_EQ(report.at("watcher").at("debounce_ms").get<int>(), 8) << "the window's own debounce";
@@ -41,12 +42,20 @@ void expectQuickReload(const nlohmann::json& report) {
     EXPECT_LE(style.at("ours_after_save_ms").at("p99").get<double>(),
               style.at("ours_ms").at("p99").get<double>() + 0.05)
         << key << ": the save's end comes after its first event";
+    // The build thread's compile is reported as its own, and only with it.
+    const double worker = style.at("build_thread_ms").at("p50").get<double>();
+    if (buildThread) {
+      EXPECT_GT(worker, 0.0) << key;
+    } else {
+      EXPECT_EQ(worker, 0.0) << key;
+    }
+    EXPECT_GT(style.at("render_thread_stall_ms").at("p50").get<double>(), 0.0) << key;
   }
   EXPECT_EQ(styles, (std::set<std::string>{"in_place", "rename", "pieces", "recreate", "undo"}));
   EXPECT_TRUE(report.at("target").at("met").is_boolean());
 }
 
-void runQuick(const std::string& binary, const std::vector<std::string>& args) {
+void runQuick(const std::string& binary, const std::vector<std::string>& args, bool buildThread = true) {
   const fs::path json = fs::temp_directory_path() / ("ps_bench_reload_" + std::to_string(::getpid()) + ".json");
   std::vector<std::string> all = args;
   for (const char* a : {"--saves", "2", "--size", "64x36", "--json"}) all.push_back(a);
@@ -57,12 +66,17 @@ void runQuick(const std::string& binary, const std::vector<std::string>& args) {
   std::ifstream in(json);
   const auto report = nlohmann::json::parse(in, nullptr, false);
   fs::remove(json);
-  expectQuickReload(report);
+  expectQuickReload(report, buildThread);
 }
 
 TEST(BenchReload, TwoSavesInEveryStyleEachBuildOnce) {
   PS_REQUIRE_GL_CONTEXT();
   runQuick("", {"bench", "reload"});
+}
+
+TEST(BenchReload, WithoutTheBuildThreadTheRenderThreadCompiles) {
+  PS_REQUIRE_GL_CONTEXT();
+  runQuick("", {"bench", "reload", "--build-thread", "off"}, false);
 }
 
 TEST(BenchReload, TheTravellingBinaryRunsTheSame) {

@@ -102,6 +102,15 @@ TEST(CliWindow, ViewportQuality) {
   EXPECT_NE(bad.error.find("fast"), std::string::npos) << bad.error;
 }
 
+TEST(CliWindow, BuildThread) {
+  EXPECT_EQ(commandAs<WindowOptions>(parse({})).buildThread, ps::cli::BuildThreadChoice::On);
+  EXPECT_EQ(commandAs<WindowOptions>(parse({"--build-thread", "off"})).buildThread, ps::cli::BuildThreadChoice::Off);
+  EXPECT_EQ(commandAs<WindowOptions>(parse({"--build-thread", "on"})).buildThread, ps::cli::BuildThreadChoice::On);
+  const auto bad = parse({"--build-thread", "maybe"});
+  EXPECT_FALSE(bad.command);
+  EXPECT_NE(bad.error.find("off"), std::string::npos) << bad.error;
+}
+
 TEST(CliWindow, FewerPositionalsKeepTheRestAtDefaults) {
   const auto one = commandAs<WindowOptions>(parse({"mine.vert"}));
   EXPECT_EQ(one.files.vertex, "mine.vert");
