@@ -119,7 +119,8 @@ RunDescription describeRun(const cli::BenchReloadOptions& options, const live::F
 Result<std::unique_ptr<live::BuildWorker>> startWorker(const platform::EglContext& context, WakeSignal& wake) {
   auto shared = context.createShared();
   if (!shared) return Error{shared.error()};
-  return live::BuildWorker::start(std::move(*shared), [&wake] { wake.notify(); });
+  return live::BuildWorker::start(std::move(*shared), [&wake] { wake.notify(); },
+                                  live::BuildWorker::cacheWriteGraceFor(context.info().renderer));
 }
 
 // Measures every save style, then reports. The scene is loaded and builds.

@@ -47,12 +47,14 @@ std::optional<Sample> ReloadBench::awaitRebuild(Clock::time_point until, Clock::
       s.compileLink = record.compileLinkMs;
       s.overhead = s.latency - s.compileLink;
       s.worker = step.workerMs.value_or(0.0);
-      s.watcher = s.latency - ms(presented - pollStart) - s.worker;
+      s.cacheWait = step.cacheWaitMs.value_or(0.0);
+      s.watcher = s.latency - ms(presented - pollStart) - s.worker - s.cacheWait;
       s.stall = ms(presented - pollStart);
       s.reloadRest = ms(pollEnd - pollStart) - s.compileLink;
       s.saveToFrame = ms(presented - saveStart);
       s.ours = s.watcher + s.reloadRest;
-      s.oursAfterSave = ms(pollStart - step.shaderSaveEnded.value_or(pollStart)) - s.worker + s.reloadRest;
+      s.oursAfterSave =
+          ms(pollStart - step.shaderSaveEnded.value_or(pollStart)) - s.worker - s.cacheWait + s.reloadRest;
       s.nextFrame = drawAndFinish();
       return s;
     }

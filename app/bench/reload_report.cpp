@@ -1,5 +1,6 @@
 #include "bench/reload_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -35,6 +36,7 @@ constexpr Metric kMetrics[] = {{"latency_ms", &Sample::latency},
                                {"ours_ms", &Sample::ours},
                                {"ours_after_save_ms", &Sample::oursAfterSave},
                                {"build_thread_ms", &Sample::worker},
+                               {"cache_wait_ms", &Sample::cacheWait},
                                {"render_thread_stall_ms", &Sample::stall}};
 
 // A style's results, or all styles' together.
@@ -62,7 +64,8 @@ std::string tableRow(const Row& r) {
   std::ostringstream row;
   row << "| " << r.label << " | " << r.saves << " | " << r.timeouts << " | " << r.failed << " / " << r.extra << " | ";
   for (double Sample::*field : {&Sample::latency, &Sample::compileLink, &Sample::ours, &Sample::oursAfterSave,
-                                &Sample::watcher, &Sample::worker, &Sample::frame, &Sample::stall, &Sample::nextFrame,
+                                &Sample::watcher, &Sample::worker, &Sample::cacheWait, &Sample::frame, &Sample::stall,
+                                &Sample::nextFrame,
                                 &Sample::saveToFrame})
     row << cell(statsOf(r.samples, field)) << " |" << (field == &Sample::saveToFrame ? "\n" : " ");
   return row.str();
@@ -95,11 +98,12 @@ std::string tableHead(const RunDescription& run) {
           "instead. 'first frame' is drawing + glFinish of the frame after (the driver's work: llvmpipe compiles\n"
           "there), 'next frame' the frame after that, with no new program; 'save -> frame' starts when the save\n"
           "starts (so it includes the writer's own time and, when polling, the wait for the next poll).\n"
-          "'build thread' is the driver's compile+link and warm-up there, which 'watcher' leaves out; 'stall' is\n"
+          "'build thread' is the driver's compile+link and warm-up there, and 'cache wait' its fixed wait for the\n"
+          "driver's cache writes after them (a software renderer's), which 'watcher' and 'ours' leave out; 'stall' is\n"
           "the render thread's own time for the save: the poll that took the program in, and the first frame\n\n";
   head << "| save style | saves | timeouts | failed / extra builds | latency | compile+link | ours | ours after save | "
-          "watcher | build thread | first frame | stall | next frame | save -> frame |\n";
-  head << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+          "watcher | build thread | cache wait | first frame | stall | next frame | save -> frame |\n";
+  head << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   return head.str();
 }
 
@@ -180,9 +184,12 @@ Report makeReport(const RunDescription& run, const std::vector<StyleResult>& res
   const Row allRow{"all", "all", all, run.saves * int(results.size()), timeouts, failed, extra};
   // Met only if every style meets it; the figure shown is the worst style's.
   bool met = !results.empty();
-  double worst = 0;
+  double worst = 0, worstWithWait = 0;
   std::string worstStyle;
   for (const auto& r : results) {
+    std::vector<Sample> withWait = r.samples;
+    for (Sample& s : withWait) s.oursAfterSave += s.cacheWait;
+    worstWithWait = std::max(worstWithWait, statsOf(withWait, &Sample::oursAfterSave).p99);
     const double p99 = statsOf(r.samples, &Sample::oursAfterSave).p99;
     met = met && !r.samples.empty() && p99 <= kTargetOursP99Ms;
     if (p99 >= worst) {
@@ -194,9 +201,11 @@ Report makeReport(const RunDescription& run, const std::vector<StyleResult>& res
   std::string table = tableHead(run);
   for (const auto& row : rows) table += tableRow(row);
   table += tableRow(allRow);
-  char verdict[200];
-  std::snprintf(verdict, sizeof verdict, "\ntarget: ours after save p99 <= %.0f ms in every style: %s (worst %.1f ms, %s)\n",
-                kTargetOursP99Ms, met ? "met" : "missed", worst, worstStyle.c_str());
+  char verdict[320];
+  std::snprintf(verdict, sizeof verdict,
+                "\ntarget: ours after save p99 <= %.0f ms in every style: %s (worst %.1f ms, %s); with the build "
+                "thread's cache wait counted as ours: worst %.1f ms\n",
+                kTargetOursP99Ms, met ? "met" : "missed", worst, worstStyle.c_str(), worstWithWait);
   table += verdict;
   for (const auto& r : results)
     if (!r.firstFailure.empty()) table += std::string(styleKey(r.style)) + ": first problem: " + r.firstFailure + "\n";
@@ -208,7 +217,7 @@ Report makeReport(const RunDescription& run, const std::vector<StyleResult>& res
   j["all"] = summary(allRow);
   j["compile"] = compileJson(compiles);
   j["target"] = {{"ours_after_save_p99_ms", kTargetOursP99Ms}, {"met", met}, {"worst_p99_ms", worst},
-                 {"worst_style", worstStyle}};
+                 {"worst_style", worstStyle}, {"worst_p99_with_cache_wait_ms", worstWithWait}};
   return {table, j.dump(2) + "\n"};
 }
 

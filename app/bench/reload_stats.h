@@ -24,6 +24,10 @@ struct Sample {
   // With the build thread (bench reload --build-thread on): its compile+link
   // and warm-up, which 'watcher' and 'ours' leave out as the driver's work.
   double worker = 0;
+  // With the build thread: its fixed wait for the driver's cache writes,
+  // which 'watcher' and 'ours' leave out too (ours + cacheWait is the
+  // stricter count).
+  double cacheWait = 0;
   // The render thread's time for the save: the poll that took the program
   // in (its own compile+link included) and the first frame. Without the
   // build thread the driver's whole compile is in it.

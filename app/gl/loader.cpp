@@ -1,5 +1,8 @@
 #include "gl/loader.h"
 
+#include <algorithm>
+#include <array>
+#include <cctype>
 #include <cstdio>
 
 #include "gl/gl.h"
@@ -60,6 +63,15 @@ bool hasFixedFunctionState() {
   GLint mask = 0;
   glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
   return (mask & GL_CONTEXT_COMPATIBILITY_PROFILE_BIT) != 0;
+}
+
+bool isSoftwareRenderer(std::string_view glRenderer) {
+  std::string lower(glRenderer);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  constexpr std::array<std::string_view, 5> kSoftware = {"llvmpipe", "softpipe", "swiftshader", "software rasterizer",
+                                                         "swrast"};
+  return std::any_of(kSoftware.begin(), kSoftware.end(),
+                     [&](std::string_view name) { return lower.find(name) != std::string::npos; });
 }
 
 }  // namespace ps::gl

@@ -68,6 +68,7 @@ void LiveReloader::takeFinishedBuild(ReloadStep& step) {
   step.shadersRebuilt = true;
   step.shaderSaveEnded = saveEnded;
   step.workerMs = done->outcome.compileLinkMs + done->warmUpMs;
+  step.cacheWaitMs = done->cacheWaitMs;
   if (scene_.shaders().dependencies() != before) updateWatchSet();
   afterBuild(&step);
 }

@@ -27,6 +27,9 @@ struct ReloadStep {
   // With shadersRebuilt from the build thread (buildEditsOn): the driver's
   // time there, compile+link and the warm-up, inside the latency.
   std::optional<double> workerMs;
+  // ... and its wait for the driver's cache writes after that
+  // (BuildWorker::kCacheWriteGrace), also inside the latency.
+  std::optional<double> cacheWaitMs;
   std::vector<std::filesystem::path> changedFiles;     // every event's path, in order, deduplicated
   std::vector<std::filesystem::path> deletedFiles;     // watched files that are gone
   // An image that failed to reload (old one kept), and those read again.

@@ -49,7 +49,14 @@ bool warmUpDraw(const gl::Program& program, const WarmUpState& state) {
     glDrawElements(GL_TRIANGLES, GLsizei(std::min<std::size_t>(3, state.indexCount)), GL_UNSIGNED_INT, nullptr);
   }
   glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
   glUseProgram(0);
+  // A binding here would keep the render thread's texture alive after it
+  // deletes it (a reloaded image), until the next warm-up.
+  for (const WarmUpState::Unit& u : state.textures) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + u.unit));
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
   glActiveTexture(GL_TEXTURE0);
   glFinish();
   return true;

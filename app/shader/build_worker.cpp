@@ -4,15 +4,22 @@
 #include <chrono>
 
 #include "gl/gl.h"
+#include "gl/loader.h"
 
 namespace ps::live {
 
-BuildWorker::BuildWorker(std::unique_ptr<gl::ThreadContext> context, std::function<void()> wake)
-    : context_(std::move(context)), wake_(std::move(wake)) {}
+BuildWorker::BuildWorker(std::unique_ptr<gl::ThreadContext> context, std::function<void()> wake,
+                         std::chrono::milliseconds cacheWriteGrace)
+    : context_(std::move(context)), wake_(std::move(wake)), cacheWriteGrace_(cacheWriteGrace) {}
+
+std::chrono::milliseconds BuildWorker::cacheWriteGraceFor(std::string_view glRenderer) {
+  return gl::isSoftwareRenderer(glRenderer) ? kCacheWriteGrace : std::chrono::milliseconds{0};
+}
 
 Result<std::unique_ptr<BuildWorker>> BuildWorker::start(std::unique_ptr<gl::ThreadContext> context,
-                                                        std::function<void()> wake) {
-  std::unique_ptr<BuildWorker> worker(new BuildWorker(std::move(context), std::move(wake)));
+                                                        std::function<void()> wake,
+                                                        std::chrono::milliseconds cacheWriteGrace) {
+  std::unique_ptr<BuildWorker> worker(new BuildWorker(std::move(context), std::move(wake), cacheWriteGrace));
   std::promise<Status> started;
   std::future<Status> ready = started.get_future();
   worker->thread_ = std::thread([w = worker.get(), &started] { w->run(started); });
@@ -60,9 +67,7 @@ bool BuildWorker::pending(const void* owner) const {
 }
 
 void BuildWorker::forget(const void* owner) {
-  // The finished builds' programs are deleted on this thread, whose
-  // context shares them: deleting a shared object is allowed on any
-  // context of the group.
+  // Destroyed after the lock is let go; a finished build holds no GL object.
   std::vector<Done> dropped;
   {
     std::lock_guard lock(mutex_);
@@ -106,13 +111,16 @@ void BuildWorker::run(std::promise<Status>& started) {
     }
     build.linked = build.outcome.ok();
     build.outcome.program.reset();
-    // The cache's entries are written by now; the draw's are on their way.
     glFinish();
+    if (build.linked && job.warmUp && cacheWriteGrace_.count() > 0) {
+      const auto before = std::chrono::steady_clock::now();
+      std::this_thread::sleep_for(cacheWriteGrace_);
+      build.cacheWaitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before).count();
+    }
     build.sources = std::move(job.sources);
     finish(job, std::move(build));
     if (wake_) wake_();
   }
-  // Programs nobody took are deleted while this context is still current.
   {
     std::lock_guard lock(mutex_);
     done_.clear();
@@ -124,7 +132,7 @@ void BuildWorker::run(std::promise<Status>& started) {
 void BuildWorker::finish(const Job& job, FinishedBuild build) {
   std::lock_guard lock(mutex_);
   runningOwner_ = nullptr;
-  if (forgottenTicket_ == job.ticket) return;  // build (and its program) is dropped here
+  if (forgottenTicket_ == job.ticket) return;
   std::erase_if(done_, [&job](const Done& d) { return d.owner == job.owner; });
   done_.push_back({job.owner, std::move(build)});
 }

@@ -18,13 +18,15 @@
 // Why not hand the worker's program itself to the render thread, as the
 // share group allows: Mesa 22.3's llvmpipe then crashes in a later draw
 // once a program that was made on the worker and drawn on the render thread
-// is deleted and the worker's context is destroyed (GL test
-// BuildWorkerTest.TheWindowDrawsOnAfterTheWorkerGoes). The worker's program
-// is deleted on the worker, and no program crosses contexts. A failed
+// is deleted and the worker's context is destroyed, as a scene switch does
+// (found while writing GL test BuildWorkerTest.TheWindowDrawsOnAfterTheWorkerGoes,
+// which now checks that the window draws on). The worker's program is
+// deleted on the worker, and no program crosses contexts. A failed
 // build has no program, and its diagnostics are taken in as they are.
 //
 // The worker's thread makes its context current when it starts and gives it
 // up before it ends; the worker is destroyed on the thread that made it.
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -33,6 +35,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -50,6 +53,7 @@ struct FinishedBuild {
   bool linked = false;
   ProgramSources sources;  // what was built
   double warmUpMs = 0.0;   // the warm-up on the worker, after compileLinkMs
+  double cacheWaitMs = 0.0;  // the cache write grace waited after the warm-up
 };
 
 class BuildWorker {
@@ -58,12 +62,26 @@ class BuildWorker {
   // current; it must read nothing the render thread may change meanwhile.
   using WarmUp = std::function<void(const gl::Program&)>;
 
+  // How long a warmed-up build waits before it is reported done, on a
+  // software renderer (cacheWriteGraceFor). Mesa's shader cache writes its
+  // entries on a thread of its own, and a lookup that comes before the write
+  // misses: without the wait, about 1 save in 50 still generated its code on
+  // the render thread in `bench reload` (a stall of 116 ms against 45), and
+  // with it none of 300 did (llvmpipe, 2026-12-24; 20 ms did as well). It is
+  // on the worker's thread, so it costs latency and not a frame, and
+  // `bench reload` reports it as its own column. A GPU's first draw
+  // generates little (3.4 against 2.4 ms on an H200) and no miss showed
+  // there, so it waits not.
+  static constexpr std::chrono::milliseconds kCacheWriteGrace{6};
+  static std::chrono::milliseconds cacheWriteGraceFor(std::string_view glRenderer);
+
   // Fails, with the window system's reason, when the context cannot be
   // made current on the new thread. wake() is called on the worker's
   // thread after each build (GlfwWindow::postEmptyEvent wakes a window that
   // sleeps until an event).
   static Result<std::unique_ptr<BuildWorker>> start(std::unique_ptr<gl::ThreadContext> context,
-                                                    std::function<void()> wake);
+                                                    std::function<void()> wake,
+                                                    std::chrono::milliseconds cacheWriteGrace = {});
   BuildWorker(const BuildWorker&) = delete;
   BuildWorker& operator=(const BuildWorker&) = delete;
   // Waits for the build in progress; queued builds are dropped.
@@ -94,12 +112,14 @@ class BuildWorker {
     FinishedBuild build;
   };
 
-  BuildWorker(std::unique_ptr<gl::ThreadContext> context, std::function<void()> wake);
+  BuildWorker(std::unique_ptr<gl::ThreadContext> context, std::function<void()> wake,
+              std::chrono::milliseconds cacheWriteGrace);
   void run(std::promise<Status>& started);
   void finish(const Job& job, FinishedBuild build);
 
   std::unique_ptr<gl::ThreadContext> context_;
   std::function<void()> wake_;
+  std::chrono::milliseconds cacheWriteGrace_;
   mutable std::mutex mutex_;
   std::condition_variable wakeWorker_;
   std::deque<Job> queue_;

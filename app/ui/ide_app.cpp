@@ -109,7 +109,8 @@ void IdeApp::startBuildWorker() {
     std::cerr << "ProgrammableShading: " << context.error() << "; shaders are built on the window's thread\n";
     return;
   }
-  auto worker = live::BuildWorker::start(std::move(*context), [&window = window_] { window.postEmptyEvent(); });
+  auto worker = live::BuildWorker::start(std::move(*context), [&window = window_] { window.postEmptyEvent(); },
+                                         live::BuildWorker::cacheWriteGraceFor(window_.info().renderer));
   if (!worker) {
     std::cerr << "ProgrammableShading: " << worker.error() << "; shaders are built on the window's thread\n";
     return;

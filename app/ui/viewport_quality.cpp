@@ -1,19 +1,8 @@
 #include "ui/viewport_quality.h"
 
-#include <algorithm>
-#include <array>
-#include <cctype>
+#include "gl/loader.h"
 
 namespace ps::ui {
-
-bool isSoftwareRenderer(std::string_view glRenderer) {
-  std::string lower(glRenderer);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  constexpr std::array<std::string_view, 5> kSoftware = {"llvmpipe", "softpipe", "swiftshader", "software rasterizer",
-                                                         "swrast"};
-  return std::any_of(kSoftware.begin(), kSoftware.end(),
-                     [&](std::string_view name) { return lower.find(name) != std::string::npos; });
-}
 
 ViewportQuality initialViewportQuality(cli::ViewportQualityChoice choice, std::string_view glRenderer,
                                        int fullSamples) {
@@ -22,7 +11,7 @@ ViewportQuality initialViewportQuality(cli::ViewportQualityChoice choice, std::s
   switch (choice) {
     case cli::ViewportQualityChoice::Full: q.fast = false; break;
     case cli::ViewportQualityChoice::Fast: q.fast = true; break;
-    case cli::ViewportQualityChoice::Auto: q.fast = isSoftwareRenderer(glRenderer); break;
+    case cli::ViewportQualityChoice::Auto: q.fast = gl::isSoftwareRenderer(glRenderer); break;
   }
   return q;
 }

@@ -23,9 +23,7 @@ struct ViewportQuality {
   bool floatColour() const { return !fast; }
 };
 
-// Mesa's llvmpipe and softpipe, SwiftShader, and the like, by GL_RENDERER.
-bool isSoftwareRenderer(std::string_view glRenderer);
-
+// Auto is fast on a software renderer (gl::isSoftwareRenderer), full on a GPU.
 ViewportQuality initialViewportQuality(cli::ViewportQualityChoice choice, std::string_view glRenderer,
                                        int fullSamples);
 

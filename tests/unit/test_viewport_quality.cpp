@@ -2,13 +2,15 @@
 // each choice draws into.
 #include <gtest/gtest.h>
 
+#include "gl/loader.h"
+#include "shader/build_worker.h"
 #include "ui/viewport_quality.h"
 
 namespace {
 
 using ps::cli::ViewportQualityChoice;
 using ps::ui::initialViewportQuality;
-using ps::ui::isSoftwareRenderer;
+using ps::gl::isSoftwareRenderer;
 
 TEST(ViewportQuality, SoftwareRenderersByName) {
   EXPECT_TRUE(isSoftwareRenderer("llvmpipe (LLVM 15.0.6, 256 bits)"));
@@ -36,3 +38,12 @@ TEST(ViewportQuality, AutoFollowsTheRendererAndAChoiceIsKept) {
 }
 
 }  // namespace
+
+// The build thread's wait for Mesa's cache writes (shader/build_worker.h)
+// follows the same test of the renderer.
+TEST(BuildWorkerGrace, OnlyASoftwareRendererWaitsForTheCacheWrite) {
+  using ps::live::BuildWorker;
+  EXPECT_EQ(BuildWorker::cacheWriteGraceFor("llvmpipe (LLVM 15.0.6, 256 bits)"), BuildWorker::kCacheWriteGrace);
+  EXPECT_GT(BuildWorker::kCacheWriteGrace.count(), 0);
+  EXPECT_EQ(BuildWorker::cacheWriteGraceFor("NVIDIA H200/PCIe/SSE2").count(), 0);
+}
