@@ -65,6 +65,7 @@ void LiveReloader::takeFinishedBuild(ReloadStep& step) {
   } else {
     scene_.shaders().adopt(std::move(done->outcome), done->sources, first.trigger, first.firstEvent);
   }
+  scene_.shaders().noteBuildThread(done->outcome.compileLinkMs);
   step.shadersRebuilt = true;
   step.shaderSaveEnded = saveEnded;
   step.workerMs = done->outcome.compileLinkMs + done->warmUpMs;

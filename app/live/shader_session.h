@@ -36,6 +36,9 @@ struct ReloadRecord {
   // File event to the first frame presented with the result; set once the
   // frame is out (markPresented).
   std::optional<double> latencyMs;
+  // The build thread's compile+link (shader/build_worker.h), when it built
+  // the text first; compileLinkMs is then this thread's, from the cache.
+  std::optional<double> buildThreadMs;
   Clock::time_point when;
 };
 
@@ -72,6 +75,10 @@ class ShaderSession {
   void dropProgram(const std::string& why);
   // Why the program was dropped; empty when it was not, or has built since.
   const std::string& droppedWhy() const { return dropped_; }
+  // The latest build was compiled on the build thread first, in this long.
+  void noteBuildThread(double compileLinkMs) {
+    if (!history_.empty()) history_.back().buildThreadMs = compileLinkMs;
+  }
   // The first frame using the latest reload's result has been presented.
   void markPresented(Clock::time_point presented = Clock::now());
 

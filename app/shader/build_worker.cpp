@@ -67,21 +67,10 @@ bool BuildWorker::pending(const void* owner) const {
 }
 
 void BuildWorker::forget(const void* owner) {
-  // Destroyed after the lock is let go; a finished build holds no GL object.
-  std::vector<Done> dropped;
-  {
-    std::lock_guard lock(mutex_);
-    std::erase_if(queue_, [owner](const Job& j) { return j.owner == owner; });
-    if (runningOwner_ == owner) forgottenTicket_ = runningTicket_;
-    for (auto it = done_.begin(); it != done_.end();) {
-      if (it->owner == owner) {
-        dropped.push_back(std::move(*it));
-        it = done_.erase(it);
-      } else {
-        ++it;
-      }
-    }
-  }
+  std::lock_guard lock(mutex_);
+  std::erase_if(queue_, [owner](const Job& j) { return j.owner == owner; });
+  if (runningOwner_ == owner) forgottenTicket_ = runningTicket_;
+  std::erase_if(done_, [owner](const Done& d) { return d.owner == owner; });
 }
 
 void BuildWorker::run(std::promise<Status>& started) {
@@ -120,11 +109,6 @@ void BuildWorker::run(std::promise<Status>& started) {
     build.sources = std::move(job.sources);
     finish(job, std::move(build));
     if (wake_) wake_();
-  }
-  {
-    std::lock_guard lock(mutex_);
-    done_.clear();
-    queue_.clear();
   }
   context_->release();
 }

@@ -349,7 +349,9 @@ void IdeApp::writeItemMap() {
   itemMap_->state("shaders", "builds=" + std::to_string(shaders.buildCount()) +
                                  " ok=" + std::to_string(shaders.history().empty() ? 0 : shaders.history().back().ok) +
                                  " errors=" + std::to_string(errors) +
-                                 " fallback=" + std::to_string(shaders.state() == live::ProgramState::Fallback));
+                                 " fallback=" + std::to_string(shaders.state() == live::ProgramState::Fallback) +
+                                 " thread=" + std::to_string(!shaders.history().empty() &&
+                                                             shaders.history().back().buildThreadMs.has_value()));
   // The Log's rows that are not the build's diagnostics, as the panel
   // lists them, on one line: what the hostile-input tests read.
   std::string messages;
@@ -561,7 +563,8 @@ void IdeApp::drawPanels() {
   ws_.codeFont = imgui_.codeFont();
   drawEditorPanel(ws_);
   drawStatusBar(stats_,
-                {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs(), ws_.viewport.fast},
+                {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs(), ws_.viewport.fast,
+                 ws_.reloader->buildPending()},
                 ws_.scene->shaders());
   if (files_.dropsQueued()) files_.handleDrops(ws_, dropTargets_);
   files_.draw(ws_);

@@ -79,11 +79,19 @@ void drawLastReload(Workspace& ws) {
   const auto& last = history.back();
   const double ago = std::chrono::duration<double>(live::Clock::now() - last.when).count();
   char line[512];
-  int n = std::snprintf(line, sizeof line, "Last reload %.1f s ago (%s): %s, compile+link %.1f ms", ago,
-                        last.trigger.c_str(), last.ok ? "ok" : "failed", last.compileLinkMs);
+  // The driver's compile is the build thread's when it built first (this
+  // thread's was a lookup in the cache).
+  int n = std::snprintf(line, sizeof line, "Last reload %.1f s ago (%s): %s, compile+link %.1f ms%s", ago,
+                        last.trigger.c_str(), last.ok ? "ok" : "failed", last.buildThreadMs.value_or(last.compileLinkMs),
+                        last.buildThreadMs ? " on the build thread" : "");
   if (last.latencyMs && n > 0 && std::size_t(n) < sizeof line)
     std::snprintf(line + n, sizeof line - std::size_t(n), ", on screen after %.1f ms", *last.latencyMs);
   ImGui::TextWrapped("%s", line);
+  if (ws.reloader->buildPending()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1.0f));
+    ImGui::TextWrapped("Building the edit on the build thread; the last build draws meanwhile");
+    ImGui::PopStyleColor();
+  }
 }
 
 // A scene file's objects, one row each with its build's state; a click

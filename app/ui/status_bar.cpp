@@ -37,12 +37,22 @@ void drawStatusBar(const FrameStats& stats, const SceneStatus& scene, const live
       ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s", note.c_str());
     }
     const auto& history = shaders.history();
-    if (!history.empty()) {
+    if (scene.building) {
+      // The old program draws meanwhile; without this the wait looks like a
+      // save that was missed.
+      ImGui::SameLine(0.0f, 24.0f);
+      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "building the edit...");
+    } else if (!history.empty()) {
       const auto& last = history.back();
       ImGui::SameLine(0.0f, 24.0f);
       const std::string name = std::filesystem::path(last.trigger).filename().string();
+      // The driver's compile is the build thread's when it built first:
+      // this thread's was a lookup in the cache.
       ImGui::Text("last reload: %s %s, compile+link %.1f ms", name.c_str(), last.ok ? "ok" : "failed",
-                  last.compileLinkMs);
+                  last.buildThreadMs.value_or(last.compileLinkMs));
+      if (last.buildThreadMs && ImGui::IsItemHovered())
+        ImGui::SetTooltip("compiled on the build thread, then here from the shader cache in %.1f ms",
+                          last.compileLinkMs);
       if (last.latencyMs) {
         ImGui::SameLine(0.0f, 0.0f);
         ImGui::Text(", latency %.1f ms", *last.latencyMs);

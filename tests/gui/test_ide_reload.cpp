@@ -1,6 +1,8 @@
 // Live reload in the real window: an outside program edits the fragment
 // shader and the viewport shows the new colour with no input from the user;
-// a broken edit keeps the last good picture and puts the banner over it. How
+// a broken edit keeps the last good picture and puts the banner over it; the
+// edit is built on the build thread first (shader/build_worker.h), or not
+// with --build-thread off. How
 // fast is bench reload's job (bench/README.md): on a loaded two-core machine
 // a wall-clock limit here would fail for reasons that are not ours.
 #include <gtest/gtest.h>
@@ -134,6 +136,34 @@ TEST_F(IdeReload, OutsideEditShowsWithinOneSecondAndBrokenEditShowsBanner) {
   const Rgb kept = viewportCentre(broken);
   EXPECT_GT(kept.g, 0.9f) << "the last good picture should keep showing";
   EXPECT_LT(kept.b, 0.1f);
+}
+
+// The item map's "thread=1" says the last build's compile+link was the build
+// thread's (ReloadRecord::buildThreadMs); the picture says the window drew
+// the result. The shader cache is on here (HOME is set), which the build
+// thread needs.
+TEST_F(IdeReload, AnEditIsBuiltOnTheBuildThreadUnlessItIsOff) {
+  const fs::path src(PS_SOURCE_DIR);
+  for (const bool on : {true, false}) {
+    SCOPED_TRACE(on ? "--build-thread on" : "--build-thread off");
+    writeFile(dir_ / "solid.frag", solidShader("1.0, 0.0, 0.0"));
+    GuiSession app(dir_, {"--build-thread", on ? "on" : "off", (dir_ / "default.vert").string(),
+                          (dir_ / "solid.frag").string(), (src / "images/lightprobe.jpg").string(),
+                          (src / "images/normalmap.png").string()});
+    ASSERT_TRUE(app.hasWindow()) << app.log();
+    ASSERT_TRUE(ps::test::waitFor([&] { return app.state("shaders").value_or("").starts_with("builds=1 ok=1"); },
+                                  std::chrono::seconds(60)))
+        << app.log();
+    EXPECT_NE(app.state("shaders")->find("thread=0"), std::string::npos) << "the start is built on the window's thread";
+    writeFile(dir_ / "solid.frag", solidShader("0.0, 1.0, 0.0"));
+    ASSERT_TRUE(ps::test::waitFor([&] { return app.state("shaders").value_or("").starts_with("builds=2 ok=1"); },
+                                  std::chrono::seconds(60)))
+        << app.state("shaders").value_or("") << "\n" << app.log();
+    EXPECT_NE(app.state("shaders")->find(on ? "thread=1" : "thread=0"), std::string::npos) << *app.state("shaders");
+    Rgb now{0, 0, 0};
+    for (int attempt = 0; attempt < 30 && now.g < 0.9f; ++attempt) now = viewportCentre(grab(app, "thread.png"));
+    EXPECT_GT(now.g, 0.9f) << "the viewport never showed the edit; log:\n" << app.log();
+  }
 }
 
 }  // namespace
