@@ -159,7 +159,7 @@ int measureAndReport(const cli::BenchReloadOptions& options, live::SceneSession&
     const render::WarmUpState state =
         render::warmUpStateOf(scene.mesh(live::MeshKind::Plane), scene.textures(), target.colour(), target.samples());
     reloader.buildEditsOn(worker.get(), [state] {
-      return [state](const gl::Program& program) { (void)render::warmUpDraw(program, state); };
+      return render::warmUpWith(state);
     });
   }
 

@@ -62,4 +62,8 @@ bool warmUpDraw(const gl::Program& program, const WarmUpState& state) {
   return true;
 }
 
+std::function<void(const gl::Program&)> warmUpWith(WarmUpState state) {
+  return [state = std::move(state)](const gl::Program& program) { (void)warmUpDraw(program, state); };
+}
+
 }  // namespace ps::render

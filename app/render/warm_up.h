@@ -14,6 +14,7 @@
 //
 // The state is plain GL names, taken on the render thread when the build is
 // queued: the worker reads no object of the render thread's.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,5 +48,10 @@ WarmUpState warmUpStateOf(const GpuMesh& mesh, const SceneTextures& textures, Ta
 // own, and waits for it. On a context of the render thread's share group;
 // false (and nothing drawn) when the target cannot be made.
 bool warmUpDraw(const gl::Program& program, const WarmUpState& state);
+
+// warmUpDraw with this state, as a build worker's warm-up
+// (live::BuildWorker::WarmUp). A target it cannot make only costs the
+// window's first frame the code generation, as without a warm-up.
+std::function<void(const gl::Program&)> warmUpWith(WarmUpState state);
 
 }  // namespace ps::render

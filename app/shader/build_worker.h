@@ -48,7 +48,8 @@ namespace ps::live {
 struct FinishedBuild {
   std::uint64_t ticket = 0;
   // Its diagnostics, dependencies and expanded text; never a program (it was
-  // deleted on the worker), but ok() tells whether it linked.
+  // deleted on the worker), so outcome.ok() is false and `linked` says
+  // whether it linked.
   BuildOutcome outcome;
   bool linked = false;
   ProgramSources sources;  // what was built

@@ -127,7 +127,7 @@ live::BuildWorker::WarmUp IdeApp::warmUpFor(std::size_t i) const {
       render::warmUpStateOf(s.mesh(mesh), s.textures(), ws_.viewport.floatColour() ? render::TargetColour::Float16
                                                                                     : render::TargetColour::Unorm8,
                             ws_.viewport.samples());
-  return [state](const gl::Program& program) { (void)render::warmUpDraw(program, state); };
+  return render::warmUpWith(state);
 }
 
 IdeApp::~IdeApp() { window_.setInputHandler(nullptr); }
