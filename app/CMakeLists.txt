@@ -1,5 +1,5 @@
 # One folder, one target, one layer. Dependencies point one way:
-#   base <- gl <- render <- shader <- uniforms <- live <- export <- commands <- ui <- main
+#   base <- gl <- render <- shader <- uniforms <- live <- export <- commands <- ui <- window <- main
 #   base <- scene <- live (scene files: plain data and their JSON)
 #   base <- watch <- shader;  base <- io <- export;  gl <- platform;  base <- cli
 # io reads PNG and JPEG itself and loads OpenImageIO from the plugin module
@@ -26,8 +26,10 @@ add_subdirectory(cli)
 add_subdirectory(bench)
 add_subdirectory(commands)
 add_subdirectory(ui)
+add_subdirectory(window)
+add_subdirectory(ide_bench)
 
 add_executable(ProgrammableShading main.cpp)
 ps_target_warnings(ProgrammableShading)
-target_link_libraries(ProgrammableShading PRIVATE ps_ui ps_commands ps_bench)
+target_link_libraries(ProgrammableShading PRIVATE ps_window ps_commands ps_ide_bench)
 install(TARGETS ProgrammableShading RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

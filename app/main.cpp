@@ -10,9 +10,10 @@
 #include "bench/bench_startup.h"
 #include "commands/image_commands.h"
 #include "commands/render_command.h"
+#include "ide_bench/ide_frames.h"
 #include "io/image_io.h"
 #include "shader/shader_cache.h"
-#include "ui/window_command.h"
+#include "window/window_command.h"
 
 int main(int argc, char** argv) {
   const auto parsed = ps::cli::parseCommandLine(argc, argv);
@@ -33,9 +34,9 @@ int main(int argc, char** argv) {
         if constexpr (std::is_same_v<T, ps::cli::BenchReloadOptions>)
           return ps::bench::runBenchReload(options, ps::io::loadImage);
         if constexpr (std::is_same_v<T, ps::cli::BenchStartupOptions>) return ps::bench::runBenchStartup(options);
-        if constexpr (std::is_same_v<T, ps::cli::BenchFramesOptions>) return ps::bench::runBenchFrames(options);
+        if constexpr (std::is_same_v<T, ps::cli::BenchFramesOptions>) return ps::bench::runBenchFrames(options, ps::ide_bench::benchFramesIde());
         if constexpr (std::is_same_v<T, ps::cli::WindowOptions>)
-          return ps::ui::runWindow(options, ps::live::setUpShaderCache());
+          return ps::window::runWindow(options, ps::live::setUpShaderCache());
       },
       *parsed.command);
 }

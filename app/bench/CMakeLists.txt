@@ -7,11 +7,6 @@ add_library(ps_bench STATIC bench_reload.cpp reload_measure.cpp reload_report.cp
 ps_layer(ps_bench bench)
 target_link_libraries(ps_bench PUBLIC ps_cli ps_live ps_platform_egl PRIVATE nlohmann_json::nlohmann_json)
 
-# The travelling binary: GL, EGL, GLEW and the C++ runtime only (README,
-# "Reload latency on a GPU"): `bench reload` and `bench frames`.
-add_executable(ProgrammableShadingBench bench_main.cpp)
-ps_target_warnings(ProgrammableShadingBench)
-target_link_libraries(ProgrammableShadingBench PRIVATE ps_bench)
 
 # The floor `bench startup` compares `render` with (startup_floor.cpp): raw
 # EGL, GL and libpng in one plain process, none of the program's layers.

@@ -158,7 +158,7 @@ std::optional<Exit> report(const cli::BenchFramesOptions& options, const FramesR
 
 }  // namespace
 
-int runBenchFrames(const cli::BenchFramesOptions& options) {
+int runBenchFrames(const cli::BenchFramesOptions& options, const IdeMeasure& measureIde) {
   // Each draw is warmed up before it is timed; a cache would only make the
   // warm-up of ours and the floor's differ.
   live::turnShaderCacheOff();
@@ -175,7 +175,6 @@ int runBenchFrames(const cli::BenchFramesOptions& options) {
   const FrameClock clock = clockFor(context->info());
   run.clock = clockName(clock);
   run.gpuClock = clock == FrameClock::GpuTimer;
-  run.ideNote = "the IDE's panels are drawn by ImGui in a GLFW window, which this headless command does not make";
   FrameCount frames;
   frames.most = options.frames.value_or(run.gpuClock ? 101 : 15);
   frames.budgetMs = options.seconds * 1000.0;
@@ -190,6 +189,21 @@ int runBenchFrames(const cli::BenchFramesOptions& options) {
       return cli::kExitInput;
     }
     run.scenes.insert(run.scenes.end(), results->begin(), results->end());
+  }
+  if (!measureIde) {
+    run.ideNote = "this binary was built without the IDE";
+  } else if (!options.scene.empty()) {
+    run.ideNote = "--scene names the scenes to measure";
+  } else {
+    auto ide = measureIde(*context, options);
+    if (!ide) {
+      std::cerr << kMe << "the IDE: " << ide.error() << "\n";
+      return cli::kExitInput;
+    }
+    for (const IdeResult& i : *ide)
+      std::cerr << "bench frames: the IDE, " << i.viewport << ": " << i.oursMs << " ms, the scene alone " << i.sceneOnlyMs
+                << " ms, ratio " << i.oursMs / i.sceneOnlyMs << "\n";
+    run.ide = std::move(*ide);
   }
   run.loadAfter = loadAverage();
   if (auto exit = report(options, run)) {

@@ -15,14 +15,28 @@
 // Both sample the benchmarks' plain texture (plain_texture.h), not the
 // shipped images, so the run is the same in both binaries.
 //
+// The IDE's figure (frames_report.h's "ide") comes from the function the
+// binary passes in (ide_bench/ide_frames.h): the IDE's layer is not this
+// one's, which links no ImGui. Both binaries pass it; without it, or with
+// --scene naming a scene, the IDE is not measured and "ide" is null.
+//
 // Exit status: 0 when every scene was measured and the floor drew what ours
 // drew; 1 when no GL context can be made or a picture differs (the floor
 // would not be the same draw); 2 when a file is missing or a shader does not
 // build.
+#include <functional>
+#include <vector>
+
+#include "base/result.h"
+#include "bench/frames_report.h"
 #include "cli/options.h"
+#include "platform/egl_context.h"
 
 namespace ps::bench {
 
-int runBenchFrames(const cli::BenchFramesOptions& options);
+// Draws the whole IDE offscreen on the run's context, and the scene alone.
+using IdeMeasure = std::function<Result<std::vector<IdeResult>>(platform::EglContext&, const cli::BenchFramesOptions&)>;
+
+int runBenchFrames(const cli::BenchFramesOptions& options, const IdeMeasure& measureIde = {});
 
 }  // namespace ps::bench

@@ -30,7 +30,7 @@
 //
 // The images are decoded by loadImage, which the caller passes in, so this
 // layer links no image library: the program passes app/io's loader, and the
-// GPU benchmark binary (bench_main.cpp), which must travel to a machine
+// GPU benchmark binary (ide_bench/bench_main.cpp), which must travel to a machine
 // without OpenImageIO, passes plain generated textures.
 #include "cli/options.h"
 #include "live/scene_session.h"

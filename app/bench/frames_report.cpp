@@ -42,12 +42,18 @@ std::string framesTable(const FramesRun& run) {
     out << " " << fixed(s.oursCpuMs, 3) << " | " << fixed(s.floorCpuMs, 3) << " | "
         << fixed(s.oursCpuMs / s.floorCpuMs, 3) << " | " << fixed(s.maxDifference, 4) << " |\n";
   }
-  if (run.ide) {
-    out << "\nIDE: " << fixed(run.ide->oursMs, 3) << " ms with every panel, " << fixed(run.ide->sceneOnlyMs, 3)
-        << " ms the scene alone, ratio " << fixed(run.ide->oursMs / run.ide->sceneOnlyMs, 3) << "\n";
-  } else {
+  if (run.ide.empty()) {
     out << "\nIDE overhead: not measured (" << run.ideNote << ")\n";
+    return out.str();
   }
+  out << "\nThe IDE (every panel, " << run.ide.front().width << "x" << run.ide.front().height
+      << ") against the scene alone, wall to glFinish; the first row is this renderer's default viewport:\n\n"
+      << "| viewport | scene picture | frames | IDE ms | scene alone ms | ratio | IDE CPU ms | scene alone CPU ms |\n"
+      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const IdeResult& i : run.ide)
+    out << "| " << i.viewport << " | " << i.sceneWidth << "x" << i.sceneHeight << " | " << i.frames << " | "
+        << fixed(i.oursMs, 3) << " | " << fixed(i.sceneOnlyMs, 3) << " | " << fixed(i.oursMs / i.sceneOnlyMs, 3)
+        << " | " << fixed(i.oursCpuMs, 3) << " | " << fixed(i.sceneOnlyCpuMs, 3) << " |\n";
   return out.str();
 }
 
@@ -64,13 +70,29 @@ std::string framesJson(const FramesRun& run) {
                            {"floor_ms", s.floorMs},
                            {"ratio", s.oursMs / s.floorMs}});
   }
-  if (run.ide) {
-    j["ide"] = {{"ours_ms", run.ide->oursMs},
-                {"scene_only_ms", run.ide->sceneOnlyMs},
-                {"ratio", run.ide->oursMs / run.ide->sceneOnlyMs}};
-  } else {
+  // "ide" has the three keys; what they were measured on, and the
+  // other viewport quality, are in "ide_viewports".
+  if (run.ide.empty()) {
     j["ide"] = nullptr;
+  } else {
+    const IdeResult& i = run.ide.front();
+    j["ide"] = {{"ours_ms", i.oursMs}, {"scene_only_ms", i.sceneOnlyMs}, {"ratio", i.oursMs / i.sceneOnlyMs}};
   }
+  const auto ideJson = [](const IdeResult& i) {
+    return nlohmann::ordered_json{{"viewport", i.viewport},
+                                  {"width", i.width},
+                                  {"height", i.height},
+                                  {"scene_width", i.sceneWidth},
+                                  {"scene_height", i.sceneHeight},
+                                  {"frames", i.frames},
+                                  {"ours_ms", i.oursMs},
+                                  {"scene_only_ms", i.sceneOnlyMs},
+                                  {"ratio", i.oursMs / i.sceneOnlyMs},
+                                  {"ours_cpu_ms", i.oursCpuMs},
+                                  {"scene_only_cpu_ms", i.sceneOnlyCpuMs}};
+  };
+  j["ide_viewports"] = nlohmann::ordered_json::array();
+  for (const IdeResult& i : run.ide) j["ide_viewports"].push_back(ideJson(i));
   return j.dump(1) + "\n";
 }
 

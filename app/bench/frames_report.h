@@ -4,8 +4,10 @@
 //   {"gl": {"renderer": ..., "version": ...},
 //    "scenes": [{"name", "width", "height", "samples", "ours_ms", "floor_ms", "ratio"}],
 //    "ide": {"ours_ms", "scene_only_ms", "ratio"}}
-// ("ide" is null where the IDE was not drawn).
-#include <optional>
+// ("ide" is null where the IDE was not drawn), and one key more:
+// "ide_viewports", what "ide" was measured on (the window, the Viewport's
+// picture and its quality: the renderer's default) and the other quality,
+// where that was measured too, each with the same three figures.
 #include <string>
 #include <vector>
 
@@ -23,8 +25,14 @@ struct SceneResult {
   double maxDifference = 0;
 };
 
+// The whole IDE offscreen against the scene alone (ide_bench/ide_frames.h).
 struct IdeResult {
-  double oursMs = 0, sceneOnlyMs = 0;
+  std::string viewport;  // ui::describeViewportQuality: "fast (RGBA8, no multisampling)"
+  int width = 0, height = 0;            // the window
+  int sceneWidth = 0, sceneHeight = 0;  // the Viewport's picture
+  int frames = 0;                       // timed frames of each
+  // Medians of the wall to glFinish, and of the process's CPU time.
+  double oursMs = 0, sceneOnlyMs = 0, oursCpuMs = 0, sceneOnlyCpuMs = 0;
 };
 
 struct FramesRun {
@@ -33,8 +41,8 @@ struct FramesRun {
   bool gpuClock = false;
   std::vector<double> loadBefore, loadAfter;
   std::vector<SceneResult> scenes;
-  std::optional<IdeResult> ide;
-  std::string ideNote;  // why there is no IDE figure
+  std::vector<IdeResult> ide;  // empty: not measured; first: the renderer's default viewport
+  std::string ideNote;         // why there is no IDE figure
 };
 
 std::string framesTable(const FramesRun& run);

@@ -1,5 +1,5 @@
 # Two targets, so that a headless binary links EGL without dragging in GLFW.
-add_library(ps_platform_egl STATIC egl_context.cpp)
+add_library(ps_platform_egl STATIC egl_context.cpp offscreen_window.cpp)
 ps_layer(ps_platform_egl platform)
 target_link_libraries(ps_platform_egl PUBLIC ps_gl OpenGL::EGL)
 

@@ -6,9 +6,7 @@
 #include <string>
 
 #include "base/result.h"
-#include "gl/loader.h"
-#include "gl/thread_context.h"
-#include "platform/input.h"
+#include "platform/window.h"
 
 struct GLFWwindow;
 
@@ -20,43 +18,30 @@ struct WindowConfig {
   int height = 768;
 };
 
-class GlfwWindow {
+class GlfwWindow final : public Window {
  public:
   // On a machine that cannot give 3.3 core, the error names what it offers.
   static Result<GlfwWindow> create(const WindowConfig& config);
 
   GlfwWindow(GlfwWindow&&) noexcept;
   GlfwWindow& operator=(GlfwWindow&&) noexcept;
-  ~GlfwWindow();
+  ~GlfwWindow() override;
 
-  // Events go to the handler from inside pollEvents/waitEvents.
-  void setInputHandler(InputHandler* handler);
-  void pollEvents();
-  // Sleeps until an event arrives, or at most timeoutSeconds; 0 waits as
-  // long as it takes.
-  void waitEvents(double timeoutSeconds);
-  // Wakes waitEvents from another thread.
-  void postEmptyEvent();
-  void swapBuffers();
-  bool shouldClose() const;
-  void requestClose();
-  // Undoes a close request, e.g. to ask about unsaved edits first.
-  void cancelClose();
-
-  // The framebuffer is what GL draws into; on HiDPI screens it is larger than
-  // the window, whose size is in screen coordinates.
-  void framebufferSize(int& width, int& height) const;
-  // How much the desktop magnifies this window's screen (1 on a plain
-  // screen, 2 on a HiDPI one); onContentScale tells when it changes.
-  float contentScale() const;
-  const gl::ContextInfo& info() const { return info_; }
+  void setInputHandler(InputHandler* handler) override;
+  void pollEvents() override;
+  void waitEvents(double timeoutSeconds) override;
+  void postEmptyEvent() override;
+  void swapBuffers() override;
+  bool shouldClose() const override;
+  void requestClose() override;
+  void cancelClose() override;
+  void framebufferSize(int& width, int& height) const override;
+  unsigned framebuffer() const override { return 0; }
+  float contentScale() const override;
+  const gl::ContextInfo& info() const override { return info_; }
   GLFWwindow* native() const;
-
-  // A context in this window's share group, of the same version and
-  // profile, for a thread of its own (shader/build_worker.h). It lives in a
-  // hidden window, as X11 has no context without one. Call it on this
-  // window's thread and destroy it there, before the window.
-  Result<std::unique_ptr<gl::ThreadContext>> createSharedContext() const;
+  // It lives in a hidden window, as X11 has no context without one.
+  Result<std::unique_ptr<gl::ThreadContext>> createSharedContext() const override;
 
  private:
   struct State;

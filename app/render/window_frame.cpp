@@ -8,8 +8,8 @@
 
 namespace ps::render {
 
-void clearWindowFramebuffer(int width, int height) {
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+void clearWindowFramebuffer(unsigned framebuffer, int width, int height) {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, width, height);
   glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
@@ -17,13 +17,13 @@ void clearWindowFramebuffer(int width, int height) {
 
 void finishGpuWork() { glFinish(); }
 
-Result<Image> readWindowPixels(int width, int height) {
+Result<Image> readWindowPixels(unsigned framebuffer, int width, int height) {
   if (width <= 0 || height <= 0)
     return fail("the window has no pixels to read (" + std::to_string(width) + "x" + std::to_string(height) + ")");
   while (glGetError() != GL_NO_ERROR) {
   }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glReadBuffer(GL_BACK);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  glReadBuffer(framebuffer == 0 ? GL_BACK : GL_COLOR_ATTACHMENT0);
   // A sequence export may have left a pixel buffer bound, which would turn
   // the read into a copy into that buffer.
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);

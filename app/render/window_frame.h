@@ -6,8 +6,9 @@
 
 namespace ps::render {
 
-// Binds the window's framebuffer (0), sets the viewport and clears it.
-void clearWindowFramebuffer(int width, int height);
+// Binds the window's framebuffer (0 on screen, an object offscreen:
+// platform::Window::framebuffer()), sets the viewport and clears it.
+void clearWindowFramebuffer(unsigned framebuffer, int width, int height);
 
 // Waits until the GPU has finished everything queued, so a reload's latency
 // ends when the frame really exists and not when it was merely submitted.
@@ -17,6 +18,6 @@ void finishGpuWork();
 // it), before the swap: RGBA floats, top row first, alpha 1 (the window is
 // opaque whatever its buffer's alpha says). Fails in words on an empty size
 // or a GL error.
-Result<Image> readWindowPixels(int width, int height);
+Result<Image> readWindowPixels(unsigned framebuffer, int width, int height);
 
 }  // namespace ps::render

@@ -57,10 +57,11 @@ ExportOutcome exportSceneStill(const ExportScene& scene, const ExportSettings& s
   return outcomeOf(exporting::exportStill(sourceOf(scene), *request));
 }
 
-ExportOutcome exportWindow(const ExportScene& scene, const ExportSettings& settings, PixelSize window) {
+ExportOutcome exportWindow(const ExportScene& scene, const ExportSettings& settings, unsigned framebuffer,
+                           PixelSize window) {
   auto request = stillRequest(scene, settings, window);
   if (!request) return {request.error(), true};
-  auto image = render::readWindowPixels(window.width, window.height);
+  auto image = render::readWindowPixels(framebuffer, window.width, window.height);
   if (!image) return {"cannot export the window: " + image.error(), true};
   return outcomeOf(exporting::exportPixels(std::move(*image), sourceOf(scene), *request));
 }

@@ -41,8 +41,9 @@ SceneState sceneStateOf(const ExportScene& scene);
 // written, or why not, in words.
 ExportOutcome exportSceneStill(const ExportScene& scene, const ExportSettings& settings, PixelSize viewport);
 // Writes what the window shows now, UI included; call after the UI is
-// drawn and before the swap.
-ExportOutcome exportWindow(const ExportScene& scene, const ExportSettings& settings, PixelSize window);
+// drawn and before the swap. framebuffer: platform::Window::framebuffer().
+ExportOutcome exportWindow(const ExportScene& scene, const ExportSettings& settings, unsigned framebuffer,
+                           PixelSize window);
 // The `s` key: the scene at the framebuffer's size into screenshot.jpg,
 // replacing it, with the scene record in its metadata. The path written.
 Result<std::filesystem::path> exportScreenshot(const ExportScene& scene, PixelSize framebuffer);

@@ -21,7 +21,8 @@ constexpr const char* kMessagesTitle = "Files###psFileMessages";
 constexpr const char* kUseAsStage = "Use it as the scene's %s shader";
 }  // namespace
 
-FileCommands::FileCommands() {
+FileCommands::FileCommands(bool userSettings) {
+  if (!userSettings) return;
   auto file = configFile("recent.json");
   if (!file) {
     addMessage("Open Recent is not kept: " + file.error());

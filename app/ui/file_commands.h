@@ -19,7 +19,9 @@ namespace ps::ui {
 class FileCommands {
  public:
   // Reads the recent-files list; a problem with it becomes a message.
-  FileCommands();
+  // userSettings false: Open Recent starts empty and is not kept, and the
+  // user's settings folder is not touched (a headless IDE, IdeHost).
+  explicit FileCommands(bool userSettings = true);
 
   // The File menu's part of what drawMainMenu shows.
   void fillMenuView(const Workspace& ws, MainMenuView& view) const;

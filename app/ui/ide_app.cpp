@@ -37,9 +37,8 @@ std::vector<std::unique_ptr<live::LiveReloader>> reloadersFor(const std::vector<
 
 }  // namespace
 
-IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples,
-               FrameOptions frames)
-    : IdeApp(window, Drawn{nullptr, {&scene}, {&watcher}}, samples, std::move(frames)) {}
+IdeApp::IdeApp(IdeHost host, live::SceneSession& scene, live::FileWatcher& watcher, int samples, FrameOptions frames)
+    : IdeApp(std::move(host), Drawn{nullptr, {&scene}, {&watcher}}, samples, std::move(frames)) {}
 
 namespace {
 
@@ -51,35 +50,36 @@ std::vector<live::SceneSession*> sessionsOf(live::SceneObjects& objects) {
 
 }  // namespace
 
-IdeApp::IdeApp(platform::GlfwWindow& window, live::SceneObjects& objects,
-               const std::vector<live::FileWatcher*>& watchers, int samples, FrameOptions frames)
-    : IdeApp(window, Drawn{&objects, sessionsOf(objects), watchers}, samples, std::move(frames)) {}
+IdeApp::IdeApp(IdeHost host, live::SceneObjects& objects, const std::vector<live::FileWatcher*>& watchers,
+               int samples, FrameOptions frames)
+    : IdeApp(std::move(host), Drawn{&objects, sessionsOf(objects), watchers}, samples, std::move(frames)) {}
 
-IdeApp::IdeApp(platform::GlfwWindow& window, Drawn drawn, int samples, FrameOptions frames)
-    : window_(window),
+IdeApp::IdeApp(IdeHost host, Drawn drawn, int samples, FrameOptions frames)
+    : window_(host.window),
       objects_(drawn.objects),
       sessions_(std::move(drawn.sessions)),
       reloaders_(reloadersFor(sessions_, drawn.watchers)),
       ws_(*sessions_.front(), *reloaders_.front(), drawn.watchers.front()->modeDescription()),
-      imgui_(window.native()),
+      imgui_(std::move(host.imgui), host.userSettings),
       itemMap_(ItemMap::fromEnvironment()),
       samples_(samples),
       sceneView_(frames.redraw),
       watchdogMs_(frames.watchdogMs),
-      frameLog_(std::move(frames.log)) {
+      frameLog_(std::move(frames.log)),
+      files_(host.userSettings) {
   ws_.mesh = frames.mesh;
-  ws_.viewport = initialViewportQuality(frames.viewportQuality, window.info().renderer, samples);
+  ws_.viewport = initialViewportQuality(frames.viewportQuality, window_.info().renderer, samples);
   // Said once, on the terminal; the Status bar says it while it lasts. A
   // dialog at every start on a software renderer would be a nag.
   if (frames.viewportQuality == cli::ViewportQualityChoice::Auto && ws_.viewport.fast)
-    std::cerr << "ProgrammableShading: " << window.info().renderer << " draws in software: the Viewport is "
+    std::cerr << "ProgrammableShading: " << window_.info().renderer << " draws in software: the Viewport is "
               << describeViewportQuality(true, samples) << "; View > Viewport quality has the full one, and "
               << "exports and screenshots are " << describeViewportQuality(false, samples) << "\n";
   ws_.meshMessages = first().meshWarnings();
   // Start with the fragment shader open: that is what people edit first.
   ws_.open(first().shaders().sources().fragment);
   window_.setInputHandler(this);
-  ws_.wake = [&window] { window.postEmptyEvent(); };
+  ws_.wake = [&window = window_] { window.postEmptyEvent(); };
   examples_ = exampleScenes();
   // No upload before the Viewport is laid out: the window and its panels
   // come first, and the first scene frame takes what is decoded by then
@@ -258,6 +258,12 @@ int IdeApp::run() {
   return 0;
 }
 
+void IdeApp::runFrame() {
+  window_.pollEvents();
+  frame();
+  if (framesPending_ > 0) --framesPending_;
+}
+
 void IdeApp::frame() {
   const auto start = std::chrono::steady_clock::now();
   if (ws_.selectObject) selectObject(*ws_.selectObject);
@@ -273,7 +279,7 @@ void IdeApp::frame() {
   drawQuitDialog();
   int width = 0, height = 0;
   window_.framebufferSize(width, height);
-  render::clearWindowFramebuffer(width, height);
+  render::clearWindowFramebuffer(window_.framebuffer(), width, height);
   imgui_.endFrame();
   openUploadsOnceShown();
   if (itemMap_) writeItemMap();
@@ -699,7 +705,7 @@ void IdeApp::runPendingExport() {
   if (settings.source == SourceChoice::WindowWithUi) {
     int width = 0, height = 0;
     window_.framebufferSize(width, height);
-    exportPanel_.still = exportWindow(exportScene(), settings, {width, height});
+    exportPanel_.still = exportWindow(exportScene(), settings, window_.framebuffer(), {width, height});
   } else {
     exportPanel_.still = exportSceneStill(exportScene(), settings, {viewportWidth_, viewportHeight_});
   }

@@ -17,7 +17,7 @@
 #include "live/scene_objects.h"
 #include "live/scene_session.h"
 #include "live/time_control.h"
-#include "platform/glfw_window.h"
+#include "platform/window.h"
 #include "render/camera.h"
 #include "render/render_target.h"
 #include "render/scene_params.h"
@@ -30,6 +30,7 @@
 #include "ui/frame_log.h"
 #include "ui/frame_stats.h"
 #include "ui/imgui_layer.h"
+#include "ui/imgui_platform.h"
 #include "ui/item_map.h"
 #include "ui/scene_view.h"
 #include "ui/viewer_controls.h"
@@ -52,18 +53,29 @@ struct FrameOptions {
   static constexpr double kDefaultWatchdogMs = 4000.0;
 };
 
+// What the IDE draws into, and how ImGui sees it: a window on screen with
+// GLFW's backend (window/window_command.cpp), or the offscreen window with
+// OffscreenImGuiPlatform (bench frames' headless IDE).
+struct IdeHost {
+  platform::Window& window;
+  std::unique_ptr<ImGuiPlatform> imgui;
+  // False: the user's layout, UI scale and recent files are neither read
+  // nor written (ImGuiLayer, FileCommands), so a headless IDE neither
+  // depends on them nor changes them.
+  bool userSettings = true;
+};
+
 // The shipped scene files (scenes/*.json in the first data folder that has
 // any), for File > Examples.
 std::vector<std::filesystem::path> exampleScenes();
 
 class IdeApp final : public platform::InputHandler {
  public:
-  IdeApp(platform::GlfwWindow& window, live::SceneSession& scene, live::FileWatcher& watcher, int samples,
-         FrameOptions frames = {});
+  IdeApp(IdeHost host, live::SceneSession& scene, live::FileWatcher& watcher, int samples, FrameOptions frames = {});
   // A scene file's objects, all drawn, one at a time shown in the panels
   // (the Shaders panel's object list); watchers[i] watches object i's files.
-  IdeApp(platform::GlfwWindow& window, live::SceneObjects& objects, const std::vector<live::FileWatcher*>& watchers,
-         int samples, FrameOptions frames = {});
+  IdeApp(IdeHost host, live::SceneObjects& objects, const std::vector<live::FileWatcher*>& watchers, int samples,
+         FrameOptions frames = {});
   IdeApp(const IdeApp&) = delete;
   IdeApp& operator=(const IdeApp&) = delete;
 
@@ -74,6 +86,16 @@ class IdeApp final : public platform::InputHandler {
   // A warning for the Log (a --set that did not apply, say).
   void addWarning(std::string text);
   int run();
+  // One frame as run() draws it, without waiting for an event: for a caller
+  // that drives the IDE itself (bench frames' headless IDE, the GL test of
+  // its panels). Call it twice before reading anything: docking places the
+  // panels in the second frame.
+  void runFrame();
+  // The latest scene picture's size (the Viewport's, in pixels) and what it
+  // is drawn into: what a draw of the scene alone must match to be compared
+  // with the IDE's frame.
+  std::pair<int, int> sceneSize() const { return sceneSize_; }
+  const ViewportQuality& viewportQuality() const { return ws_.viewport; }
   // A scene the user chose to open instead (File > Examples): run() ended
   // for it, and the caller shows it in the same window.
   const std::optional<std::filesystem::path>& nextScene() const { return nextScene_; }
@@ -108,7 +130,7 @@ class IdeApp final : public platform::InputHandler {
     std::vector<live::SceneSession*> sessions;
     std::vector<live::FileWatcher*> watchers;
   };
-  IdeApp(platform::GlfwWindow& window, Drawn drawn, int samples, FrameOptions frames);
+  IdeApp(IdeHost host, Drawn drawn, int samples, FrameOptions frames);
   void frame();
   // One poll of every object's reloader, its messages into the Log (an
   // object other than the selected one's under its name); true when a
@@ -162,7 +184,7 @@ class IdeApp final : public platform::InputHandler {
   // Viewport's format.
   live::BuildWorker::WarmUp warmUpFor(std::size_t i) const;
 
-  platform::GlfwWindow& window_;
+  platform::Window& window_;
   // Every object the window draws: the command line's one, or a scene
   // file's, each with a reloader (and watcher) of its own, so that one
   // object's broken shader or image touches no other. The panels show the

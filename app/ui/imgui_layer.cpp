@@ -1,7 +1,6 @@
 #include "ui/imgui_layer.h"
 
 #include <imgui_internal.h>
-#include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
 #include <cstdlib>
@@ -17,7 +16,7 @@
 
 namespace ps::ui {
 
-ImGuiLayer::ImGuiLayer(GLFWwindow* window) {
+ImGuiLayer::ImGuiLayer(std::unique_ptr<ImGuiPlatform> platform, bool userSettings) : platform_(std::move(platform)) {
   IMGUI_CHECKVERSION();
   // ImGui keeps its context in a global of its own (the one global this
   // program accepts: every ImGui call reads it). This object is its only
@@ -25,29 +24,32 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window) {
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.ConfigFlags |= ImGuiConfigFlags_DockingEnable;
-  if (auto file = prepareLayoutFile()) {
-    iniFile_ = file->string();
-    io.IniFilename = iniFile_.c_str();
-  } else {
-    io.IniFilename = nullptr;
-    std::cerr << "ProgrammableShading: " << file.error() << "\n";
+  io.IniFilename = nullptr;  // no layout kept, unless the user's file is at hand
+  if (userSettings) {
+    if (auto file = prepareLayoutFile()) {
+      iniFile_ = file->string();
+      io.IniFilename = iniFile_.c_str();
+    } else {
+      std::cerr << "ProgrammableShading: " << file.error() << "\n";
+    }
   }
   ImGui::StyleColorsDark();
   loadFonts();
   baseStyle_ = ImGui::GetStyle();
 
-  if (auto file = configFile("ui_scale.json")) {
-    scaleFile_ = file->string();
-    std::string why;
-    choice_ = loadUiScale(*file, &why);
-    if (!why.empty()) messages_.push_back(why);
+  if (userSettings) {
+    if (auto file = configFile("ui_scale.json")) {
+      scaleFile_ = file->string();
+      std::string why;
+      choice_ = loadUiScale(*file, &why);
+      if (!why.empty()) messages_.push_back(why);
+    }
   }
   auto forced = forcedContentScale(std::getenv("PS_CONTENT_SCALE"));
   if (!forced) messages_.push_back(forced.error());
   contentScaleForced_ = forced && forced->has_value();
-  contentScale_ = contentScaleForced_ ? **forced : ImGui_ImplGlfw_GetContentScaleForWindow(window);
-  // true: the backend chains to the callbacks GlfwWindow installed first.
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  contentScale_ = contentScaleForced_ ? **forced : platform_->contentScale();
+  platform_->init();
   ImGui_ImplOpenGL3_Init("#version 330");
   if (const char* report = std::getenv("PS_LAYOUT_REPORT")) reportFile_ = report;
   for (const auto& m : messages_) std::cerr << "ProgrammableShading: " << m << "\n";
@@ -55,7 +57,7 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window) {
 
 ImGuiLayer::~ImGuiLayer() {
   ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
+  platform_->shutdown();
   ImGui::DestroyContext();  // writes the layout to imgui.ini
 }
 
@@ -114,7 +116,7 @@ void ImGuiLayer::applyScale() {
 void ImGuiLayer::beginFrame() {
   applyScale();
   ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
+  platform_->newFrame();
   ImGuiContext& g = *ImGui::GetCurrentContext();
   chords_.beforeNewFrame(g.InputEventsQueue);
   ImGui::NewFrame();

@@ -1,11 +1,13 @@
 #pragma once
-// Dear ImGui's context and its GLFW and OpenGL 3 backends, owned together:
-// created after the window's context is current, destroyed before it goes.
+// Dear ImGui's context, its platform backend (ui/imgui_platform.h) and its
+// OpenGL 3 backend, owned together: created after the window's context is
+// current, destroyed before it goes.
 // The context also owns the window layout, kept in the user's imgui.ini
 // (ui/layout_file.h), and the fonts: Roboto for the UI and Cousine for code
 // (ui/font_files.h), drawn at the UI scale (ui/ui_scale.h). ImGui 1.92 draws
 // glyphs at whatever size a frame asks for, so a new scale only changes the
 // style's factors; no font atlas is rebuilt.
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,15 +15,17 @@
 #include <imgui.h>
 
 #include "ui/chord_guard.h"
+#include "ui/imgui_platform.h"
 #include "ui/ui_scale.h"
-
-struct GLFWwindow;
 
 namespace ps::ui {
 
 class ImGuiLayer {
  public:
-  explicit ImGuiLayer(GLFWwindow* window);
+  // userSettings false: the user's layout (imgui.ini) and UI scale are
+  // neither read nor written, so a headless IDE draws the default layout at
+  // scale 1 and leaves the user's as they were.
+  ImGuiLayer(std::unique_ptr<ImGuiPlatform> platform, bool userSettings);
   ~ImGuiLayer();
   ImGuiLayer(const ImGuiLayer&) = delete;
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
@@ -42,7 +46,7 @@ class ImGuiLayer {
   ImFont* uiFont() const { return uiFont_; }
   ImFont* codeFont() const { return codeFont_; }
 
-  // The monitor's content scale, from the window (or PS_CONTENT_SCALE,
+  // The monitor's content scale, from the platform backend (or PS_CONTENT_SCALE,
   // which then wins over what the window reports).
   void setContentScale(float scale);
   float contentScale() const { return contentScale_; }
@@ -64,6 +68,7 @@ class ImGuiLayer {
   void loadFonts();
   void applyScale();
 
+  std::unique_ptr<ImGuiPlatform> platform_;
   std::string iniFile_;  // io.IniFilename points into it; empty: not kept
   std::string scaleFile_;  // ui_scale.json; empty: not kept
   ImFont* uiFont_ = nullptr;

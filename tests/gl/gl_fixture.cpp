@@ -62,6 +62,8 @@ std::unique_ptr<gl::ThreadContext> sharedGlContext(std::string* whyNot) {
   return std::move(*shared);
 }
 
+platform::EglContext* testEglContext() { return ensureGlContext() ? contextState().context.get() : nullptr; }
+
 bool runningUnderCi() {
   const char* ci = std::getenv("CI");
   return ci != nullptr && std::string(ci) == "true";

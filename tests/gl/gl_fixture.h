@@ -29,11 +29,19 @@
 #include "render/scene_params.h"
 #include "render/scene_textures.h"
 
+namespace ps::platform {
+class EglContext;
+}
+
 namespace ps::test {
 
 // True once a context is current on this thread; otherwise false, and
 // *whyNot (if given) says why. The context lives until the process exits.
 bool ensureGlContext(std::string* whyNot = nullptr);
+
+// The context ensureGlContext() made, for what needs the EGL object itself
+// (platform::OffscreenWindow); null when there is none.
+platform::EglContext* testEglContext();
 
 // CI=true in the environment.
 bool runningUnderCi();

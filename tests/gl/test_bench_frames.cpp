@@ -30,13 +30,31 @@ std::set<std::string> keys(const nlohmann::json& object) {
 
 void expectQuickReport(const nlohmann::json& report) {
   ASSERT_TRUE(report.is_object()) << report.dump();
-  EXPECT_EQ(keys(report), (std::set<std::string>{"gl", "scenes", "ide"}));
+  EXPECT_EQ(keys(report), (std::set<std::string>{"gl", "scenes", "ide", "ide_viewports"}));
   EXPECT_EQ(keys(report.at("gl")), (std::set<std::string>{"renderer", "version"}));
   EXPECT_FALSE(report.at("gl").at("renderer").get<std::string>().empty());
+  // Both binaries carry the IDE, so both measure it: --quick, the
+  // renderer's default viewport quality only.
   const auto& ide = report.at("ide");
-  if (!ide.is_null()) {
-    EXPECT_EQ(keys(ide), (std::set<std::string>{"ours_ms", "scene_only_ms", "ratio"}));
-  }
+  ASSERT_TRUE(ide.is_object()) << report.dump();
+  EXPECT_EQ(keys(ide), (std::set<std::string>{"ours_ms", "scene_only_ms", "ratio"}));
+  const double ideOurs = ide.at("ours_ms").get<double>(), sceneOnly = ide.at("scene_only_ms").get<double>();
+  EXPECT_GT(sceneOnly, 0.0) << ide.dump();
+  // The IDE's frame draws that same scene and the panels besides.
+  EXPECT_GT(ideOurs, 0.0) << ide.dump();
+  EXPECT_DOUBLE_EQ(ide.at("ratio").get<double>(), ideOurs / sceneOnly) << ide.dump();
+  const auto& viewports = report.at("ide_viewports");
+  ASSERT_EQ(viewports.size(), 1u) << report.dump();
+  const auto& measured = viewports.at(0);
+  EXPECT_DOUBLE_EQ(measured.at("ours_ms").get<double>(), ideOurs);
+  EXPECT_EQ(measured.at("width").get<int>(), 1600);
+  EXPECT_EQ(measured.at("height").get<int>(), 1000);
+  // The Viewport is a part of the window, and the scene alone is drawn at its size.
+  EXPECT_GT(measured.at("scene_width").get<int>(), 100);
+  EXPECT_LT(measured.at("scene_width").get<int>(), 1600);
+  EXPECT_GT(measured.at("scene_height").get<int>(), 100);
+  EXPECT_LT(measured.at("scene_height").get<int>(), 1000);
+  EXPECT_FALSE(measured.at("viewport").get<std::string>().empty());
   const auto& scenes = report.at("scenes");
   ASSERT_TRUE(scenes.is_array());
   std::set<std::string> names;

@@ -2,7 +2,7 @@
 # checker on app/ with the links CMake resolved for each target, and on a
 # fixture tree that breaks every rule, which must be caught exactly.
 set(PS_LAYER_TARGETS ps_base ps_scene ps_gl ps_render ps_watch ps_shader ps_uniforms ps_live ps_io ps_export
-  ps_platform_egl ps_platform_glfw ps_cli ps_bench ps_image_commands ps_commands ps_ui ps_oiio)
+  ps_platform_egl ps_platform_glfw ps_cli ps_bench ps_image_commands ps_commands ps_ui ps_window ps_ide_bench ps_oiio)
 set(_ps_links "")
 foreach(_target IN LISTS PS_LAYER_TARGETS)
   string(APPEND _ps_links "${_target}|$<TARGET_PROPERTY:${_target},LINK_LIBRARIES>\n")
@@ -23,7 +23,7 @@ set_tests_properties(layer_rules layer_rules_selftest PROPERTIES LABELS unit)
 add_test(NAME startup_needed_libraries COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:ProgrammableShading>
   "-DFORBID=OpenImageIO" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.cmake)
 add_test(NAME startup_needed_libraries_bench COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:ProgrammableShadingBench>
-  "-DFORBID=OpenImageIO|glfw|ImGui|imgui" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.cmake)
+  "-DFORBID=OpenImageIO|glfw" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.cmake)
 add_test(NAME startup_needed_libraries_control COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:ps_oiio>
   "-DFORBID=OpenImageIO" -DEXPECT_MATCH=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.cmake)
 set_tests_properties(startup_needed_libraries startup_needed_libraries_bench startup_needed_libraries_control

@@ -12,8 +12,10 @@
 #   links          the link closure of each core target holds no glfw, ImGui
 #                  or OpenImageIO; that of io, watch and the image commands
 #                  (probe, normalmap: CPU only) no GL; that of the
-#                  benchmark (the binary that travels to the GPU machine) no
-#                  glfw, ImGui or OpenImageIO; that of io and the image
+#                  benchmark's layer no glfw, ImGui or OpenImageIO; that of
+#                  ui and of ide_bench (the IDE drawn offscreen, which the
+#                  binary that travels to the GPU machine carries) no glfw
+#                  or OpenImageIO, so only window links GLFW; that of io and the image
 #                  commands no OpenImageIO (the program loads it from the
 #                  plugin ps_oiio when a file needs it, issue 14).
 #
@@ -108,6 +110,7 @@ set(window_ui_image "^(glfw|PkgConfig::IMGUI|imgui.*|ps_imgui.*|OpenImageIO::.*|
 forbid_links("ps_gl;ps_render;ps_watch;ps_shader;ps_uniforms;ps_live" "${window_ui_image}" "the core links no window system, ImGui or image library")
 forbid_links("ps_io;ps_watch;ps_scene;ps_image_commands" "^(ps_gl|ps_render|GLEW::GLEW|OpenGL::.*|ps_platform_.*)$" "no GL here")
 forbid_links("ps_bench" "${window_ui_image}" "the benchmark travels without them")
+forbid_links("ps_ui;ps_ide_bench" "^(glfw|ps_imgui_glfw|ps_platform_glfw|ps_window|OpenImageIO::.*)$" "the IDE draws headless too: only window links GLFW")
 forbid_links("ps_io;ps_image_commands" "^OpenImageIO::.*$" "OpenImageIO is loaded from the plugin ps_oiio, never linked")
 
 if(DEFINED EXPECT)

@@ -1,7 +1,8 @@
 // ProgrammableShadingBench: `bench reload` and `bench frames` in a binary
-// that links only GL, EGL, GLEW, tinyobjloader and the C++ runtime, so it can be carried to
-// a GPU machine that has none of the IDE's other libraries (OpenImageIO
-// alone pulls in hundreds).
+// that links only GL, EGL, GLEW, tinyobjloader, libpng, libjpeg and the C++
+// runtime (ImGui is compiled in, for bench frames' IDE figure), so it can be
+// carried to a GPU machine that has none of the IDE's other libraries
+// (OpenImageIO alone pulls in hundreds, GLFW needs a display).
 //
 //   ProgrammableShadingBench [reload] [--saves N] [--json FILE] [--poll-ms N] [--size WxH] [--build-thread on|off]
 //   ProgrammableShadingBench frames [--json FILE] [--size WxH] [--frames N] [--quick]
@@ -20,6 +21,7 @@
 #include "bench/bench_reload.h"
 #include "bench/plain_texture.h"
 #include "cli/options.h"
+#include "ide_bench/ide_frames.h"
 
 int main(int argc, char** argv) {
   std::vector<const char*> args{"ProgrammableShading", "bench"};
@@ -38,7 +40,7 @@ int main(int argc, char** argv) {
     return parsed.exitCode;
   }
   if (const auto* frames = std::get_if<ps::cli::BenchFramesOptions>(&*parsed.command))
-    return ps::bench::runBenchFrames(*frames);
+    return ps::bench::runBenchFrames(*frames, ps::ide_bench::benchFramesIde());
   const auto* options = std::get_if<ps::cli::BenchReloadOptions>(&*parsed.command);
   if (options == nullptr) return 2;
   return ps::bench::runBenchReload(*options, ps::bench::plainTexture);

@@ -1,4 +1,4 @@
-#include "ui/window_command.h"
+#include "window/window_command.h"
 
 #include <algorithm>
 #include <iostream>
@@ -12,12 +12,13 @@
 #include "io/image_io.h"
 #include "scene/scene_file.h"
 #include "ui/ide_app.h"
+#include "window/glfw_imgui_platform.h"
 
-namespace ps::ui {
+namespace ps::window {
 
 namespace {
 
-live::WatcherOptions watcherOptionsFor(const cli::WindowOptions& options, platform::GlfwWindow* window) {
+live::WatcherOptions watcherOptionsFor(const cli::WindowOptions& options, platform::Window* window) {
   live::WatcherOptions watcherOptions;
   // Every millisecond of debounce is reload latency; 2 ms still gives one
   // complete build per save in every save style (see `bench reload`).
@@ -29,21 +30,25 @@ live::WatcherOptions watcherOptionsFor(const cli::WindowOptions& options, platfo
   return watcherOptions;
 }
 
+ui::IdeHost hostOf(platform::GlfwWindow& window) {
+  return {window, std::make_unique<GlfwImGuiPlatform>(window), true};
+}
+
 // What one scene's window hands to the next in the same window.
 struct Carried {
   std::vector<std::string> warnings;  // for the next one's Log
   bool appendFrameLog = false;        // the frame log goes on, not emptied
 };
 
-Result<FrameOptions> frameOptionsFor(const cli::WindowOptions& options, bool appendFrameLog) {
-  FrameOptions frames;
+Result<ui::FrameOptions> frameOptionsFor(const cli::WindowOptions& options, bool appendFrameLog) {
+  ui::FrameOptions frames;
   frames.mesh = options.mesh;
   frames.viewportQuality = options.viewportQuality;
   frames.buildThread = options.buildThread == cli::BuildThreadChoice::On;
   if (options.watchdogMs) frames.watchdogMs = *options.watchdogMs;
-  frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? RedrawPolicy::Always : RedrawPolicy::OnChange;
+  frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? ui::RedrawPolicy::Always : ui::RedrawPolicy::OnChange;
   if (!options.frameLog.empty()) {
-    auto log = FrameLog::open(options.frameLog, appendFrameLog);
+    auto log = ui::FrameLog::open(options.frameLog, appendFrameLog);
     if (!log) return fail(log.error());
     frames.log = std::move(*log);
   }
@@ -97,7 +102,7 @@ WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& opt
     std::cerr << "ProgrammableShading: " << frames.error() << "\n";
     return {cli::kExitInput, {}, false, {}};
   }
-  platform::GlfwWindow* windowPtr = &window;
+  platform::Window* windowPtr = &window;
   auto objects = live::SceneObjects::load(file,
                                           {.files = shared,
                                            .driverLogs = driverLogs,
@@ -120,7 +125,7 @@ WindowRun runSceneIn(platform::GlfwWindow& window, const cli::WindowOptions& opt
     watchers.push_back(std::make_unique<live::FileWatcher>(watcherOptionsFor(options, windowPtr)));
     watching.push_back(watchers.back().get());
   }
-  IdeApp app(window, *objects, watching, options.samples, std::move(*frames));
+  ui::IdeApp app(hostOf(window), *objects, watching, options.samples, std::move(*frames));
   for (auto& w : warnings) {
     std::cerr << "ProgrammableShading: warning: " << w << "\n";
     app.addWarning(std::move(w));
@@ -212,7 +217,7 @@ namespace {
 // The command line's one object: its shaders, mesh and images.
 WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& options, const live::SceneFiles& files,
                       live::DriverLogMemory* driverLogs, Carried carried) {
-  platform::GlfwWindow* windowPtr = &window;
+  platform::Window* windowPtr = &window;
   live::FileWatcher watcher(watcherOptionsFor(options, windowPtr));
 
   // The window and its first frame wait for no image: they are decoded on
@@ -255,7 +260,7 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
     std::cerr << "ProgrammableShading: " << frames.error() << "\n";
     return {cli::kExitInput, {}, false, {}};
   }
-  IdeApp app(window, *session, watcher, options.samples, std::move(*frames));
+  ui::IdeApp app(hostOf(window), *session, watcher, options.samples, std::move(*frames));
   for (auto& w : startWarnings)
     if (!slotSays(w)) app.addWarning(std::move(w));
   for (const auto& place : options.edits) {
@@ -268,4 +273,4 @@ WindowRun runSingleIn(platform::GlfwWindow& window, const cli::WindowOptions& op
 
 }  // namespace
 
-}  // namespace ps::ui
+}  // namespace ps::window
