@@ -31,6 +31,8 @@ constexpr const char* kMe = "ProgrammableShading bench frames: ";
 // A frame's difference above this means the floor did not draw our picture
 // (a half float's step at 1 is 1/1024).
 constexpr double kSamePicture = 2.0 / 1024.0;
+// --scene's value that measures the IDE alone.
+constexpr const char* kIdeOnly = "ide";
 
 struct Exit {
   int code;
@@ -182,7 +184,7 @@ int runBenchFrames(const cli::BenchFramesOptions& options, const IdeMeasure& mea
   const auto variants = frameVariants(options);
   run.loadBefore = loadAverage();
   for (const FrameDraw& draw : frameDraws(options.quick)) {
-    if (draw.label.find(options.scene) == std::string::npos) continue;
+    if (draw.label.find(options.scene) == std::string::npos) continue;  // no label holds "ide"
     auto results = measureDraw(draw, variants, timer, frames);
     if (!results) {
       std::cerr << kMe << results.error() << "\n";
@@ -192,7 +194,7 @@ int runBenchFrames(const cli::BenchFramesOptions& options, const IdeMeasure& mea
   }
   if (!measureIde) {
     run.ideNote = "this binary was built without the IDE";
-  } else if (!options.scene.empty()) {
+  } else if (!options.scene.empty() && options.scene != kIdeOnly) {
     run.ideNote = "--scene names the scenes to measure";
   } else {
     auto ide = measureIde(*context, options);

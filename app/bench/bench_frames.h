@@ -18,7 +18,8 @@
 // The IDE's figure (frames_report.h's "ide") comes from the function the
 // binary passes in (ide_bench/ide_frames.h): the IDE's layer is not this
 // one's, which links no ImGui. Both binaries pass it; without it, or with
-// --scene naming a scene, the IDE is not measured and "ide" is null.
+// --scene naming a scene, the IDE is not measured and "ide" is null;
+// --scene ide measures the IDE alone.
 //
 // Exit status: 0 when every scene was measured and the floor drew what ours
 // drew; 1 when no GL context can be made or a picture differs (the floor

@@ -145,7 +145,7 @@ struct BenchFramesOptions {
   std::optional<int> frames;  // timed frames of each renderer per scene, at most; absent: by renderer
   double seconds = 10.0;      // per scene: fewer frames (at least 5) where the most would take longer
   bool quick = false;         // a few scenes only (CI)
-  std::string scene;          // only the draws whose label contains this ("plane1024"); empty: all
+  std::string scene;          // only the draws whose label contains this ("plane1024"); "ide": the IDE only; empty: all
 };
 
 using Command = std::variant<WindowOptions, RenderOptions, ProbeOptions, NormalMapOptions, BenchReloadOptions,

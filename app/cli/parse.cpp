@@ -181,7 +181,8 @@ CLI::App* addBenchFrames(CLI::App& bench, BenchFramesOptions& options, Size& siz
       ->capture_default_str();
   cmd->add_flag("--quick", options.quick, "a few scenes only (a check that it runs, for CI)");
   cmd->add_option("--scene", options.scene,
-                  "only the draws (a mesh and its shaders) whose name contains this: plane1024, teapot");
+                  "only the draws (a mesh and its shaders) whose name contains this: plane1024, teapot; "
+                  "ide: only the whole IDE against the scene alone");
   return cmd;
 }
 

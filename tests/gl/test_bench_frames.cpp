@@ -100,4 +100,29 @@ TEST(BenchFrames, TheTravellingBinaryRunsTheSame) {
   runQuick(PS_BENCH_BINARY, {"frames"});
 }
 
+// --scene picks what is measured: a scene's name leaves the IDE out, and
+// "ide" (which no scene's name holds) measures the IDE alone.
+nlohmann::json runScene(const std::string& scene) {
+  const fs::path json = fs::temp_directory_path() / ("ps_bench_frames_scene_" + std::to_string(::getpid()) + ".json");
+  const auto run = ps::test::runBinary(PS_BENCH_BINARY, {"frames", "--quick", "--size", "64x36", "--frames", "3",
+                                                         "--scene", scene, "--json", json.string()});
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  std::ifstream in(json);
+  auto report = nlohmann::json::parse(in, nullptr, false);
+  fs::remove(json);
+  return report;
+}
+
+TEST(BenchFrames, SceneChoosesTheScenesOrTheIdeAlone) {
+  PS_REQUIRE_GL_CONTEXT();
+  const auto plasma = runScene("plasma");
+  ASSERT_TRUE(plasma.is_object());
+  EXPECT_EQ(plasma.at("scenes").size(), 2u) << plasma.dump();
+  EXPECT_TRUE(plasma.at("ide").is_null()) << plasma.dump();
+  const auto ide = runScene("ide");
+  ASSERT_TRUE(ide.is_object());
+  EXPECT_TRUE(ide.at("scenes").empty()) << ide.dump();
+  EXPECT_TRUE(ide.at("ide").is_object()) << ide.dump();
+}
+
 }  // namespace
