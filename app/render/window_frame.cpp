@@ -11,7 +11,9 @@ namespace ps::render {
 void clearWindowFramebuffer(unsigned framebuffer, int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, width, height);
-  glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+  // ImGui's dark WindowBg, which the dockspace's host window no longer draws
+  // (ui/dock_layout.cpp): gaps between the panels look as they did.
+  glClearColor(0.06f, 0.06f, 0.06f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
 }
 

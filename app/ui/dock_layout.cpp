@@ -104,7 +104,12 @@ void DockLayout::draw() {
   const ImGuiWindowFlags host = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize |
                                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoDocking |
                                 ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoNavFocus |
-                                ImGuiWindowFlags_NoSavedSettings;
+                                ImGuiWindowFlags_NoSavedSettings |
+                                // The panels cover it, and the frame is cleared to the same colour
+                                // (render::clearWindowFramebuffer) for any gap between them: its
+                                // background would be a second fill of the whole window, a
+                                // third of the panels' cost on llvmpipe (bench/README.md).
+                                ImGuiWindowFlags_NoBackground;
   ImGui::Begin("##dockspace host", nullptr, host);
   ImGui::PopStyleVar(3);
   ImGui::DockSpace(dockspace, ImVec2(0.0f, 0.0f));

@@ -36,6 +36,10 @@ ViewportFrame drawViewportPanel(const ViewportView& view) {
   if (view.focusOnFirstFrame) ImGui::SetNextWindowFocus();
   ImGuiWindowFlags flags =
       ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
+  // The picture covers the whole panel: a background under it would be
+  // drawn and blended for nothing, which a software renderer pays for in
+  // every UI frame (bench/README.md, "The IDE's overhead").
+  if (view.textureId != 0) flags |= ImGuiWindowFlags_NoBackground;
   if (view.alone) {
     const ImGuiViewport* main = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(main->Pos);
