@@ -38,7 +38,7 @@ struct UniformOverrides {
 
 // When the window draws its scene: only when what it shows changed, or on
 // every UI frame (the old loop, kept to measure the difference).
-enum class RedrawChoice { OnChange, Always };
+enum class RedrawChoice { OnChange, Always, Whole };
 
 // What the viewport draws into (--viewport-quality): full, the export's
 // multisampling in RGBA16F; fast, RGBA8 without multisampling; auto, fast on

@@ -227,8 +227,12 @@ struct Parser {
         ->type_name("FILE[:LINE[:COL]]")
         ->allow_extra_args(false);
     addNamedChoice(app, "--redraw-scene", window.redrawScene,
-                   {{"on-change", RedrawChoice::OnChange}, {"always", RedrawChoice::Always}}, "redraw policy",
-                   "draw the scene only when it changes (on-change, the default) or every UI frame (always)");
+                   {{"on-change", RedrawChoice::OnChange},
+                    {"always", RedrawChoice::Always},
+                    {"whole", RedrawChoice::Whole}},
+                   "redraw policy",
+                   "draw the scene only when it changes (on-change, the default: a slow one in bands over several UI "
+                   "frames), every UI frame (always), or only when it changes and each picture in one frame (whole)");
     addNamedChoice(app, "--viewport-quality", window.viewportQuality,
                    {{"auto", ViewportQualityChoice::Auto}, {"full", ViewportQualityChoice::Full},
                     {"fast", ViewportQualityChoice::Fast}},

@@ -53,11 +53,13 @@ void RenderTarget::bindForDrawing() const {
   glViewport(0, 0, width_, height_);
 }
 
-void RenderTarget::resolve() const {
+void RenderTarget::resolve() const { resolveRows(0, height_); }
+
+void RenderTarget::resolveRows(int first, int end) const {
   if (!msaaFbo_) return;
   msaaFbo_->bind(GL_READ_FRAMEBUFFER);
   resolvedFbo_.bind(GL_DRAW_FRAMEBUFFER);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(0, first, width_, end, 0, first, width_, end, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -30,6 +30,8 @@ class RenderTarget {
   void bindForDrawing() const;
   // Resolves multisampling into the texture; call after drawing, before reading.
   void resolve() const;
+  // The same for rows [first, end) alone (GL's order, row 0 at the bottom).
+  void resolveRows(int first, int end) const;
   // RGBA floats, top row first (image order, not GL's).
   Image readPixels() const;
   // Copies the resolved image to the window's framebuffer (0), scaled to fit.

@@ -1,5 +1,7 @@
 #include "render/scene_renderer.h"
 
+#include <cassert>
+
 #include "render/fixed_function.h"
 
 namespace ps::render {
@@ -61,8 +63,9 @@ void prepareTarget(const RenderTarget& target, const glm::vec4& clearColor) {
   if (target.samples() > 0) glEnable(GL_MULTISAMPLE);
 }
 
-void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms) {
-  prepareTarget(target, in.clearColor);
+namespace {
+
+void drawObjects(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms) {
   const glm::vec2 targetSize(float(target.width()), float(target.height()));
   const float aspect = in.aspect > 0.0f ? in.aspect : targetSize.x / targetSize.y;
   FrameValues values = cameraFrameValues(in.camera, in.params.time, aspect, in.clipTransform);
@@ -72,7 +75,24 @@ void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformH
   drawObject({in.program, in.mesh, in.textures, in.model, in.frame, userUniforms}, values, in.params);
   for (const ObjectDraw& o : in.more) drawObject(o, values, in.params);
   glUseProgram(0);
+}
+
+}  // namespace
+
+void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms) {
+  prepareTarget(target, in.clearColor);
+  drawObjects(in, target, userUniforms);
   target.resolve();
+}
+
+void drawFrameRows(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms, RowRange rows) {
+  assert(rows.first >= 0 && rows.first < rows.end && rows.end <= target.height());
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, rows.first, target.width(), rows.end - rows.first);
+  prepareTarget(target, in.clearColor);
+  drawObjects(in, target, userUniforms);
+  glDisable(GL_SCISSOR_TEST);
+  target.resolveRows(rows.first, rows.end);
 }
 
 }  // namespace ps::render

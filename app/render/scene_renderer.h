@@ -84,4 +84,17 @@ void prepareTarget(const RenderTarget& target, const glm::vec4& clearColor);
 // program bound), or, without one, the contract's User rows from in.params.
 void drawFrame(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms = {});
 
+// Rows [first, end) of the target, GL's order (row 0 at the bottom).
+struct RowRange {
+  int first = 0, end = 0;
+};
+
+// drawFrame for those rows alone: the scissor holds the clear and the draw
+// to them, and only they are resolved, so a frame drawn band by band equals
+// the frame drawn whole, pixel for pixel. The window draws a slow scene so,
+// a band a UI frame (ui/scene_view.h), where one whole frame would stall
+// the UI. Every band draws the whole mesh: the scissor saves only the
+// pixels' work.
+void drawFrameRows(const FrameInputs& in, const RenderTarget& target, const UniformHook& userUniforms, RowRange rows);
+
 }  // namespace ps::render

@@ -272,6 +272,9 @@ void IdeApp::frame() {
   stepSequence();
   const bool sceneDrawn = viewportSettled_ && drawScene();
   if (sceneDrawn) watchOverScene();
+  // A picture drawn in bands needs the next frames, input or not; one that
+  // is no longer wanted (its inputs went back to what is shown) does not.
+  if (sceneDrawn && sceneView_.midway()) framesPending_ = std::max(framesPending_, 1);
   imgui_.beginFrame();
   drawPanels();
   replayInput();

@@ -1,10 +1,14 @@
 #pragma once
 // The window's scene image: drawn again only when live::SceneRedraw says so
 // (live/scene_redraw.h), into a full-size target or, while a slow scene is
-// dragged, a smaller preview target that the Viewport scales up. The export
-// and screenshot paths render their own frames and never read these.
+// dragged, a smaller preview target that the Viewport scales up. A slow
+// scene's new picture is drawn band by band into a second full-size target
+// while the first stays on screen, and the two change places when the last
+// band is in. The export and screenshot paths render their own frames and
+// never read these.
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "live/scene_redraw.h"
 #include "render/render_target.h"
@@ -13,8 +17,9 @@
 namespace ps::ui {
 
 enum class RedrawPolicy {
-  OnChange,  // the default: only when an input of the scene changed
+  OnChange,  // the default: only when an input of the scene changed, a slow picture in bands
   Always,    // every UI frame, full size, as before; for measuring the difference
+  Whole,     // as OnChange, each picture in one frame (no bands), as before; for measuring them
 };
 
 class SceneView {
@@ -38,6 +43,9 @@ class SceneView {
   // The full frame's time when the latest draw() was timed (it finished
   // the GPU's work), nullopt otherwise: what the watchdog judges.
   std::optional<double> timedJustNow() const { return timedJustNow_; }
+  // A picture is being drawn in bands: the frame loop keeps frames coming
+  // until it is on screen.
+  bool midway() const { return redraw_.midway(); }
 
  private:
   bool ensureTarget(std::optional<render::RenderTarget>& target, int width, int height, int samples,
@@ -48,6 +56,11 @@ class SceneView {
   std::optional<double> timedJustNow_;
   std::optional<render::RenderTarget> full_;
   std::optional<render::RenderTarget> preview_;
+  std::optional<render::RenderTarget> banded_;  // the picture being drawn in bands
+  double bandsMs_ = 0.0;                        // the timed bands of that picture so far
+  std::vector<int> edges_;                      // its bands' edges, rows from the bottom
+  live::BandCosts bandCosts_;                   // what its bands cost so far
+  live::BandCosts lastBands_;                   // the last banded picture's, for the next one's edges
   bool showingPreview_ = false;
 };
 

@@ -46,7 +46,11 @@ Result<ui::FrameOptions> frameOptionsFor(const cli::WindowOptions& options, bool
   frames.viewportQuality = options.viewportQuality;
   frames.buildThread = options.buildThread == cli::BuildThreadChoice::On;
   if (options.watchdogMs) frames.watchdogMs = *options.watchdogMs;
-  frames.redraw = options.redrawScene == cli::RedrawChoice::Always ? ui::RedrawPolicy::Always : ui::RedrawPolicy::OnChange;
+  switch (options.redrawScene) {
+    case cli::RedrawChoice::OnChange: frames.redraw = ui::RedrawPolicy::OnChange; break;
+    case cli::RedrawChoice::Always: frames.redraw = ui::RedrawPolicy::Always; break;
+    case cli::RedrawChoice::Whole: frames.redraw = ui::RedrawPolicy::Whole; break;
+  }
   if (!options.frameLog.empty()) {
     auto log = ui::FrameLog::open(options.frameLog, appendFrameLog);
     if (!log) return fail(log.error());

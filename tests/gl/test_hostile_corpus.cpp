@@ -204,7 +204,7 @@ std::vector<OptionCase> optionCases(const std::string& out) {
       {{"--poll-ms", "0"}, "--poll-ms: Value 0 not in range 1 to 60000"},
       {{"--poll-ms", "100000000"}, "--poll-ms: Value 100000000 not in range 1 to 60000"},
       {{"--watchdog-ms", "10"}, "--watchdog-ms: Value 10 not in range 50 to 600000"},
-      {{"--redraw-scene", "sometimes"}, "--redraw-scene: unknown redraw policy 'sometimes' (on-change, always)"},
+      {{"--redraw-scene", "sometimes"}, "--redraw-scene: unknown redraw policy 'sometimes' (on-change, always, whole)"},
       {{"--edit", "shaders/phong.frag:0"}, "--edit shaders/phong.frag:0: lines and columns count from 1"},
       {{"--edit", "shaders/phong.frag:1:0"}, "--edit shaders/phong.frag:1:0: lines and columns count from 1"},
       {{"probe", "in.exr", out, "--size", "7"}, "--size: Value 7 not in range 8 to 8192"},

@@ -86,6 +86,7 @@ TEST(CliWindow, RedrawPolicyAndFrameLog) {
   const auto measured = commandAs<WindowOptions>(parse({"--redraw-scene", "always", "--frame-log", "f.txt"}));
   EXPECT_EQ(measured.redrawScene, ps::cli::RedrawChoice::Always);
   EXPECT_EQ(measured.frameLog, "f.txt");
+  EXPECT_EQ(commandAs<WindowOptions>(parse({"--redraw-scene", "whole"})).redrawScene, ps::cli::RedrawChoice::Whole);
   const auto bad = parse({"--redraw-scene", "sometimes"});
   EXPECT_FALSE(bad.command);
   EXPECT_NE(bad.error.find("on-change"), std::string::npos) << bad.error;
