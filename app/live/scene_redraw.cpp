@@ -32,7 +32,7 @@ ScenePlan SceneRedraw::plan(const SceneInputs& now, bool dragging) const {
 }
 
 int SceneRedraw::bandsFor(const SceneInputs& now) const {
-  if (now.animated || !lastFullMs_ || !bandsTrusted_ || *lastFullMs_ <= kBandAboveMs) return 1;
+  if (now.animated || now.countsFrames || !lastFullMs_ || !bandsTrusted_ || *lastFullMs_ <= kBandAboveMs) return 1;
   if (bandsRefused_ == std::pair{now.mesh, now.meshRevision}) return 1;
   return std::min(kMaxBands, int(std::ceil(*lastFullMs_ / kBandBudgetMs)));
 }

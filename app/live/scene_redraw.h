@@ -56,6 +56,10 @@ struct SceneInputs {
   float time = 0.0f;      // the contract's `time`; the caller leaves 0 when the program does not read it
   // Time plays and the program reads `time` or `frame`: every frame differs.
   bool animated = false;
+  // A program reads `frame`, which counts draws: each band would see another
+  // number, so its pictures are drawn whole. Follows from the program, so it
+  // is not compared.
+  bool countsFrames = false;
 
 };
 

@@ -471,6 +471,7 @@ live::SceneInputs IdeApp::sceneInputs() const {
   in.mouse = shaderMouse_.value();
   in.time = readsTime ? params_.time : 0.0f;
   in.animated = time_.playing() && (readsTime || readsFrame);
+  in.countsFrames = readsFrame;
   return in;
 }
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -63,6 +64,19 @@ std::unique_ptr<gl::ThreadContext> sharedGlContext(std::string* whyNot) {
 }
 
 platform::EglContext* testEglContext() { return ensureGlContext() ? contextState().context.get() : nullptr; }
+
+ScopedEnv::ScopedEnv(std::string name, const std::string& value) : name_(std::move(name)) {
+  if (const char* old = std::getenv(name_.c_str())) old_ = old;
+  setenv(name_.c_str(), value.c_str(), 1);
+}
+
+ScopedEnv::~ScopedEnv() {
+  if (old_) {
+    setenv(name_.c_str(), old_->c_str(), 1);
+  } else {
+    unsetenv(name_.c_str());
+  }
+}
 
 bool runningUnderCi() {
   const char* ci = std::getenv("CI");

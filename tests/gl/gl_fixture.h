@@ -43,6 +43,20 @@ bool ensureGlContext(std::string* whyNot = nullptr);
 // (platform::OffscreenWindow); null when there is none.
 platform::EglContext* testEglContext();
 
+// Sets an environment variable for as long as it lives, and puts back what
+// was there (or nothing) when it goes: a test's XDG_CONFIG_HOME.
+class ScopedEnv {
+ public:
+  ScopedEnv(std::string name, const std::string& value);
+  ~ScopedEnv();
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  std::string name_;
+  std::optional<std::string> old_;
+};
+
 // CI=true in the environment.
 bool runningUnderCi();
 

@@ -33,9 +33,7 @@ class FileCommandsTest : public test::GlTest {
     if (IsSkipped() || HasFatalFailure()) return;
     dir_ = fs::temp_directory_path() / ("ps-file-commands-" + std::to_string(::getpid()));
     fs::create_directories(dir_ / "config");
-    const char* old = std::getenv("XDG_CONFIG_HOME");
-    if (old) oldConfig_ = old;
-    setenv("XDG_CONFIG_HOME", (dir_ / "config").c_str(), 1);
+    configHome_.emplace("XDG_CONFIG_HOME", (dir_ / "config").string());
     for (const char* f : {"shaders/default.vert", "shaders/phong.frag", "shaders/templates/new.frag",
                           "images/normalmap.png", "images/lightprobe.jpg"})
       fs::copy_file(test::sourcePath(f), dir_ / fs::path(f).filename(), fs::copy_options::overwrite_existing);
@@ -52,14 +50,13 @@ class FileCommandsTest : public test::GlTest {
     reloader_.reset();
     watcher_.reset();
     session_.reset();
-    if (oldConfig_) setenv("XDG_CONFIG_HOME", oldConfig_->c_str(), 1);
-    else unsetenv("XDG_CONFIG_HOME");
+    configHome_.reset();
     std::error_code ec;
     if (!dir_.empty()) fs::remove_all(dir_, ec);
   }
 
   fs::path dir_;
-  std::optional<std::string> oldConfig_;
+  std::optional<test::ScopedEnv> configHome_;
   std::optional<live::SceneSession> session_;
   std::optional<live::FileWatcher> watcher_;
   std::optional<live::LiveReloader> reloader_;

@@ -129,17 +129,15 @@ class HeadlessIdeTest : public test::GlTest {
     if (IsSkipped() || HasFatalFailure()) return;
     config_ = fs::temp_directory_path() / ("ps-headless-ide-" + std::to_string(::getpid()));
     fs::create_directories(config_);
-    if (const char* old = std::getenv("XDG_CONFIG_HOME")) oldConfig_ = old;
-    setenv("XDG_CONFIG_HOME", config_.c_str(), 1);
+    configHome_.emplace("XDG_CONFIG_HOME", config_.string());
   }
   void TearDown() override {
-    if (oldConfig_) setenv("XDG_CONFIG_HOME", oldConfig_->c_str(), 1);
-    else unsetenv("XDG_CONFIG_HOME");
+    configHome_.reset();
     std::error_code ec;
     if (!config_.empty()) fs::remove_all(config_, ec);
   }
   fs::path config_;
-  std::optional<std::string> oldConfig_;
+  std::optional<test::ScopedEnv> configHome_;
 };
 
 TEST_F(HeadlessIdeTest, DrawsThePanelsAroundTheScenePictureAndLeavesTheUsersSettingsAlone) {

@@ -191,6 +191,13 @@ TEST(SceneRedraw, AFasterOrAnimatedSceneIsDrawnWhole) {
   SceneRedraw slow = drawnOnce(animated);
   slow.fullFrameTook(300.0);
   EXPECT_EQ(slow.plan(animated, false).bands, 1) << "every frame of an animation is a new picture";
+
+  SceneInputs counting = base();
+  counting.countsFrames = true;
+  SceneRedraw paused = drawnOnce(counting);
+  paused.fullFrameTook(300.0);
+  ++counting.uniformsRevision;
+  EXPECT_EQ(paused.plan(counting, false).bands, 1) << "each band would see another `frame`";
 }
 
 TEST(SceneRedraw, TheSessionsFirstFrameStartsNoBands) {
