@@ -28,7 +28,10 @@ ScenePlan SceneRedraw::plan(const SceneInputs& now, bool dragging) const {
   if (banding_ && now == *banding_) return nextBand_;
   // The drag has ended: a preview on screen is refined even if nothing else changed.
   if (!changed && shownDivisor_ == 1) return {false, 1};
-  return {true, 1, 0, bandsFor(now)};
+  // Another picture is wanted before the bands were done: it is drawn whole,
+  // or a scene whose inputs change every few frames (images streaming in,
+  // keys held) would start bands again and again and never show a picture.
+  return {true, 1, 0, banding_ ? 1 : bandsFor(now)};
 }
 
 int SceneRedraw::bandsFor(const SceneInputs& now) const {

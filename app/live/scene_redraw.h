@@ -14,7 +14,9 @@
 // heavy fragment shader on a software renderer, a weak laptop) is drawn in
 // bands over several UI frames, each about kBandBudgetMs, and shown once the
 // last band is in; the old picture stays on screen until then, so a save or
-// a key press no longer freezes the window for the whole frame. A scene that
+// a key press no longer freezes the window for the whole frame. A change
+// before the last band makes the next picture whole, so that a scene whose
+// inputs keep changing still shows every few frames. A scene that
 // animates is drawn whole: every frame is a new picture.
 //
 // A band is not free: each draws the whole mesh, and only the pixels' work

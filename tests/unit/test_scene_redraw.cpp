@@ -154,7 +154,9 @@ TEST(SceneRedraw, AVerySlowSceneIsDrawnInBandsAndShownWithTheLast) {
   EXPECT_EQ(r.framesDrawn(), 4u);
 }
 
-TEST(SceneRedraw, AChangeMidwayStartsThePictureAgain) {
+// Bands started again at every change would never show a picture while the
+// inputs keep changing (images streaming in): the next picture is whole.
+TEST(SceneRedraw, AChangeMidwayDrawsTheNextPictureWhole) {
   SceneRedraw r = drawnOnce(base());
   r.fullFrameTook(120.0);
   SceneInputs first = base();
@@ -165,8 +167,14 @@ TEST(SceneRedraw, AChangeMidwayStartsThePictureAgain) {
   ++second.uniformsRevision;
   const auto plan = r.plan(second, false);
   EXPECT_TRUE(plan.draw);
-  EXPECT_EQ(plan.band, 0) << "the bands of the first picture are not the second's";
-  EXPECT_EQ(plan.bands, 3);
+  EXPECT_EQ(plan.band, 0);
+  EXPECT_EQ(plan.bands, 1);
+  r.drawn(second, plan);
+  EXPECT_FALSE(r.midway());
+  EXPECT_FALSE(r.plan(second, false).draw) << "the second picture is on screen";
+  SceneInputs third = second;
+  ++third.uniformsRevision;
+  EXPECT_EQ(r.plan(third, false).bands, 3) << "after a quiet picture, bands again";
 }
 
 TEST(SceneRedraw, GoingBackToThePictureOnScreenDropsTheBands) {
