@@ -274,7 +274,8 @@ void IdeApp::frame() {
   if (sceneDrawn) watchOverScene();
   // A picture drawn in bands needs the next frames, input or not; one that
   // is no longer wanted (its inputs went back to what is shown) does not.
-  if (sceneDrawn && sceneView_.midway()) framesPending_ = std::max(framesPending_, 1);
+  // Two: run() counts this frame off as soon as it returns.
+  if (sceneDrawn && sceneView_.midway()) framesPending_ = std::max(framesPending_, 2);
   imgui_.beginFrame();
   drawPanels();
   replayInput();

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "file_helpers.h"
 #include "gui_test.h"
 #include "ide_layout.h"
 #include "io/image_io.h"
@@ -242,6 +243,53 @@ TEST_F(SceneRedraw, AUniformSliderDragPreviewsAndTheReleaseRefines) {
   EXPECT_GT(held.back().divisor, 1) << "the image on screen was full size while the slider was held";
   EXPECT_GT(after.back().sceneFrames, held.back().sceneFrames) << "the release did not draw the full picture";
   EXPECT_EQ(after.back().divisor, 1) << "the picture stayed a preview after the drag";
+}
+
+// A very slow picture (over 100 ms) is drawn in bands over several UI
+// frames after a save, and they come by themselves: no input keeps the
+// window drawing them (a band that waited for the next event would leave
+// the old picture on screen until the pointer moved).
+TEST_F(SceneRedraw, AVerySlowPictureComesInBandsWithoutAnyInput) {
+  const fs::path frag = dir_ / "shaders/slow.frag";
+  // The shaders before --set, which takes every value after it.
+  GuiSession app(dir_, {"--window-size", "1600x1000", "--viewport-quality", "full", "--frame-log", log().string(),
+                        "shaders/default.vert", "shaders/slow.frag", "--set", "loops=300"});
+  ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
+  ASSERT_TRUE(settle()) << "the window never went idle; program log:\n" << app.log();
+  const std::string text = ps::test::readFile(frag);
+  // Each save changes the checkerboard's contrast: a new program, a new picture.
+  const auto edited = [&](const char* contrast) {
+    std::string t = text;
+    const std::string from = "0.7 + 0.3 * check";
+    t.replace(t.find(from), from.size(), std::string("0.7 + ") + contrast + " * check");
+    return t;
+  };
+  // The first save is drawn whole (the start's frame holds the first compile,
+  // so it decides nothing); it measures the scene.
+  const long started = sceneFrames();
+  ps::test::writeFile(frag, edited("0.25"));
+  ASSERT_TRUE(waitFor([&] { return sceneFrames() > started; }, std::chrono::seconds(30)));
+  ASSERT_TRUE(settle());
+  const auto measured = frames();
+  ASSERT_GT(measured.back().lastFullMs, 100.0) << "slow.frag with 300 loops is not slow enough here for bands";
+  const long before = measured.back().sceneFrames;
+
+  ps::test::writeFile(frag, edited("0.2"));
+  ASSERT_TRUE(waitFor([&] { return sceneFrames() > before; }, std::chrono::seconds(30)))
+      << "the second save drew nothing; program log:\n" << app.log();
+  ASSERT_TRUE(settle()) << "the window never went idle after the save";
+  const auto after = frames();
+  int drawn = 0;
+  for (std::size_t i = measured.size(); i < after.size(); ++i) drawn += after[i].sceneDrawn;
+  EXPECT_GE(drawn, 2) << "the picture of " << measured.back().lastFullMs << " ms was drawn in one frame";
+  EXPECT_LE(drawn, 8) << "more bands than kMaxBands";
+  EXPECT_EQ(after.back().sceneFrames, before + drawn);
+  EXPECT_EQ(after.back().divisor, 1);
+  // Every band came within a second of the one before, without input.
+  double worst = 0.0;
+  for (std::size_t i = measured.size(); i < after.size(); ++i)
+    if (after[i].sceneDrawn) worst = std::max(worst, after[i].uiMs);
+  EXPECT_LT(worst, measured.back().lastFullMs) << "a band's UI frame took as long as the whole picture";
 }
 
 TEST_F(SceneRedraw, F11ShowsTheViewportAloneAndItsMouseStillWorks) {
