@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <numeric>
 #include <utility>
 
 #include "render/window_frame.h"
@@ -68,14 +69,16 @@ bool SceneView::draw(const render::FrameInputs& in, const render::UniformHook& u
   if (timed) {
     render::finishGpuWork();
     timedJustNow_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    bandsMs_ = (banded && plan.band > 0 ? bandsMs_ : 0.0) + *timedJustNow_;
-    if (banded) bandCosts_.ms.push_back(*timedJustNow_);
-    if (whole && banded) {
-      redraw_.bandsTook(inputs, bandsMs_);
-      for (const int e : edges_) bandCosts_.edges.push_back(double(e) / height);
-      lastBands_ = std::move(bandCosts_);
+    if (!banded) {
+      redraw_.fullFrameTook(*timedJustNow_);
+    } else {
+      bandCosts_.ms.push_back(*timedJustNow_);
+      if (whole) {
+        redraw_.bandsTook(inputs, std::accumulate(bandCosts_.ms.begin(), bandCosts_.ms.end(), 0.0));
+        for (const int e : edges_) bandCosts_.edges.push_back(double(e) / height);
+        lastBands_ = std::move(bandCosts_);
+      }
     }
-    if (whole && !banded) redraw_.fullFrameTook(bandsMs_);
   }
   redraw_.drawn(inputs, plan);
   if (banded && whole) std::swap(full_, banded_);  // the finished picture goes on screen

@@ -57,7 +57,6 @@ class SceneView {
   std::optional<render::RenderTarget> full_;
   std::optional<render::RenderTarget> preview_;
   std::optional<render::RenderTarget> banded_;  // the picture being drawn in bands
-  double bandsMs_ = 0.0;                        // the timed bands of that picture so far
   std::vector<int> edges_;                      // its bands' edges, rows from the bottom
   live::BandCosts bandCosts_;                   // what its bands cost so far
   live::BandCosts lastBands_;                   // the last banded picture's, for the next one's edges
