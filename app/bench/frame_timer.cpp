@@ -45,6 +45,7 @@ FrameTime FrameTimer::time(const std::function<void()>& frame) const {
   const auto start = Clock::now();
   if (query_ != 0) glBeginQuery(GL_TIME_ELAPSED, query_);
   frame();
+  t.submitMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   if (query_ != 0) glEndQuery(GL_TIME_ELAPSED);
   glFinish();
   t.wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();

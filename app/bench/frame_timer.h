@@ -27,6 +27,10 @@ struct FrameTime {
   double ms = 0.0;      // by the run's clock
   double wallMs = 0.0;  // the wall, to glFinish
   double cpuMs = 0.0;   // the process's CPU time (every thread) over the same span
+  // The wall until the frame's last call returned, before glFinish: the
+  // CPU's part where the driver queues the work (a GPU's), all of it where
+  // the driver draws as it is called.
+  double submitMs = 0.0;
 };
 
 class FrameTimer {

@@ -46,14 +46,31 @@ std::string framesTable(const FramesRun& run) {
     out << "\nIDE overhead: not measured (" << run.ideNote << ")\n";
     return out.str();
   }
+  const bool gpu = run.ide.front().gpuTimes;
   out << "\nThe IDE (every panel, " << run.ide.front().width << "x" << run.ide.front().height
-      << ") against the scene alone, wall to glFinish; the first row is this renderer's default viewport:\n\n"
-      << "| viewport | scene picture | frames | IDE ms | scene alone ms | ratio | IDE CPU ms | scene alone CPU ms |\n"
-      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
-  for (const IdeResult& i : run.ide)
+      << ") against the scene alone, wall to glFinish; the first row is this renderer's default viewport. "
+      << "Panels alone: the IDE's frame when the scene is not redrawn. Submit: the wall until the frame's last "
+      << "call returned, before glFinish" << (gpu ? "; GPU: GL_TIME_ELAPSED" : "") << ":\n\n"
+      << "| viewport | scene picture | frames | IDE ms | scene alone ms | ratio | panels alone ms | IDE submit ms "
+      << "| scene alone submit ms | panels alone submit ms |" << (gpu ? " IDE GPU ms | scene alone GPU ms | panels alone GPU ms |" : "")
+      << " IDE CPU ms | scene alone CPU ms |\n"
+      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |" << (gpu ? " ---: | ---: | ---: |" : "")
+      << " ---: | ---: |\n";
+  for (const IdeResult& i : run.ide) {
     out << "| " << i.viewport << " | " << i.sceneWidth << "x" << i.sceneHeight << " | " << i.frames << " | "
         << fixed(i.oursMs, 3) << " | " << fixed(i.sceneOnlyMs, 3) << " | " << fixed(i.oursMs / i.sceneOnlyMs, 3)
-        << " | " << fixed(i.oursCpuMs, 3) << " | " << fixed(i.sceneOnlyCpuMs, 3) << " |\n";
+        << " | " << fixed(i.panelsOnlyMs, 3) << " | " << fixed(i.oursSubmitMs, 3) << " | " << fixed(i.sceneOnlySubmitMs, 3)
+        << " | " << fixed(i.panelsOnlySubmitMs, 3) << " |";
+    if (gpu)
+      out << " " << fixed(i.oursGpuMs, 3) << " | " << fixed(i.sceneOnlyGpuMs, 3) << " | " << fixed(i.panelsOnlyGpuMs, 3)
+          << " |";
+    out << " " << fixed(i.oursCpuMs, 3) << " | " << fixed(i.sceneOnlyCpuMs, 3) << " |\n";
+  }
+  for (const IdeResult& i : run.ide)
+    out << "\nImGui drew the panels (" << i.viewport << ") in " << i.panelsDrawLists << " lists, "
+        << i.panelsDrawCommands << " draw calls, " << i.panelsVertices << " vertices, " << i.panelsIndices
+        << " indices.";
+  out << "\n";
   return out.str();
 }
 
@@ -79,7 +96,7 @@ std::string framesJson(const FramesRun& run) {
     j["ide"] = {{"ours_ms", i.oursMs}, {"scene_only_ms", i.sceneOnlyMs}, {"ratio", i.oursMs / i.sceneOnlyMs}};
   }
   const auto ideJson = [](const IdeResult& i) {
-    return nlohmann::ordered_json{{"viewport", i.viewport},
+    nlohmann::ordered_json v{{"viewport", i.viewport},
                                   {"width", i.width},
                                   {"height", i.height},
                                   {"scene_width", i.sceneWidth},
@@ -89,7 +106,21 @@ std::string framesJson(const FramesRun& run) {
                                   {"scene_only_ms", i.sceneOnlyMs},
                                   {"ratio", i.oursMs / i.sceneOnlyMs},
                                   {"ours_cpu_ms", i.oursCpuMs},
-                                  {"scene_only_cpu_ms", i.sceneOnlyCpuMs}};
+                                  {"scene_only_cpu_ms", i.sceneOnlyCpuMs},
+                                  {"panels_only_ms", i.panelsOnlyMs},
+                                  {"ours_submit_ms", i.oursSubmitMs},
+                                  {"scene_only_submit_ms", i.sceneOnlySubmitMs},
+                                  {"panels_only_submit_ms", i.panelsOnlySubmitMs},
+                                  {"panels_draw_lists", i.panelsDrawLists},
+                                  {"panels_draw_commands", i.panelsDrawCommands},
+                                  {"panels_vertices", i.panelsVertices},
+                                  {"panels_indices", i.panelsIndices}};
+    if (i.gpuTimes) {
+      v["ours_gpu_ms"] = i.oursGpuMs;
+      v["scene_only_gpu_ms"] = i.sceneOnlyGpuMs;
+      v["panels_only_gpu_ms"] = i.panelsOnlyGpuMs;
+    }
+    return v;
   };
   j["ide_viewports"] = nlohmann::ordered_json::array();
   for (const IdeResult& i : run.ide) j["ide_viewports"].push_back(ideJson(i));

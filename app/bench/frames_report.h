@@ -33,6 +33,16 @@ struct IdeResult {
   int frames = 0;                       // timed frames of each
   // Medians of the wall to glFinish, and of the process's CPU time.
   double oursMs = 0, sceneOnlyMs = 0, oursCpuMs = 0, sceneOnlyCpuMs = 0;
+  // Where the IDE's time goes. The panels alone: the same IDE's frame when
+  // the scene is not redrawn (its picture kept, as after a hover or a
+  // keystroke in the editor). Submit: the wall until the frame's last GL call
+  // returned, before glFinish (bench::FrameTime::submitMs).
+  double panelsOnlyMs = 0, oursSubmitMs = 0, sceneOnlySubmitMs = 0, panelsOnlySubmitMs = 0;
+  // By GL_TIME_ELAPSED, on a GPU only (gpuTimes): the GPU's span of each.
+  bool gpuTimes = false;
+  double oursGpuMs = 0, sceneOnlyGpuMs = 0, panelsOnlyGpuMs = 0;
+  // ImGui's draw data in a frame of the panels alone.
+  int panelsDrawLists = 0, panelsDrawCommands = 0, panelsVertices = 0, panelsIndices = 0;
 };
 
 struct FramesRun {

@@ -146,6 +146,7 @@ struct BenchFramesOptions {
   double seconds = 10.0;      // per scene: fewer frames (at least 5) where the most would take longer
   bool quick = false;         // a few scenes only (CI)
   std::string scene;          // only the draws whose label contains this ("plane1024"); "ide": the IDE only; empty: all
+  Size ideSize{1600, 1000};   // the headless IDE's window
 };
 
 using Command = std::variant<WindowOptions, RenderOptions, ProbeOptions, NormalMapOptions, BenchReloadOptions,

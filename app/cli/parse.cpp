@@ -183,6 +183,7 @@ CLI::App* addBenchFrames(CLI::App& bench, BenchFramesOptions& options, Size& siz
   cmd->add_option("--scene", options.scene,
                   "only the draws (a mesh and its shaders) whose name contains this: plane1024, teapot; "
                   "ide: only the whole IDE against the scene alone");
+  addSize(*cmd, "--ide-size", options.ideSize, "the headless IDE's window (default 1600x1000)");
   return cmd;
 }
 

@@ -1,11 +1,16 @@
 #include "ide_bench/ide_frames.h"
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
+
+#include <imgui.h>
 
 #include "bench/frame_timer.h"
 #include "bench/frames_measure.h"
 #include "bench/plain_texture.h"
+#include "bench/reload_stats.h"
 #include "cli/data_paths.h"
 #include "commands/uniform_overrides.h"
 #include "live/scene_session.h"
@@ -24,6 +29,10 @@ constexpr int kLogMessages = 50;
 // Untimed frames before the timed ones: docking places the panels in the
 // second, and image uploads wait for ten (ui/ide_app.h).
 constexpr int kSettleFrames = 12;
+// For the panels alone: frames in a row that drew no scene before timing,
+// and the most frames to wait for them.
+constexpr int kQuietFrames = 3;
+constexpr int kMostSettleFrames = 60;
 
 Result<live::SceneSession> loadScene() {
   const cli::SceneFiles names;
@@ -52,6 +61,80 @@ std::vector<std::string> logMessages(live::SceneSession& scene) {
   return commands::applyUniformOverrides(sets, scene).problems;
 }
 
+// The settled app: docking done, images uploaded, and (for a frame of the
+// panels alone) the scene's picture drawn and kept.
+Result<std::unique_ptr<ui::IdeApp>> settledApp(platform::OffscreenWindow& window, live::SceneSession& scene,
+                                               live::FileWatcher& watcher, const std::vector<std::string>& messages,
+                                               cli::ViewportQualityChoice quality, bool panelsAlone) {
+  ui::FrameOptions frames;
+  frames.redraw = panelsAlone ? ui::RedrawPolicy::OnChange : ui::RedrawPolicy::Always;
+  frames.timePlaying = !panelsAlone;  // displacement.vert reads time: playing, it would be redrawn
+  frames.viewportQuality = quality;
+  frames.buildThread = false;  // nothing is edited
+  auto app = std::make_unique<ui::IdeApp>(
+      ui::IdeHost{window, std::make_unique<ui::OffscreenImGuiPlatform>(window), false}, scene, watcher,
+      cli::WindowOptions{}.samples, std::move(frames));
+  for (const std::string& m : messages) app->addWarning(m);
+  for (int i = 0; i < kSettleFrames; ++i) app->runFrame();
+  // What arrives late (an image, a picture drawn in bands) redraws the
+  // scene once more; the panels' frames start when none has for a while.
+  for (int quiet = 0, i = 0; panelsAlone && quiet < kQuietFrames; ++i) {
+    if (i == kMostSettleFrames) return fail("the headless IDE kept redrawing its scene with nothing changing");
+    const std::uint64_t drawn = app->sceneFramesDrawn();
+    app->runFrame();
+    quiet = app->sceneFramesDrawn() == drawn ? quiet + 1 : 0;
+  }
+  if (app->sceneSize().first <= 0 || app->sceneSize().second <= 0)
+    return fail("the headless IDE drew no scene in its first frames");
+  return app;
+}
+
+struct Medians {
+  double ms = 0, wallMs = 0, cpuMs = 0, submitMs = 0;
+};
+
+Medians medians(const std::vector<bench::FrameTime>& times) {
+  const auto median = [&times](double bench::FrameTime::*field) {
+    std::vector<double> values;
+    for (const bench::FrameTime& t : times) values.push_back(t.*field);
+    return bench::stats(std::move(values)).p50;
+  };
+  return {median(&bench::FrameTime::ms), median(&bench::FrameTime::wallMs), median(&bench::FrameTime::cpuMs),
+          median(&bench::FrameTime::submitMs)};
+}
+
+// What ImGui's backend drew in the latest frame: the panels' GPU work is
+// these calls (bench/README.md weighs them).
+void countPanelDraws(bench::IdeResult& r) {
+  const ImDrawData* d = ImGui::GetDrawData();
+  if (d == nullptr || !d->Valid) return;
+  r.panelsDrawLists = d->CmdLists.Size;
+  for (const ImDrawList* list : d->CmdLists) r.panelsDrawCommands += list->CmdBuffer.Size;
+  r.panelsVertices = d->TotalVtxCount;
+  r.panelsIndices = d->TotalIdxCount;
+}
+
+// ide: the IDE's frames (ours) in turns with the scene alone (floor);
+// panels: the panels' frames in turns with the scene alone again.
+void putTimes(bench::IdeResult& r, const bench::Interleaved& ide, const bench::Interleaved& panels, bool gpuClock) {
+  const Medians ours = medians(ide.ours), alone = medians(ide.floor), panelsOnly = medians(panels.ours);
+  r.frames = int(ide.ours.size());
+  r.oursMs = ours.wallMs;
+  r.sceneOnlyMs = alone.wallMs;
+  r.oursCpuMs = ours.cpuMs;
+  r.sceneOnlyCpuMs = alone.cpuMs;
+  r.panelsOnlyMs = panelsOnly.wallMs;
+  r.oursSubmitMs = ours.submitMs;
+  r.sceneOnlySubmitMs = alone.submitMs;
+  r.panelsOnlySubmitMs = panelsOnly.submitMs;
+  r.gpuTimes = gpuClock;
+  if (gpuClock) {
+    r.oursGpuMs = ours.ms;
+    r.sceneOnlyGpuMs = alone.ms;
+    r.panelsOnlyGpuMs = panelsOnly.ms;
+  }
+}
+
 Result<bench::IdeResult> measureOne(platform::EglContext& context, const IdeFramesOptions& options,
                                     cli::ViewportQualityChoice quality) {
   auto scene = loadScene();
@@ -60,18 +143,10 @@ Result<bench::IdeResult> measureOne(platform::EglContext& context, const IdeFram
   auto window = platform::OffscreenWindow::create(context, options.width, options.height);
   if (!window) return fail(window.error());
   live::FileWatcher watcher(live::WatcherOptions{});
-  ui::FrameOptions frames;
-  frames.redraw = ui::RedrawPolicy::Always;
-  frames.viewportQuality = quality;
-  frames.buildThread = false;  // nothing is edited
-  ui::IdeApp app({*window, std::make_unique<ui::OffscreenImGuiPlatform>(*window), false}, *scene, watcher,
-                 cli::WindowOptions{}.samples, std::move(frames));
-  for (const std::string& m : messages) app.addWarning(m);
-  for (int i = 0; i < kSettleFrames; ++i) app.runFrame();
-  const auto [sceneWidth, sceneHeight] = app.sceneSize();
-  if (sceneWidth <= 0 || sceneHeight <= 0) return fail("the headless IDE drew no scene in its first frames");
-
-  const ui::ViewportQuality& viewport = app.viewportQuality();
+  auto app = settledApp(*window, *scene, watcher, messages, quality, false);
+  if (!app) return fail(app.error());
+  const auto [sceneWidth, sceneHeight] = (*app)->sceneSize();
+  const ui::ViewportQuality viewport = (*app)->viewportQuality();
   auto target = render::RenderTarget::create(
       sceneWidth, sceneHeight, viewport.samples(),
       viewport.floatColour() ? render::TargetColour::Float16 : render::TargetColour::Unorm8);
@@ -83,15 +158,22 @@ Result<bench::IdeResult> measureOne(platform::EglContext& context, const IdeFram
                                scene->textures()};
   const render::UniformHook hook = [&scene](const gl::Program& p) { scene->shaders().uniforms().apply(p); };
   const auto sceneAlone = [&] { render::drawFrame(in, *target, hook); };
-  const auto ideFrame = [&] { app.runFrame(); };
 
   bench::FrameCount count;
   count.most = options.quick ? 5 : 41;
   count.least = options.quick ? 3 : 5;
   count.budgetMs = options.seconds * 1000.0;
-  const bench::FrameTimer timer(bench::FrameClock::WallFinish);
-  bench::SceneResult times;
-  bench::summarise(bench::interleave(timer, ideFrame, sceneAlone, count), times);
+  const bench::FrameTimer timer(bench::clockFor(context.info()));
+  const bench::Interleaved ide = bench::interleave(timer, [&app = *app] { app->runFrame(); }, sceneAlone, count);
+  // The panels alone in an IDE of their own (one ImGui context at a time),
+  // in turns with the scene alone again.
+  app->reset();
+  auto panels = settledApp(*window, *scene, watcher, messages, quality, true);
+  if (!panels) return fail(panels.error());
+  const std::uint64_t drawnBefore = (*panels)->sceneFramesDrawn();
+  const bench::Interleaved ui = bench::interleave(timer, [&app = *panels] { app->runFrame(); }, sceneAlone, count);
+  if ((*panels)->sceneFramesDrawn() != drawnBefore)
+    return fail("the headless IDE redrew its scene in frames that should have drawn the panels alone");
 
   bench::IdeResult r;
   r.viewport = ui::describeViewportQuality(viewport.fast, viewport.fullSamples);
@@ -99,11 +181,8 @@ Result<bench::IdeResult> measureOne(platform::EglContext& context, const IdeFram
   r.height = options.height;
   r.sceneWidth = sceneWidth;
   r.sceneHeight = sceneHeight;
-  r.frames = times.frames;
-  r.oursMs = times.oursMs;
-  r.sceneOnlyMs = times.floorMs;
-  r.oursCpuMs = times.oursCpuMs;
-  r.sceneOnlyCpuMs = times.floorCpuMs;
+  countPanelDraws(r);
+  putTimes(r, ide, ui, timer.clock() == bench::FrameClock::GpuTimer);
   return r;
 }
 
@@ -129,6 +208,8 @@ bench::IdeMeasure benchFramesIde() {
     IdeFramesOptions options;
     options.quick = frames.quick;
     options.seconds = frames.seconds;
+    options.width = frames.ideSize.width;
+    options.height = frames.ideSize.height;
     return measureIdeFrames(context, options);
   };
 }

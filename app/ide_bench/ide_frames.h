@@ -8,9 +8,16 @@
 // displacement.vert + phong.frag, the plane of 256 quads a side). The scene
 // alone is render::drawFrame of the same session into a target of the
 // Viewport's size and format, the draw the IDE makes inside its frame. The
-// two take turns (bench/frames_measure.h), each timed on the wall to
+// two take turns (bench/frames_measure.h); the figure is the wall to
 // glFinish on every renderer: the IDE's frame is CPU work (ImGui's layout)
-// as much as GPU work, which a GPU timer would not see.
+// as much as GPU work, which a GPU timer would not see. On a GPU,
+// GL_TIME_ELAPSED is kept beside it.
+//
+// Where the time goes: a second IDE of the same scene, redrawn only on a
+// change and with time paused, so its frames draw the panels alone (the
+// scene's picture kept, as after a hover or a keystroke), again in turns
+// with the scene alone; and each frame's submission, the wall until its last
+// call returned, before glFinish.
 //
 // No user setting is read or written: the layout is the default one, at
 // scale 1, whatever the user's imgui.ini and UI scale say.

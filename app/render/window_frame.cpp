@@ -19,6 +19,8 @@ void clearWindowFramebuffer(unsigned framebuffer, int width, int height) {
 
 void finishGpuWork() { glFinish(); }
 
+void flushGpuWork() { glFlush(); }
+
 Result<Image> readWindowPixels(unsigned framebuffer, int width, int height) {
   if (width <= 0 || height <= 0)
     return fail("the window has no pixels to read (" + std::to_string(width) + "x" + std::to_string(height) + ")");

@@ -14,6 +14,11 @@ void clearWindowFramebuffer(unsigned framebuffer, int width, int height);
 // ends when the frame really exists and not when it was merely submitted.
 void finishGpuWork();
 
+// Sends what is queued to the GPU without waiting for it. A driver may hold
+// a frame's commands until the swap, so the GPU would sit idle while the
+// CPU lays out the panels after the scene's draw, then do both in turn.
+void flushGpuWork();
+
 // What the window's back buffer holds now (the scene and the UI drawn over
 // it), before the swap: RGBA floats, top row first, alpha 1 (the window is
 // opaque whatever its buffer's alpha says). Fails in words on an empty size

@@ -68,6 +68,7 @@ IdeApp::IdeApp(IdeHost host, Drawn drawn, int samples, FrameOptions frames)
       frameLog_(std::move(frames.log)),
       files_(host.userSettings) {
   ws_.mesh = frames.mesh;
+  time_.setPlaying(frames.timePlaying);
   ws_.viewport = initialViewportQuality(frames.viewportQuality, window_.info().renderer, samples);
   // Said once, on the terminal; the Status bar says it while it lasts. A
   // dialog at every start on a software renderer would be a nag.
@@ -271,7 +272,14 @@ void IdeApp::frame() {
   if (finishProbeConversion(ws_)) framesPending_ = std::max(framesPending_, 2);
   stepSequence();
   const bool sceneDrawn = viewportSettled_ && drawScene();
-  if (sceneDrawn) watchOverScene();
+  if (sceneDrawn) {
+    // The GPU draws the scene while the CPU lays out the panels; NVIDIA's
+    // driver otherwise holds the commands until the swap, and the two came
+    // in turn. On an H200 the IDE's fast frame went from 1.10-1.66 ms to
+    // 0.81-0.95 ms (bench frames, bench/README.md).
+    render::flushGpuWork();
+    watchOverScene();
+  }
   // A picture drawn in bands needs the next frames, input or not; one that
   // is no longer wanted (its inputs went back to what is shown) does not.
   // Two: run() counts this frame off as soon as it returns.

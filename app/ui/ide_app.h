@@ -46,6 +46,9 @@ struct FrameOptions {
   live::MeshKind mesh = live::MeshKind::Plane;  // the mesh shown first (--mesh)
   cli::ViewportQualityChoice viewportQuality = cli::ViewportQualityChoice::Auto;  // --viewport-quality
   bool buildThread = true;  // --build-thread: an edit's build on a thread of its own
+  // False: time starts paused, so a scene that reads it is drawn only when
+  // something changes (bench frames' frames of the panels alone).
+  bool timePlaying = true;
   // The watchdog's limit for one full scene frame (--watchdog-ms). Over ten
   // times what a frame of the shipped shaders takes on llvmpipe at 1600x1000
   // (about 0.3 s), short enough that a stuck one is noticed.
@@ -96,6 +99,8 @@ class IdeApp final : public platform::InputHandler {
   // with the IDE's frame.
   std::pair<int, int> sceneSize() const { return sceneSize_; }
   const ViewportQuality& viewportQuality() const { return ws_.viewport; }
+  // Scene draws so far, previews and bands included.
+  std::uint64_t sceneFramesDrawn() const { return sceneView_.framesDrawn(); }
   // A scene the user chose to open instead (File > Examples): run() ended
   // for it, and the caller shows it in the same window.
   const std::optional<std::filesystem::path>& nextScene() const { return nextScene_; }

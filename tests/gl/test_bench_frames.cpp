@@ -55,6 +55,16 @@ void expectQuickReport(const nlohmann::json& report) {
   EXPECT_GT(measured.at("scene_height").get<int>(), 100);
   EXPECT_LT(measured.at("scene_height").get<int>(), 1000);
   EXPECT_FALSE(measured.at("viewport").get<std::string>().empty());
+  // Where the time goes: the panels alone (the scene not redrawn) cost less
+  // than the frame that also draws the scene, and each submission ends
+  // before its glFinish does.
+  const double panels = measured.at("panels_only_ms").get<double>();
+  EXPECT_GT(panels, 0.0) << measured.dump();
+  EXPECT_LT(panels, ideOurs) << measured.dump();
+  EXPECT_LE(measured.at("ours_submit_ms").get<double>(), ideOurs) << measured.dump();
+  EXPECT_LE(measured.at("panels_only_submit_ms").get<double>(), panels) << measured.dump();
+  EXPECT_GT(measured.at("panels_draw_commands").get<int>(), 0) << measured.dump();
+  EXPECT_GT(measured.at("panels_vertices").get<int>(), 0) << measured.dump();
   const auto& scenes = report.at("scenes");
   ASSERT_TRUE(scenes.is_array());
   std::set<std::string> names;

@@ -17,6 +17,7 @@
 
 namespace {
 
+using ps::cli::BenchFramesOptions;
 using ps::cli::MeshChoice;
 using ps::cli::NormalMapOptions;
 using ps::cli::ParseOutcome;
@@ -636,4 +637,21 @@ TEST(CliScene, OneJsonArgumentIsASceneForTheWindow) {
   EXPECT_EQ(w.files.vertex, "shaders/default.vert");
   const auto shaders = commandAs<WindowOptions>(parse({"a.vert", "b.frag"}));
   EXPECT_TRUE(shaders.scene.empty());
+}
+
+// bench frames' headless IDE is 1600x1000 unless --ide-size says otherwise;
+// the scenes' --size leaves it alone, and a bad size is refused in words.
+TEST(CliBenchFrames, IdeSizeIsItsOwnOption) {
+  const auto plain = commandAs<BenchFramesOptions>(parse({"bench", "frames", "--size", "64x36"}));
+  EXPECT_EQ(plain.ideSize.width, 1600);
+  EXPECT_EQ(plain.ideSize.height, 1000);
+  ASSERT_TRUE(plain.size.has_value());
+  EXPECT_EQ(plain.size->width, 64);
+  const auto sized = commandAs<BenchFramesOptions>(parse({"bench", "frames", "--ide-size", "800x500"}));
+  EXPECT_EQ(sized.ideSize.width, 800);
+  EXPECT_EQ(sized.ideSize.height, 500);
+  EXPECT_FALSE(sized.size.has_value());
+  const ParseOutcome bad = parse({"bench", "frames", "--ide-size", "800"});
+  expectUsageError(bad);
+  EXPECT_NE(bad.error.find("--ide-size"), std::string::npos) << bad.error;
 }
