@@ -3,7 +3,8 @@
 # parser, and no image library, window system or ImGui.
 add_library(ps_bench STATIC bench_reload.cpp reload_measure.cpp reload_report.cpp reload_stats.cpp save_styles.cpp
   scratch_dir.cpp bench_startup.cpp process_timing.cpp plain_texture.cpp bench_frames.cpp frames_floor.cpp
-  frames_measure.cpp frames_report.cpp frames_scenes.cpp frame_timer.cpp uniform_snapshot.cpp compile_measure.cpp)
+  frames_measure.cpp frames_report.cpp frames_scenes.cpp frames_session.cpp frame_timer.cpp uniform_snapshot.cpp
+  compile_measure.cpp)
 ps_layer(ps_bench bench)
 target_link_libraries(ps_bench PUBLIC ps_cli ps_live ps_platform_egl PRIVATE nlohmann_json::nlohmann_json)
 

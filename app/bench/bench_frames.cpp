@@ -7,9 +7,9 @@
 #include "bench/frames_floor.h"
 #include "bench/frames_measure.h"
 #include "bench/frames_scenes.h"
+#include "bench/frames_session.h"
 #include "bench/plain_texture.h"
 #include "bench/reload_report.h"
-#include "cli/data_paths.h"
 #include "cli/exit_codes.h"
 #include "live/mesh_file.h"
 #include "live/scene_session.h"
@@ -25,8 +25,6 @@ namespace ps::bench {
 
 namespace {
 
-namespace fs = std::filesystem;
-
 constexpr const char* kMe = "ProgrammableShading bench frames: ";
 // A frame's difference above this means the floor did not draw our picture
 // (a half float's step at 1 is 1/1024).
@@ -38,27 +36,6 @@ struct Exit {
   int code;
   std::string message;
 };
-
-Result<fs::path> find(const std::string& name) { return cli::resolveDataPath(name, cli::defaultDataDirs()); }
-
-Result<live::SceneSession> loadOurs(const FrameDraw& draw) {
-  const cli::SceneFiles names;
-  live::SceneFiles files;
-  for (auto [name, out] : {std::pair{&draw.vertex, &files.vertex}, std::pair{&draw.fragment, &files.fragment},
-                           std::pair{&names.lightProbe, &files.lightProbe},
-                           std::pair{&names.normalMap, &files.normalMap}, std::pair{&draw.objFile, &files.mesh}}) {
-    if (name->empty()) continue;
-    auto found = find(*name);
-    if (!found) return fail(found.error());
-    *out = *found;
-  }
-  auto scene = live::SceneSession::load({files, draw.planeQuads}, plainTexture);
-  if (!scene) return fail(scene.error());
-  if (!scene->shaders().history().back().ok)
-    return fail(draw.label + ": the shaders do not build:\n" + scene->shaders().lastOutcome().report());
-  scene->finishTextures();
-  return scene;
-}
 
 // The data our mesh was uploaded from, made by the same functions.
 Result<render::MeshData> floorMesh(const FrameDraw& draw, const live::SceneSession& scene) {
@@ -123,7 +100,7 @@ Result<SceneResult> measureVariant(const DrawInputs& d, const FrameVariant& v, c
 
 Result<std::vector<SceneResult>> measureDraw(const FrameDraw& draw, const std::vector<FrameVariant>& variants,
                                              const FrameTimer& timer, const FrameCount& frames) {
-  auto scene = loadOurs(draw);
+  auto scene = loadFrameDraw(draw);
   if (!scene) return fail(scene.error());
   auto mesh = floorMesh(draw, *scene);
   if (!mesh) return fail(mesh.error());

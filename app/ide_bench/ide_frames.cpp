@@ -9,9 +9,8 @@
 
 #include "bench/frame_timer.h"
 #include "bench/frames_measure.h"
-#include "bench/plain_texture.h"
+#include "bench/frames_session.h"
 #include "bench/reload_stats.h"
-#include "cli/data_paths.h"
 #include "commands/uniform_overrides.h"
 #include "live/scene_session.h"
 #include "platform/offscreen_window.h"
@@ -33,27 +32,6 @@ constexpr int kSettleFrames = 12;
 // and the most frames to wait for them.
 constexpr int kQuietFrames = 3;
 constexpr int kMostSettleFrames = 60;
-
-Result<live::SceneSession> loadScene() {
-  const cli::SceneFiles names;
-  live::SceneFiles files;
-  for (auto [name, out] : {std::pair{std::string("shaders/displacement.vert"), &files.vertex},
-                           std::pair{std::string("shaders/phong.frag"), &files.fragment},
-                           std::pair{names.lightProbe, &files.lightProbe},
-                           std::pair{names.normalMap, &files.normalMap}}) {
-    auto found = cli::resolveDataPath(name, cli::defaultDataDirs());
-    if (!found) return fail(found.error());
-    *out = *found;
-  }
-  // The benchmarks' plain texture in place of the shipped images, as the
-  // scene frames sample it (bench/plain_texture.h).
-  auto scene = live::SceneSession::load({files, 256}, bench::plainTexture);
-  if (!scene) return fail(scene.error());
-  if (!scene->shaders().history().back().ok)
-    return fail("the IDE's scene does not build:\n" + scene->shaders().lastOutcome().report());
-  scene->finishTextures();
-  return scene;
-}
 
 std::vector<std::string> logMessages(live::SceneSession& scene) {
   cli::UniformOverrides sets;
@@ -137,7 +115,7 @@ void putTimes(bench::IdeResult& r, const bench::Interleaved& ide, const bench::I
 
 Result<bench::IdeResult> measureOne(platform::EglContext& context, const IdeFramesOptions& options,
                                     cli::ViewportQualityChoice quality) {
-  auto scene = loadScene();
+  auto scene = bench::loadFrameDraw({"the IDE's scene", "shaders/displacement.vert", "shaders/phong.frag"});
   if (!scene) return fail(scene.error());
   const std::vector<std::string> messages = logMessages(*scene);
   auto window = platform::OffscreenWindow::create(context, options.width, options.height);
