@@ -173,6 +173,7 @@ void GlfwWindow::swapBuffers() { glfwSwapBuffers(state_->window); }
 bool GlfwWindow::shouldClose() const { return glfwWindowShouldClose(state_->window) == GLFW_TRUE; }
 void GlfwWindow::requestClose() { glfwSetWindowShouldClose(state_->window, GLFW_TRUE); }
 void GlfwWindow::cancelClose() { glfwSetWindowShouldClose(state_->window, GLFW_FALSE); }
+void GlfwWindow::hide() { glfwHideWindow(state_->window); }
 void GlfwWindow::framebufferSize(int& width, int& height) const {
   glfwGetFramebufferSize(state_->window, &width, &height);
 }

@@ -35,6 +35,7 @@ class GlfwWindow final : public Window {
   bool shouldClose() const override;
   void requestClose() override;
   void cancelClose() override;
+  void hide() override;
   void framebufferSize(int& width, int& height) const override;
   unsigned framebuffer() const override { return 0; }
   float contentScale() const override;

@@ -33,6 +33,7 @@ class OffscreenWindow final : public Window {
   bool shouldClose() const override { return closeRequested_; }
   void requestClose() override { closeRequested_ = true; }
   void cancelClose() override { closeRequested_ = false; }
+  void hide() override {}  // nothing is on screen
   void framebufferSize(int& width, int& height) const override;
   unsigned framebuffer() const override { return framebuffer_.id(); }
   float contentScale() const override { return 1.0f; }

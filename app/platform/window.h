@@ -31,6 +31,9 @@ class Window {
   virtual void requestClose() = 0;
   // Undoes a close request, e.g. to ask about unsaved edits first.
   virtual void cancelClose() = 0;
+  // Takes the window off the screen at once, for a quit that must still
+  // wait (a shader build in the driver cannot be stopped midway).
+  virtual void hide() = 0;
 
   // The framebuffer is what GL draws into; on HiDPI screens it is larger
   // than the window, whose size is in screen coordinates.

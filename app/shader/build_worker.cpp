@@ -113,6 +113,11 @@ void BuildWorker::run(std::promise<Status>& started) {
   context_->release();
 }
 
+bool BuildWorker::building() const {
+  std::lock_guard lock(mutex_);
+  return runningOwner_ != nullptr;
+}
+
 void BuildWorker::finish(const Job& job, FinishedBuild build) {
   std::lock_guard lock(mutex_);
   runningOwner_ = nullptr;

@@ -97,6 +97,8 @@ class BuildWorker {
   std::optional<FinishedBuild> take(const void* owner);
   // A build of owner is queued or running.
   bool pending(const void* owner) const;
+  // Some build is running now: the destructor will wait for its end.
+  bool building() const;
   // Drops owner's queued and finished builds, and the result of its running
   // one: for a reloader that goes away or changes its files.
   void forget(const void* owner);

@@ -234,7 +234,10 @@ int IdeApp::run() {
   for (;;) {
     if (nextScene_) break;
     if (window_.shouldClose()) {
-      if (!ws_.anyDirty() || quitConfirmed_) break;
+      if (!ws_.anyDirty() || quitConfirmed_) {
+        leaveBuildBehind();
+        break;
+      }
       // Unsaved edits: cancel the close and ask first.
       window_.cancelClose();
       askToQuit_ = true;
@@ -257,6 +260,18 @@ int IdeApp::run() {
     if (imgui_.inputQueued()) framesPending_ = std::max(framesPending_, 1);
   }
   return 0;
+}
+
+void IdeApp::leaveBuildBehind() {
+  if (buildWorker_ == nullptr || !buildWorker_->building()) return;
+  // The driver's compile cannot be stopped, and the worker is joined when
+  // the app goes (its context must not outlive the window's). A long one
+  // (seconds for a large shader on a software renderer) would leave a
+  // frozen window on screen: the window goes now, the process when the
+  // driver returns.
+  window_.hide();
+  std::cerr << "ProgrammableShading: the window is closed; waiting for the shader build in progress to end "
+               "(the driver's compile cannot be stopped midway)\n";
 }
 
 void IdeApp::runFrame() {
@@ -369,7 +384,8 @@ void IdeApp::writeItemMap() {
                                  " errors=" + std::to_string(errors) +
                                  " fallback=" + std::to_string(shaders.state() == live::ProgramState::Fallback) +
                                  " thread=" + std::to_string(!shaders.history().empty() &&
-                                                             shaders.history().back().buildThreadMs.has_value()));
+                                                             shaders.history().back().buildThreadMs.has_value()) +
+                                 " building=" + std::to_string(ws_.reloader->buildPending()));
   // The Log's rows that are not the build's diagnostics, as the panel
   // lists them, on one line: what the hostile-input tests read.
   std::string messages;

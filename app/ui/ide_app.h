@@ -117,6 +117,8 @@ class IdeApp final : public platform::InputHandler {
 
  private:
   bool overViewport(double x, double y) const;
+  // Quitting while the build thread compiles: hides the window at once.
+  void leaveBuildBehind();
   // Input arrives between frames; it is replayed in order once the frame's
   // layout is known, so even events before the first frame find the viewport
   // (ide_app.cpp says why this stays with ImGui 1.92's input queue).

@@ -247,6 +247,25 @@ TEST_F(BuildWorkerTest, ANewerBuildReplacesOneNotBegunAndForgetDropsTheRunningOn
   EXPECT_FALSE(worker_->take(&owner_).has_value()) << "a forgotten build came back";
 }
 
+// building() is what a quit asks before it hides the window (the
+// destructor will wait): true only while a build runs.
+TEST_F(BuildWorkerTest, BuildingIsTrueOnlyWhileABuildRuns) {
+  EXPECT_FALSE(worker_->building());
+  Gate gate;
+  std::atomic<bool> running{false};
+  worker_->submit(&owner_, sources("a.frag"), [&](const gl::Program&) {
+    running = true;
+    gate.pass();
+  });
+  const auto end = Clock::now() + 10s;
+  while (!running.load() && Clock::now() < end) std::this_thread::sleep_for(1ms);
+  ASSERT_TRUE(running.load());
+  EXPECT_TRUE(worker_->building());
+  gate.open();
+  ASSERT_TRUE(waitFor(&owner_).has_value());
+  EXPECT_FALSE(worker_->building());
+}
+
 TEST_F(BuildWorkerTest, TheReloaderDrawsTheOldProgramUntilTheWorkersBuildIsTakenIn) {
   const fs::path probe = dir_ / "probe.png", normals = dir_ / "normals.png";
   for (const auto& image : {probe, normals}) {

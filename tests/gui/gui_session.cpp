@@ -161,18 +161,24 @@ void GuiSession::typeBurst(const std::vector<std::string>& parts, int delayMs) {
   }
 }
 
+bool GuiSession::windowVisible() const {
+  if (pid_ <= 0) return false;
+  return !run("xdotool search --onlyvisible --pid " + std::to_string(pid_) + " 2>/dev/null").empty();
+}
+
 bool GuiSession::waitForExit(std::chrono::seconds timeout) {
   if (pid_ <= 0) return true;  // it ended already (seen while looking for its window)
+  // Looks once at least, so a timeout of 0 asks whether it has ended now.
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
+  for (;;) {
     int status = 0;
     if (waitpid(pid_, &status, WNOHANG) == pid_) {
       noteEnd(status);
       return true;
     }
+    if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  return false;
 }
 
 void GuiSession::moveMouse(int x, int y) {

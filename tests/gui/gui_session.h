@@ -57,6 +57,8 @@ class GuiSession {
   void typeBurst(const std::vector<std::string>& parts, int delayMs);
   // Waits for the program to end by itself; false if it is still running.
   bool waitForExit(std::chrono::seconds timeout);
+  // Whether the program has a window on screen (mapped) now.
+  bool windowVisible() const;
   // Presses button (1 left, 3 right) at from, moves to `to` in steps, releases.
   void drag(int button, int fromX, int fromY, int toX, int toY);
   // A drag in parts, for looking at the window while the button is held.

@@ -7,14 +7,18 @@
 // a wall-clock limit here would fail for reasons that are not ours.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
 
 #include "gui_test.h"
+#include "ide_layout.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -164,6 +168,51 @@ TEST_F(IdeReload, AnEditIsBuiltOnTheBuildThreadUnlessItIsOff) {
     for (int attempt = 0; attempt < 30 && now.g < 0.9f; ++attempt) now = viewportCentre(grab(app, "thread.png"));
     EXPECT_GT(now.g, 0.9f) << "the viewport never showed the edit; log:\n" << app.log();
   }
+}
+
+// A shader whose compile and code generation take seconds on llvmpipe
+// (1500 lines: about 6 s here): each line one more dependent step, each
+// unique, so nothing folds away. seed makes it a text the driver's shader
+// cache has not seen, so a second run of the test is as slow as the first.
+std::string slowToCompile(int statements, long seed) {
+  std::string text = "#version 330 core\nout vec4 fragColor;\nvoid main() {\n    vec3 c = vec3(gl_FragCoord.xy * 0.001, " +
+                     std::to_string(seed % 1000) + ".0 / 1000.0);\n";
+  for (int i = 0; i < statements; ++i)
+    text += "    c = sin(c * " + std::to_string(1.0 + i * 1e-4) + " + vec3(" + std::to_string(i % 7 * 0.01) + ", " +
+            std::to_string(i % 5 * 0.01) + ", " + std::to_string(i % 3 * 0.01) + ")).zxy;\n";
+  return text + "    fragColor = vec4(c, 1.0);\n}\n";
+}
+
+// The driver's compile cannot be stopped, and the process waits for it to
+// end before it exits; the window must not wait with it, frozen on screen.
+TEST_F(IdeReload, QuittingDuringALongBuildTakesTheWindowAwayAtOnce) {
+  const fs::path src(PS_SOURCE_DIR);
+  GuiSession app(dir_, {"--build-thread", "on", (dir_ / "default.vert").string(), (dir_ / "solid.frag").string(),
+                        (src / "images/lightprobe.jpg").string(), (src / "images/normalmap.png").string()});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  ASSERT_TRUE(ps::test::waitFor([&] { return app.state("shaders").value_or("").starts_with("builds=1 ok=1"); },
+                                std::chrono::seconds(60)))
+      << app.log();
+  const long seed = long(::getpid()) * 1000 + long(std::time(nullptr) % 1000);
+  writeFile(dir_ / "solid.frag", slowToCompile(1500, seed));
+  ASSERT_TRUE(ps::test::waitFor(
+      [&] { return app.state("shaders").value_or("").find("building=1") != std::string::npos; },
+      std::chrono::seconds(30)))
+      << app.state("shaders").value_or("") << "\n" << app.log();
+  // Quit as a user does: Escape over the viewport, nothing unsaved.
+  const ps::ui::PanelRect viewport = ps::test::ideLayout(1600, 1000).viewport;
+  const int vx = int(viewport.x + viewport.width / 2), vy = int(viewport.y + viewport.height / 2);
+  app.moveMouse(vx, vy);
+  app.drag(1, vx, vy, vx, vy);
+  app.key("Escape");
+  EXPECT_TRUE(ps::test::waitFor([&] { return !app.windowVisible(); }, std::chrono::seconds(3)))
+      << "the window stayed on screen while the build ran; log:\n" << app.log();
+  // Otherwise there was no build left to wait for, and the line above proved nothing.
+  ASSERT_FALSE(app.waitForExit(std::chrono::seconds(0)))
+      << "the program ended before the build did: make the shader slower; log:\n" << app.log();
+  ASSERT_TRUE(app.waitForExit(std::chrono::seconds(120))) << app.log();
+  EXPECT_NE(app.log().find("waiting for the shader build in progress to end"), std::string::npos) << app.log();
+  EXPECT_NE(app.log().find("exit code 0"), std::string::npos) << app.log();
 }
 
 }  // namespace
