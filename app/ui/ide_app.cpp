@@ -397,8 +397,11 @@ void IdeApp::writeItemMap() {
   for (const auto& e : shown.userTextureErrors()) add("texture", e);
   for (const auto& w : ws_.warnings) add("warning", w);
   for (const auto& m : ws_.meshMessages) add("mesh", m);
-  for (std::size_t i = 0; i < ws_.objects.size(); ++i)
-    if (!ws_.objects[i].builds && i != selected_) add("object", "'" + ws_.objects[i].name + "' failed to build");
+  for (std::size_t i = 0; i < ws_.objects.size(); ++i) {
+    const auto& row = ws_.objects[i];
+    if (i != selected_ && !row.builds) add("object", "'" + row.name + "' failed to build");
+    if (i != selected_ && row.builds && row.dropped) add("object", "'" + row.name + "' was too slow for the watchdog");
+  }
   itemMap_->state("log messages", messages);
   itemMap_->state("textures",
                   std::string("normalMap=") + live::stateName(shown.textureState(live::TextureSlot::NormalMap)) +
@@ -408,30 +411,40 @@ void IdeApp::writeItemMap() {
                       " uploads=" + (uploadsHeld_ ? "held" : "open"));
   if (objects_ != nullptr) {
     std::string rows;
-    for (const auto& row : ws_.objects) rows += (rows.empty() ? "" : ",") + row.name + ":" + (row.builds ? "ok" : "failed");
+    for (const auto& row : ws_.objects)
+      rows += (rows.empty() ? "" : ",") + row.name + ":" + (!row.builds ? "failed" : row.dropped ? "dropped" : "ok");
     itemMap_->state("objects", "selected=" + std::to_string(selected_) + " rows=" + rows);
   }
   itemMap_->endFrame();
 }
 
 void IdeApp::watchOverScene() {
-  // The loop guard's reports of the other objects are read back too, so
-  // their counters start again from zero; the watchdog drops the selected
-  // object's program, the one being edited.
+  // The loop guard's reports are read back every time, so that the
+  // counters start again from zero (the fallback has no guard).
   for (live::SceneSession* s : sessions_)
-    if (s != ws_.scene && s->shaders().state() != live::ProgramState::Fallback) s->shaders().takeLoopGuardReports();
-  auto& shaders = ws_.scene->shaders();
-  // Only a program that is the user's: the fallback is what the watchdog
-  // switches to.
-  if (shaders.state() == live::ProgramState::Fallback) return;
-  shaders.takeLoopGuardReports();
+    if (s->shaders().state() != live::ProgramState::Fallback) s->shaders().takeLoopGuardReports();
   const std::optional<double> ms = sceneView_.timedJustNow();
-  if (ms && *ms > watchdogMs_) {
-    char took[96];
-    std::snprintf(took, sizeof took, "%.1f s, more than its %.1f s", *ms / 1000.0, watchdogMs_ / 1000.0);
-    shaders.dropProgram(std::string("the watchdog: a frame of these shaders took ") + took +
-                        ", so the fallback draws until the shaders build again (save to retry)");
+  if (!ms || *ms <= watchdogMs_) return;
+  // The frame holds every object. The program built last is the likeliest
+  // cause (the frames before it were fast), selected or not; if the frames
+  // stay slow, the next timed one drops the one built before it.
+  live::SceneSession* slow = nullptr;
+  for (live::SceneSession* s : sessions_) {
+    const auto& shaders = s->shaders();
+    // Only a program that is the user's: the fallback is what the watchdog
+    // switches to.
+    if (shaders.state() == live::ProgramState::Fallback || shaders.history().empty()) continue;
+    if (slow == nullptr || shaders.history().back().when > slow->shaders().history().back().when) slow = s;
   }
+  if (slow == nullptr) return;
+  char took[96];
+  std::snprintf(took, sizeof took, "%.1f s, more than its %.1f s", *ms / 1000.0, watchdogMs_ / 1000.0);
+  slow->shaders().dropProgram(std::string("the watchdog: a frame of these shaders took ") + took +
+                              ", so the fallback draws until the shaders build again (save to retry)");
+  if (objects_ != nullptr) refreshObjectRows();
+  // The fallback's picture without waiting for input. Two: run() counts
+  // this frame off as soon as it returns.
+  framesPending_ = std::max(framesPending_, 2);
 }
 
 bool IdeApp::drawScene() {
@@ -509,9 +522,12 @@ render::UniformHook IdeApp::userUniforms() const {
 std::string IdeApp::bannerText() const {
   const auto& shaders = ws_.scene->shaders();
   if (shaders.state() == live::ProgramState::Good && objects_ != nullptr)
-    for (const auto& row : ws_.objects)
+    for (const auto& row : ws_.objects) {
       if (!row.builds)
         return "'" + row.name + "' failed to build: showing its last good version. Select it in the Shaders panel.";
+      if (row.dropped)
+        return "'" + row.name + "' was too slow for the watchdog: the fallback draws it until its next good save.";
+    }
   std::string failed;
   for (const auto& d : shaders.lastOutcome().diagnostics) {
     if (d.severity == live::Severity::Error && !d.file.empty()) {

@@ -88,7 +88,9 @@ void IdeApp::refreshObjectRows() {
   ws_.objects.resize(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const auto& history = objects[i]->session.shaders().history();
-    ws_.objects[i] = {objects[i]->name, !history.empty() && history.back().ok};
+    const auto& shaders = objects[i]->session.shaders();
+    ws_.objects[i] = {objects[i]->name, !history.empty() && history.back().ok,
+                      shaders.state() == live::ProgramState::Fallback && !shaders.droppedWhy().empty()};
   }
 }
 

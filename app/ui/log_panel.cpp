@@ -47,7 +47,7 @@ void drawDiagnostics(Workspace& ws) {
   // selected object's build, and these say where else to look.
   std::vector<std::size_t> brokenOthers;
   for (std::size_t i = 0; i < ws.objects.size(); ++i)
-    if (!ws.objects[i].builds && i != ws.selectedObject) brokenOthers.push_back(i);
+    if ((!ws.objects[i].builds || ws.objects[i].dropped) && i != ws.selectedObject) brokenOthers.push_back(i);
   if (diagnostics.empty() && ws.imageErrors.empty() && ws.meshMessages.empty() && textureErrors.empty() &&
       ws.warnings.empty() && brokenOthers.empty()) {
     ImGui::TextDisabled("No messages: the last build was clean.");
@@ -99,7 +99,11 @@ void drawDiagnostics(Workspace& ws) {
     ImGui::SameLine();
     ImGui::TextColored(severityColour(live::Severity::Error), "object");
     ImGui::TableSetColumnIndex(4);
-    ImGui::TextWrapped("'%s' failed to build; click here to select it and see its messages", ws.objects[i].name.c_str());
+    if (!ws.objects[i].builds)
+      ImGui::TextWrapped("'%s' failed to build; click here to select it and see its messages", ws.objects[i].name.c_str());
+    else
+      ImGui::TextWrapped("'%s' was too slow for the watchdog: the fallback draws it until it builds again; click here "
+                         "to select it", ws.objects[i].name.c_str());
     ImGui::PopID();
   }
   for (const auto& e : ws.imageErrors) {

@@ -107,6 +107,9 @@ void drawObjectList(Workspace& ws) {
     if (!row.builds) {
       ImGui::SameLine();
       ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "failed to build");
+    } else if (row.dropped) {
+      ImGui::SameLine();
+      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "too slow: the fallback draws it");
     }
     ImGui::PopID();
   }

@@ -53,6 +53,7 @@ struct Workspace {
   struct ObjectRow {
     std::string name;
     bool builds = true;  // its latest build succeeded
+    bool dropped = false;  // the watchdog dropped its program: the fallback draws it until its next good build
   };
   std::vector<ObjectRow> objects;
   std::size_t selectedObject = 0;

@@ -30,6 +30,30 @@ inline double meanDifference(const ps::Image& a, const ps::Image& b) {
   return sum / (3.0 * a.width * a.height);
 }
 
+// Pixels of the fallback program's magenta stripes
+// (shader/fallback_shaders.cpp), which no shipped or test shader draws.
+inline int fallbackPixels(const ps::Image& image) {
+  int count = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const float* p = image.at(x, y);
+      count += p[0] > 0.9f && p[1] < 0.1f && p[2] > 0.9f;
+    }
+  return count;
+}
+
+// Grabs the window until it shows at least `least` fallback pixels, 20
+// times at most; returns the last count. The last capture stays at png.
+template <typename Session>
+int waitForFallbackPixels(Session& app, const std::filesystem::path& png, int least) {
+  int count = 0;
+  for (int attempt = 0; attempt < 20 && count < least; ++attempt) {
+    if (!app.capture(png)) return 0;
+    count = fallbackPixels(loadPicture(png));
+  }
+  return count;
+}
+
 // Copies a capture to PS_CAPTURE_DIR as prefix + its name, when that is set.
 inline void keepCapture(const std::filesystem::path& png, const std::string& prefix) {
   const char* out = std::getenv("PS_CAPTURE_DIR");

@@ -10,6 +10,7 @@
 
 #include "file_helpers.h"
 #include "gui_test.h"
+#include "image_helpers.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -141,8 +142,9 @@ TEST_F(HostileWindow, AFrameOverTheWatchdogsLimitSwitchesToTheFallbackUntilTheNe
       std::chrono::seconds(120));
   ASSERT_EQ(field(state, "fallback"), 1) << "the watchdog did not drop the slow shader: " << state << "\n"
                                          << app.log();
-  const fs::path dropped = dir_ / "dropped.png";
-  ASSERT_TRUE(app.capture(dropped));
+  // The fallback's stripes are on screen, with no input.
+  EXPECT_GE(ps::test::waitForFallbackPixels(app, dir_ / "dropped.png", 1000), 1000)
+      << "the fallback does not draw in place of the dropped shader";
 
   writeFile(dir_ / "shader.frag", solid("0.0, 1.0, 0.0"));
   state = nextBuild(app, field(state, "builds"));

@@ -138,6 +138,42 @@ TEST_F(SceneWindow, DrawsEveryObjectKeepsABrokenOneAndSavesTheScene) {
   EXPECT_FALSE(uniforms.contains("lightPosition")) << uniforms.dump();
 }
 
+// The watchdog in a scene of several objects: an outside save makes an
+// object that is not selected too slow (tens of thousands of sines a pixel:
+// seconds a frame on llvmpipe, over the 1.5 s limit given here). Its program
+// is the one dropped, not the selected object's; the Log and the Shaders
+// panel say so, and its next good save brings it back.
+TEST_F(SceneWindow, TheWatchdogDropsTheSlowObjectNotTheSelectedOne) {
+  GuiSession app(dir_, {"scenes/materials.json", "--watchdog-ms", "1500", "--viewport-quality", "full"});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:ok"; }, std::chrono::seconds(30)))
+      << rows(app) << "\n" << app.log();
+  const std::string good = readFile(mirror_);
+  writeFile(mirror_,
+            "#version 330 core\nout vec4 fragColor;\nvoid main() {\n    float a = 0.0;\n"
+            "    for (int i = 0; i < 15000; ++i) a += sin(a + float(i) * 0.001 + gl_FragCoord.x * 0.01);\n"
+            "    fragColor = vec4(fract(a), 0.0, 0.0, 1.0);\n}\n");
+  ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:dropped"; }, std::chrono::seconds(120)))
+      << rows(app) << "\n" << app.log();
+  EXPECT_EQ(app.state("objects").value_or("").rfind("selected=0 ", 0), 0u) << app.state("objects").value_or("");
+  EXPECT_NE(app.state("shaders").value_or("").find("fallback=0"), std::string::npos)
+      << "the selected object's program was dropped: " << app.state("shaders").value_or("");
+  EXPECT_TRUE(waitFor(
+      [&] {
+        return app.state("log messages").value_or("").find("'mirror' was too slow for the watchdog") !=
+               std::string::npos;
+      },
+      std::chrono::seconds(20)))
+      << app.state("log messages").value_or("");
+  // The fallback's stripes take the mirror's place on screen, with no input.
+  const int stripes = ps::test::waitForFallbackPixels(app, dir_ / "dropped.png", 200);
+  ps::test::keepCapture(dir_ / "dropped.png", "scene_window_");
+  EXPECT_GE(stripes, 200) << "the fallback does not draw the dropped object";
+  writeFile(mirror_, good);
+  EXPECT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:ok"; }, std::chrono::seconds(60)))
+      << rows(app) << "\n" << app.log();
+}
+
 // File > Examples opens a shipped scene in the same window, in one click;
 // with unsaved edits it asks first, and "Save all and open" saves them.
 TEST_F(SceneWindow, ExamplesOpenAShippedSceneAndUnsavedEditsAreSavedFirst) {
