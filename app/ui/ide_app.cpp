@@ -232,7 +232,10 @@ int IdeApp::run() {
   for (const auto& place : startPlaces_) ws_.openAt(place.file, place.line, place.column);
   startPlaces_.clear();
   for (;;) {
-    if (nextScene_) break;
+    if (nextScene_) {
+      sayWhyTheSceneWaits();
+      break;
+    }
     if (window_.shouldClose()) {
       if (!ws_.anyDirty() || quitConfirmed_) {
         leaveBuildBehind();
@@ -260,6 +263,15 @@ int IdeApp::run() {
     if (imgui_.inputQueued()) framesPending_ = std::max(framesPending_, 1);
   }
   return 0;
+}
+
+void IdeApp::sayWhyTheSceneWaits() {
+  if (buildWorker_ == nullptr || !buildWorker_->building()) return;
+  // The same wait as quitting's (leaveBuildBehind), but this window stays
+  // for the next scene, so it says on screen why nothing happens yet.
+  waitNote_ = "Opening " + nextScene_->filename().string() +
+              " once the shader build in progress ends (the driver's compile cannot be stopped midway)";
+  frame();
 }
 
 void IdeApp::leaveBuildBehind() {
@@ -403,6 +415,7 @@ void IdeApp::writeItemMap() {
     if (i != selected_ && row.builds && row.dropped) add("object", "'" + row.name + "' was too slow for the watchdog");
   }
   itemMap_->state("log messages", messages);
+  itemMap_->state("banner", bannerText());
   itemMap_->state("textures",
                   std::string("normalMap=") + live::stateName(shown.textureState(live::TextureSlot::NormalMap)) +
                       " lightProbe=" + live::stateName(shown.textureState(live::TextureSlot::LightProbe)) +
@@ -520,6 +533,7 @@ render::UniformHook IdeApp::userUniforms() const {
 }
 
 std::string IdeApp::bannerText() const {
+  if (!waitNote_.empty()) return waitNote_;
   const auto& shaders = ws_.scene->shaders();
   if (shaders.state() == live::ProgramState::Good && objects_ != nullptr)
     for (const auto& row : ws_.objects) {
@@ -589,7 +603,7 @@ void IdeApp::drawPanels() {
   ViewportView view;
   view.textureId = sceneView_.textureId();
   view.banner = bannerText();
-  view.bannerIsError = !view.banner.empty();
+  view.bannerIsError = !view.banner.empty() && waitNote_.empty();
   view.focusOnFirstFrame = focusViewport_;
   view.alone = viewportOnly_;
   focusViewport_ = false;

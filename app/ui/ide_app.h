@@ -119,6 +119,9 @@ class IdeApp final : public platform::InputHandler {
   bool overViewport(double x, double y) const;
   // Quitting while the build thread compiles: hides the window at once.
   void leaveBuildBehind();
+  // Opening another scene then: one more frame, whose banner says why the
+  // window waits.
+  void sayWhyTheSceneWaits();
   // Input arrives between frames; it is replayed in order once the frame's
   // layout is known, so even events before the first frame find the viewport
   // (ide_app.cpp says why this stays with ImGui 1.92's input queue).
@@ -244,6 +247,7 @@ class IdeApp final : public platform::InputHandler {
   std::vector<std::filesystem::path> examples_;      // the shipped scene files
   std::optional<std::filesystem::path> sceneAsked_;  // waiting on the unsaved-edits question
   std::optional<std::filesystem::path> nextScene_;
+  std::string waitNote_;  // sayWhyTheSceneWaits's banner; empty: none
   std::string savedSceneText_;  // what Save scene last wrote
   bool quitConfirmed_ = false;
   bool askToQuit_ = false;

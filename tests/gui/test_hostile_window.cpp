@@ -11,6 +11,7 @@
 #include "file_helpers.h"
 #include "gui_test.h"
 #include "image_helpers.h"
+#include "slow_shaders.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -128,10 +129,7 @@ TEST_F(HostileWindow, AFrameOverTheWatchdogsLimitSwitchesToTheFallbackUntilTheNe
   ASSERT_EQ(field(state, "ok"), 1) << state << "\n" << app.log();
   ASSERT_EQ(field(state, "fallback"), 0) << state;
 
-  writeFile(dir_ / "shader.frag",
-            "#version 330 core\nout vec4 fragColor;\nvoid main() {\n    float a = 0.0;\n"
-            "    for (int i = 0; i < 1000; ++i) a += sin(a + float(i) * 0.001 + gl_FragCoord.x * 0.01);\n"
-            "    fragColor = vec4(fract(a), 0.0, 0.0, 1.0);\n}\n");
+  writeFile(dir_ / "shader.frag", ps::test::slowToDraw(1000));
   state = nextBuild(app, field(state, "builds"));
   EXPECT_EQ(field(state, "ok"), 1) << "the slow shader should build: " << state;
   ps::test::waitFor(

@@ -19,6 +19,7 @@
 
 #include "gui_test.h"
 #include "ide_layout.h"
+#include "slow_shaders.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -170,19 +171,6 @@ TEST_F(IdeReload, AnEditIsBuiltOnTheBuildThreadUnlessItIsOff) {
   }
 }
 
-// A shader whose compile and code generation take seconds on llvmpipe
-// (1500 lines: about 6 s here): each line one more dependent step, each
-// unique, so nothing folds away. seed makes it a text the driver's shader
-// cache has not seen, so a second run of the test is as slow as the first.
-std::string slowToCompile(int statements, long seed) {
-  std::string text = "#version 330 core\nout vec4 fragColor;\nvoid main() {\n    vec3 c = vec3(gl_FragCoord.xy * 0.001, " +
-                     std::to_string(seed % 1000) + ".0 / 1000.0);\n";
-  for (int i = 0; i < statements; ++i)
-    text += "    c = sin(c * " + std::to_string(1.0 + i * 1e-4) + " + vec3(" + std::to_string(i % 7 * 0.01) + ", " +
-            std::to_string(i % 5 * 0.01) + ", " + std::to_string(i % 3 * 0.01) + ")).zxy;\n";
-  return text + "    fragColor = vec4(c, 1.0);\n}\n";
-}
-
 // The driver's compile cannot be stopped, and the process waits for it to
 // end before it exits; the window must not wait with it, frozen on screen.
 TEST_F(IdeReload, QuittingDuringALongBuildTakesTheWindowAwayAtOnce) {
@@ -194,7 +182,7 @@ TEST_F(IdeReload, QuittingDuringALongBuildTakesTheWindowAwayAtOnce) {
                                 std::chrono::seconds(60)))
       << app.log();
   const long seed = long(::getpid()) * 1000 + long(std::time(nullptr) % 1000);
-  writeFile(dir_ / "solid.frag", slowToCompile(1500, seed));
+  writeFile(dir_ / "solid.frag", ps::test::slowToCompile(1500, seed));
   ASSERT_TRUE(ps::test::waitFor(
       [&] { return app.state("shaders").value_or("").find("building=1") != std::string::npos; },
       std::chrono::seconds(30)))

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -21,6 +22,7 @@
 #include "file_helpers.h"
 #include "gui_test.h"
 #include "image_helpers.h"
+#include "slow_shaders.h"
 #include "io/image_io.h"
 #include "scene/scene_file.h"
 
@@ -149,10 +151,7 @@ TEST_F(SceneWindow, TheWatchdogDropsTheSlowObjectNotTheSelectedOne) {
   ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:ok"; }, std::chrono::seconds(30)))
       << rows(app) << "\n" << app.log();
   const std::string good = readFile(mirror_);
-  writeFile(mirror_,
-            "#version 330 core\nout vec4 fragColor;\nvoid main() {\n    float a = 0.0;\n"
-            "    for (int i = 0; i < 15000; ++i) a += sin(a + float(i) * 0.001 + gl_FragCoord.x * 0.01);\n"
-            "    fragColor = vec4(fract(a), 0.0, 0.0, 1.0);\n}\n");
+  writeFile(mirror_, ps::test::slowToDraw(15000));
   ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:dropped"; }, std::chrono::seconds(120)))
       << rows(app) << "\n" << app.log();
   EXPECT_EQ(app.state("objects").value_or("").rfind("selected=0 ", 0), 0u) << app.state("objects").value_or("");
@@ -172,6 +171,37 @@ TEST_F(SceneWindow, TheWatchdogDropsTheSlowObjectNotTheSelectedOne) {
   writeFile(mirror_, good);
   EXPECT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:ok"; }, std::chrono::seconds(60)))
       << rows(app) << "\n" << app.log();
+}
+
+// Opening another scene waits, as quitting does, for a build in progress
+// (the driver's compile cannot be stopped), and the window it keeps says so
+// in its banner until the scene opens.
+TEST_F(SceneWindow, OpeningASceneDuringALongBuildSaysWhyItWaits) {
+  GuiSession app(dir_, {"--build-thread", "on", "shaders/default.vert", "shaders/phong.frag"});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  ASSERT_TRUE(waitFor([&] { return app.state("shaders").value_or("").starts_with("builds=1 ok=1"); },
+                      std::chrono::seconds(60)))
+      << app.log();
+  writeFile(dir_ / "shaders/phong.frag", ps::test::slowToCompile(1500, long(::getpid()) * 1000 + std::time(nullptr) % 1000));
+  ASSERT_TRUE(waitFor([&] { return app.state("shaders").value_or("").find("building=1") != std::string::npos; },
+                      std::chrono::seconds(30)))
+      << app.state("shaders").value_or("") << "\n" << app.log();
+  ASSERT_TRUE(app.clickItem("File")) << app.log();
+  ASSERT_TRUE(app.clickItem("Examples")) << app.log();
+  ASSERT_TRUE(app.clickItem("materials")) << app.log();
+  EXPECT_TRUE(waitFor(
+      [&] {
+        return app.state("banner").value_or("").find("Opening materials.json once the shader build in progress ends") !=
+               std::string::npos;
+      },
+      std::chrono::seconds(5)))
+      << app.state("banner").value_or("") << "\n" << app.log();
+  // Otherwise the build was over before the click, and the banner was never due.
+  EXPECT_NE(app.state("shaders").value_or("").find("building=1"), std::string::npos) << app.state("shaders").value_or("");
+  if (app.capture(dir_ / "waiting.png")) ps::test::keepCapture(dir_ / "waiting.png", "scene_window_");
+  ASSERT_TRUE(waitFor([&] { return rows(app) == "phong:ok,normal-mapped:ok,mirror:ok"; }, std::chrono::seconds(90)))
+      << rows(app) << "\n" << app.log();
+  EXPECT_EQ(app.state("banner").value_or("x"), "") << "the note stayed after the scene opened";
 }
 
 // File > Examples opens a shipped scene in the same window, in one click;
