@@ -265,27 +265,6 @@ int IdeApp::run() {
   return 0;
 }
 
-void IdeApp::sayWhyTheSceneWaits() {
-  if (buildWorker_ == nullptr || !buildWorker_->building()) return;
-  // The same wait as quitting's (leaveBuildBehind), but this window stays
-  // for the next scene, so it says on screen why nothing happens yet.
-  waitNote_ = "Opening " + nextScene_->filename().string() +
-              " once the shader build in progress ends (the driver's compile cannot be stopped midway)";
-  frame();
-}
-
-void IdeApp::leaveBuildBehind() {
-  if (buildWorker_ == nullptr || !buildWorker_->building()) return;
-  // The driver's compile cannot be stopped, and the worker is joined when
-  // the app goes (its context must not outlive the window's). A long one
-  // (seconds for a large shader on a software renderer) would leave a
-  // frozen window on screen: the window goes now, the process when the
-  // driver returns.
-  window_.hide();
-  std::cerr << "ProgrammableShading: the window is closed; waiting for the shader build in progress to end "
-               "(the driver's compile cannot be stopped midway)\n";
-}
-
 void IdeApp::runFrame() {
   window_.pollEvents();
   frame();
@@ -429,35 +408,6 @@ void IdeApp::writeItemMap() {
     itemMap_->state("objects", "selected=" + std::to_string(selected_) + " rows=" + rows);
   }
   itemMap_->endFrame();
-}
-
-void IdeApp::watchOverScene() {
-  // The loop guard's reports are read back every time, so that the
-  // counters start again from zero (the fallback has no guard).
-  for (live::SceneSession* s : sessions_)
-    if (s->shaders().state() != live::ProgramState::Fallback) s->shaders().takeLoopGuardReports();
-  const std::optional<double> ms = sceneView_.timedJustNow();
-  if (!ms || *ms <= watchdogMs_) return;
-  // The frame holds every object. The program built last is the likeliest
-  // cause (the frames before it were fast), selected or not; if the frames
-  // stay slow, the next timed one drops the one built before it.
-  live::SceneSession* slow = nullptr;
-  for (live::SceneSession* s : sessions_) {
-    const auto& shaders = s->shaders();
-    // Only a program that is the user's: the fallback is what the watchdog
-    // switches to.
-    if (shaders.state() == live::ProgramState::Fallback || shaders.history().empty()) continue;
-    if (slow == nullptr || shaders.history().back().when > slow->shaders().history().back().when) slow = s;
-  }
-  if (slow == nullptr) return;
-  char took[96];
-  std::snprintf(took, sizeof took, "%.1f s, more than its %.1f s", *ms / 1000.0, watchdogMs_ / 1000.0);
-  slow->shaders().dropProgram(std::string("the watchdog: a frame of these shaders took ") + took +
-                              ", so the fallback draws until the shaders build again (save to retry)");
-  if (objects_ != nullptr) refreshObjectRows();
-  // The fallback's picture without waiting for input. Two: run() counts
-  // this frame off as soon as it returns.
-  framesPending_ = std::max(framesPending_, 2);
 }
 
 bool IdeApp::drawScene() {
