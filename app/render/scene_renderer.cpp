@@ -73,7 +73,11 @@ void drawObjects(const FrameInputs& in, const RenderTarget& target, const Unifor
   values.tileOrigin = in.tileOrigin;
   values.resolution = in.resolution.x > 0.0f && in.resolution.y > 0.0f ? in.resolution : targetSize;
   drawObject({in.program, in.mesh, in.textures, in.model, in.frame, userUniforms}, values, in.params);
-  for (const ObjectDraw& o : in.more) drawObject(o, values, in.params);
+  if (in.afterObject) in.afterObject(0);
+  for (std::size_t i = 0; i < in.more.size(); ++i) {
+    drawObject(in.more[i], values, in.params);
+    if (in.afterObject) in.afterObject(i + 1);
+  }
   glUseProgram(0);
 }
 

@@ -65,6 +65,9 @@ struct FrameInputs {
   // The scene's further objects, drawn in order after the first; they must
   // outlive the draw.
   std::span<const ObjectDraw> more = {};
+  // Called after each object's draw with its index (0: the first), for a
+  // caller that times the objects one by one (the watchdog's frames).
+  std::function<void(std::size_t)> afterObject = {};
 };
 
 // The Program rows' values for the camera at the given aspect ratio; the

@@ -117,6 +117,13 @@ class IdeApp final : public platform::InputHandler {
 
  private:
   bool overViewport(double x, double y) const;
+  // The object whose program the watchdog drops after a slow frame, and
+  // its share of that frame when the objects were timed one by one.
+  struct SlowObject {
+    live::SceneSession* session = nullptr;
+    std::optional<double> ms;
+  };
+  SlowObject slowestObject() const;
   // Quitting while the build thread compiles: hides the window at once.
   void leaveBuildBehind();
   // Opening another scene then: one more frame, whose banner says why the

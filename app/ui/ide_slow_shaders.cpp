@@ -11,6 +11,34 @@
 
 namespace ps::ui {
 
+IdeApp::SlowObject IdeApp::slowestObject() const {
+  // Only a program that is the user's: the fallback is what the watchdog
+  // switches to.
+  const auto droppable = [](const live::SceneSession* s) {
+    return s->shaders().state() != live::ProgramState::Fallback && !s->shaders().history().empty();
+  };
+  // A scene of several objects is timed one object at a time: the one that
+  // took longest (sessions_ are in draw order).
+  const std::vector<double>& each = sceneView_.objectsJustNow();
+  std::optional<std::size_t> slowest;
+  if (each.size() == sessions_.size())
+    for (std::size_t i = 0; i < each.size(); ++i)
+      if (droppable(sessions_[i]) && (!slowest || each[i] > each[*slowest])) slowest = i;
+  if (slowest) return {sessions_[*slowest], each[*slowest]};
+  // Otherwise the program that came last (the frames before it were fast):
+  // the date of its newest good build, as a failed one after it left the
+  // program as it was.
+  const auto cameAt = [](const live::ShaderSession& shaders) {
+    const auto& history = shaders.history();
+    const auto good = std::find_if(history.rbegin(), history.rend(), [](const auto& r) { return r.ok; });
+    return good != history.rend() ? good->when : history.back().when;
+  };
+  live::SceneSession* slow = nullptr;
+  for (live::SceneSession* s : sessions_)
+    if (droppable(s) && (slow == nullptr || cameAt(s->shaders()) > cameAt(slow->shaders()))) slow = s;
+  return {slow, std::nullopt};
+}
+
 void IdeApp::watchOverScene() {
   // The loop guard's reports are read back every time, so that the
   // counters start again from zero (the fallback has no guard).
@@ -18,29 +46,19 @@ void IdeApp::watchOverScene() {
     if (s->shaders().state() != live::ProgramState::Fallback) s->shaders().takeLoopGuardReports();
   const std::optional<double> ms = sceneView_.timedJustNow();
   if (!ms || *ms <= watchdogMs_) return;
-  // The frame holds every object. The program built last is the likeliest
-  // cause (the frames before it were fast), selected or not; if the frames
-  // stay slow, the next timed one drops the one built before it.
-  // When each program drawn came: its newest build that succeeded (a failed
-  // one after it left the program as it was).
-  const auto cameAt = [](const live::ShaderSession& shaders) {
-    const auto& history = shaders.history();
-    const auto good = std::find_if(history.rbegin(), history.rend(), [](const auto& r) { return r.ok; });
-    return good != history.rend() ? good->when : history.back().when;
-  };
-  live::SceneSession* slow = nullptr;
-  for (live::SceneSession* s : sessions_) {
-    const auto& shaders = s->shaders();
-    // Only a program that is the user's: the fallback is what the watchdog
-    // switches to.
-    if (shaders.state() == live::ProgramState::Fallback || shaders.history().empty()) continue;
-    if (slow == nullptr || cameAt(shaders) > cameAt(slow->shaders())) slow = s;
-  }
-  if (slow == nullptr) return;
-  char took[96];
-  std::snprintf(took, sizeof took, "%.1f s, more than its %.1f s", *ms / 1000.0, watchdogMs_ / 1000.0);
-  slow->shaders().dropProgram(std::string("the watchdog: a frame of these shaders took ") + took +
-                              ", so the fallback draws until the shaders build again (save to retry)");
+  const SlowObject slow = slowestObject();
+  if (slow.session == nullptr) return;
+  char line[200];
+  if (slow.ms)
+    std::snprintf(line, sizeof line,
+                  "the watchdog: a frame of the scene took %.1f s, more than its %.1f s, %.1f s of it drawing this "
+                  "object",
+                  *ms / 1000.0, watchdogMs_ / 1000.0, *slow.ms / 1000.0);
+  else
+    std::snprintf(line, sizeof line, "the watchdog: a frame of these shaders took %.1f s, more than its %.1f s",
+                  *ms / 1000.0, watchdogMs_ / 1000.0);
+  slow.session->shaders().dropProgram(std::string(line) +
+                                      ", so the fallback draws until the shaders build again (save to retry)");
   if (objects_ != nullptr) refreshObjectRows();
   // The fallback's picture without waiting for input. Two: run() counts
   // this frame off as soon as it returns.

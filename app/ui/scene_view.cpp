@@ -52,6 +52,16 @@ bool SceneView::draw(const render::FrameInputs& in, const render::UniformHook& u
   // the frame's time.
   const bool timed = !preview && policy_ != RedrawPolicy::Always && redraw_.shouldTimeFullFrame(inputs);
   const auto start = std::chrono::steady_clock::now();
+  objectsJustNow_.clear();
+  auto lastObject = start;
+  if (timed && !frame.more.empty()) {
+    frame.afterObject = [this, &lastObject](std::size_t) {
+      render::finishGpuWork();
+      const auto now = std::chrono::steady_clock::now();
+      objectsJustNow_.push_back(std::chrono::duration<double, std::milli>(now - lastObject).count());
+      lastObject = now;
+    };
+  }
   if (banded) {
     // The bands' edges are set at the first, by where the last banded
     // picture's time went, and kept for the rest.

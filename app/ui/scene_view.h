@@ -43,6 +43,10 @@ class SceneView {
   // The full frame's time when the latest draw() was timed (it finished
   // the GPU's work), nullopt otherwise: what the watchdog judges.
   std::optional<double> timedJustNow() const { return timedJustNow_; }
+  // With timedJustNow, for a scene of several objects: each object's share
+  // of that time, in draw order (the GPU's work finished after each), so the
+  // watchdog can tell which one is slow. Empty otherwise.
+  const std::vector<double>& objectsJustNow() const { return objectsJustNow_; }
   // A picture is being drawn in bands: the frame loop keeps frames coming
   // until it is on screen.
   bool midway() const { return redraw_.midway(); }
@@ -54,6 +58,7 @@ class SceneView {
   RedrawPolicy policy_;
   live::SceneRedraw redraw_;
   std::optional<double> timedJustNow_;
+  std::vector<double> objectsJustNow_;
   std::optional<render::RenderTarget> full_;
   std::optional<render::RenderTarget> preview_;
   std::optional<render::RenderTarget> banded_;  // the picture being drawn in bands

@@ -6,8 +6,9 @@
 
 #include <unistd.h>
 
-#include <filesystem>
 #include <algorithm>
+#include <filesystem>
+#include <functional>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -82,7 +83,8 @@ class SceneObjectsTest : public test::GlTest {
   void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
 
   // The left and the right object's centre pixels of a frame of every object.
-  std::pair<glm::dvec4, glm::dvec4> draw() {
+  // after: FrameInputs::afterObject.
+  std::pair<glm::dvec4, glm::dvec4> draw(std::function<void(std::size_t)> after = {}) {
     auto& objects = objects_->objects();
     std::vector<render::ObjectDraw> more;
     for (std::size_t i = 1; i < objects.size(); ++i) {
@@ -93,6 +95,7 @@ class SceneObjectsTest : public test::GlTest {
     render::FrameInputs in{first.shaders().program(), first.mesh(objects[0]->mesh), camera_, params_, first.textures()};
     in.model = objects[0]->model;
     in.more = more;
+    in.afterObject = std::move(after);
     auto target = render::RenderTarget::create(kWidth, kHeight, 0);
     EXPECT_TRUE(target) << target.error();
     render::drawFrame(in, *target);
@@ -129,6 +132,17 @@ TEST_F(SceneObjectsTest, OneBrokenShaderKeepsOnlyThatObjectOnItsLastGoodProgram)
   EXPECT_EQ(left, glm::dvec4(0, 1, 0, 1));
   EXPECT_EQ(right, glm::dvec4(0, 0, 1, 1));
   EXPECT_EQ(rightShaders.buildCount(), 1u) << "only the edited object was built again";
+}
+
+// The watchdog times a scene's objects one by one (ui/ide_slow_shaders.cpp)
+// through FrameInputs::afterObject: called once after each object, in draw
+// order, and the frame is the same picture with it.
+TEST_F(SceneObjectsTest, AfterObjectIsCalledAfterEachObjectInOrder) {
+  std::vector<std::size_t> seen;
+  auto [left, right] = draw([&seen](std::size_t i) { seen.push_back(i); });
+  EXPECT_EQ(seen, (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(left, glm::dvec4(1, 0, 0, 1));
+  EXPECT_EQ(right, glm::dvec4(0, 0, 1, 1));
 }
 
 }  // namespace

@@ -173,6 +173,27 @@ TEST_F(SceneWindow, TheWatchdogDropsTheSlowObjectNotTheSelectedOne) {
       << rows(app) << "\n" << app.log();
 }
 
+// At start every object builds at once, so which came last says nothing:
+// the first object is the slow one here, and the objects are timed one by
+// one, so it is the one dropped, and the others keep their programs.
+TEST_F(SceneWindow, TheWatchdogTimesTheObjectsOneByOne) {
+  writeFile(dir_ / "shaders/slow.frag", ps::test::slowToDraw(15000));
+  std::string scene = readFile(scene_);
+  const std::string phong = "\"frag\": \"../shaders/phong.frag\"";
+  const auto at = scene.find(phong);
+  ASSERT_NE(at, std::string::npos) << scene;
+  scene.replace(at, phong.size(), "\"frag\": \"../shaders/slow.frag\"");
+  writeFile(scene_, scene);
+  GuiSession app(dir_, {"scenes/materials.json", "--watchdog-ms", "1500", "--viewport-quality", "full"});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  EXPECT_TRUE(waitFor([&] { return rows(app) == "phong:dropped,normal-mapped:ok,mirror:ok"; }, std::chrono::seconds(120)))
+      << rows(app) << "\n" << app.log();
+  // And it stays so: the frames with the fallback are fast, so nothing else goes.
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  EXPECT_EQ(rows(app), "phong:dropped,normal-mapped:ok,mirror:ok") << app.log();
+  EXPECT_NE(app.state("shaders").value_or("").find("fallback=1"), std::string::npos) << app.state("shaders").value_or("");
+}
+
 // Opening another scene waits, as quitting does, for a build in progress
 // (the driver's compile cannot be stopped), and the window it keeps says so
 // in its banner until the scene opens.
