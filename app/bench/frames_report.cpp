@@ -52,15 +52,15 @@ std::string framesTable(const FramesRun& run) {
       << "Panels alone: the IDE's frame when the scene is not redrawn. Submit: the wall until the frame's last "
       << "call returned, before glFinish" << (gpu ? "; GPU: GL_TIME_ELAPSED" : "") << ":\n\n"
       << "| viewport | scene picture | frames | IDE ms | scene alone ms | ratio | panels alone ms | IDE submit ms "
-      << "| scene alone submit ms | panels alone submit ms |" << (gpu ? " IDE GPU ms | scene alone GPU ms | panels alone GPU ms |" : "")
-      << " IDE CPU ms | scene alone CPU ms |\n"
-      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |" << (gpu ? " ---: | ---: | ---: |" : "")
-      << " ---: | ---: |\n";
+      << "| scene alone submit ms | panels alone submit ms |"
+      << (gpu ? " IDE GPU ms | scene alone GPU ms | panels alone GPU ms |" : "") << " IDE CPU ms | scene alone CPU ms |\n"
+      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+      << (gpu ? " ---: | ---: | ---: |" : "") << " ---: | ---: |\n";
   for (const IdeResult& i : run.ide) {
     out << "| " << i.viewport << " | " << i.sceneWidth << "x" << i.sceneHeight << " | " << i.frames << " | "
         << fixed(i.oursMs, 3) << " | " << fixed(i.sceneOnlyMs, 3) << " | " << fixed(i.oursMs / i.sceneOnlyMs, 3)
-        << " | " << fixed(i.panelsOnlyMs, 3) << " | " << fixed(i.oursSubmitMs, 3) << " | " << fixed(i.sceneOnlySubmitMs, 3)
-        << " | " << fixed(i.panelsOnlySubmitMs, 3) << " |";
+        << " | " << fixed(i.panelsOnlyMs, 3) << " | " << fixed(i.oursSubmitMs, 3) << " | "
+        << fixed(i.sceneOnlySubmitMs, 3) << " | " << fixed(i.panelsOnlySubmitMs, 3) << " |";
     if (gpu)
       out << " " << fixed(i.oursGpuMs, 3) << " | " << fixed(i.sceneOnlyGpuMs, 3) << " | " << fixed(i.panelsOnlyGpuMs, 3)
           << " |";
@@ -97,24 +97,24 @@ std::string framesJson(const FramesRun& run) {
   }
   const auto ideJson = [](const IdeResult& i) {
     nlohmann::ordered_json v{{"viewport", i.viewport},
-                                  {"width", i.width},
-                                  {"height", i.height},
-                                  {"scene_width", i.sceneWidth},
-                                  {"scene_height", i.sceneHeight},
-                                  {"frames", i.frames},
-                                  {"ours_ms", i.oursMs},
-                                  {"scene_only_ms", i.sceneOnlyMs},
-                                  {"ratio", i.oursMs / i.sceneOnlyMs},
-                                  {"ours_cpu_ms", i.oursCpuMs},
-                                  {"scene_only_cpu_ms", i.sceneOnlyCpuMs},
-                                  {"panels_only_ms", i.panelsOnlyMs},
-                                  {"ours_submit_ms", i.oursSubmitMs},
-                                  {"scene_only_submit_ms", i.sceneOnlySubmitMs},
-                                  {"panels_only_submit_ms", i.panelsOnlySubmitMs},
-                                  {"panels_draw_lists", i.panelsDrawLists},
-                                  {"panels_draw_commands", i.panelsDrawCommands},
-                                  {"panels_vertices", i.panelsVertices},
-                                  {"panels_indices", i.panelsIndices}};
+                             {"width", i.width},
+                             {"height", i.height},
+                             {"scene_width", i.sceneWidth},
+                             {"scene_height", i.sceneHeight},
+                             {"frames", i.frames},
+                             {"ours_ms", i.oursMs},
+                             {"scene_only_ms", i.sceneOnlyMs},
+                             {"ratio", i.oursMs / i.sceneOnlyMs},
+                             {"ours_cpu_ms", i.oursCpuMs},
+                             {"scene_only_cpu_ms", i.sceneOnlyCpuMs},
+                             {"panels_only_ms", i.panelsOnlyMs},
+                             {"ours_submit_ms", i.oursSubmitMs},
+                             {"scene_only_submit_ms", i.sceneOnlySubmitMs},
+                             {"panels_only_submit_ms", i.panelsOnlySubmitMs},
+                             {"panels_draw_lists", i.panelsDrawLists},
+                             {"panels_draw_commands", i.panelsDrawCommands},
+                             {"panels_vertices", i.panelsVertices},
+                             {"panels_indices", i.panelsIndices}};
     if (i.gpuTimes) {
       v["ours_gpu_ms"] = i.oursGpuMs;
       v["scene_only_gpu_ms"] = i.sceneOnlyGpuMs;

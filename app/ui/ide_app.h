@@ -118,7 +118,7 @@ class IdeApp final : public platform::InputHandler {
  private:
   bool overViewport(double x, double y) const;
   // The object whose program the watchdog drops after a slow frame, and
-  // its share of that frame when the objects were timed one by one.
+  // its share of that frame in a scene of several objects.
   struct SlowObject {
     live::SceneSession* session = nullptr;
     std::optional<double> ms;

@@ -87,8 +87,8 @@ void IdeApp::refreshObjectRows() {
   const auto& objects = objects_->objects();
   ws_.objects.resize(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
-    const auto& history = objects[i]->session.shaders().history();
     const auto& shaders = objects[i]->session.shaders();
+    const auto& history = shaders.history();
     ws_.objects[i] = {objects[i]->name, !history.empty() && history.back().ok,
                       shaders.state() == live::ProgramState::Fallback && !shaders.droppedWhy().empty()};
   }

@@ -3,6 +3,7 @@
 // (the driver's compile cannot be stopped midway). IdeApp's members; the
 // rest of the class is in ide_app.cpp.
 #include <algorithm>
+#include <cassert>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -17,26 +18,19 @@ IdeApp::SlowObject IdeApp::slowestObject() const {
   const auto droppable = [](const live::SceneSession* s) {
     return s->shaders().state() != live::ProgramState::Fallback && !s->shaders().history().empty();
   };
-  // A scene of several objects is timed one object at a time: the one that
-  // took longest (sessions_ are in draw order).
+  // A timed frame of several objects is timed one object at a time
+  // (SceneView::objectsJustNow; sessions_ are in draw order): the one that
+  // took longest. A frame of one object is that object's.
   const std::vector<double>& each = sceneView_.objectsJustNow();
+  if (each.size() != sessions_.size()) {
+    assert(sessions_.size() == 1);
+    return {droppable(sessions_.front()) ? sessions_.front() : nullptr, std::nullopt};
+  }
   std::optional<std::size_t> slowest;
-  if (each.size() == sessions_.size())
-    for (std::size_t i = 0; i < each.size(); ++i)
-      if (droppable(sessions_[i]) && (!slowest || each[i] > each[*slowest])) slowest = i;
-  if (slowest) return {sessions_[*slowest], each[*slowest]};
-  // Otherwise the program that came last (the frames before it were fast):
-  // the date of its newest good build, as a failed one after it left the
-  // program as it was.
-  const auto cameAt = [](const live::ShaderSession& shaders) {
-    const auto& history = shaders.history();
-    const auto good = std::find_if(history.rbegin(), history.rend(), [](const auto& r) { return r.ok; });
-    return good != history.rend() ? good->when : history.back().when;
-  };
-  live::SceneSession* slow = nullptr;
-  for (live::SceneSession* s : sessions_)
-    if (droppable(s) && (slow == nullptr || cameAt(s->shaders()) > cameAt(slow->shaders()))) slow = s;
-  return {slow, std::nullopt};
+  for (std::size_t i = 0; i < each.size(); ++i)
+    if (droppable(sessions_[i]) && (!slowest || each[i] > each[*slowest])) slowest = i;
+  if (!slowest) return {};
+  return {sessions_[*slowest], each[*slowest]};
 }
 
 void IdeApp::watchOverScene() {

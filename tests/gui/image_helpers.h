@@ -9,6 +9,7 @@
 #include <string>
 
 #include "base/image.h"
+#include "gui_session.h"
 #include "io/image_io.h"
 
 namespace ps::test {
@@ -44,8 +45,7 @@ inline int fallbackPixels(const ps::Image& image) {
 
 // Grabs the window until it shows at least `least` fallback pixels, 20
 // times at most; returns the last count. The last capture stays at png.
-template <typename Session>
-int waitForFallbackPixels(Session& app, const std::filesystem::path& png, int least) {
+inline int waitForFallbackPixels(GuiSession& app, const std::filesystem::path& png, int least) {
   int count = 0;
   for (int attempt = 0; attempt < 20 && count < least; ++attempt) {
     if (!app.capture(png)) return 0;
