@@ -14,14 +14,23 @@
 #include <iterator>
 #include <sstream>
 #include <thread>
+#include <utility>
+
+#include <gtest/gtest.h>
 
 namespace ps::test {
 
 namespace {
 
-std::string run(const std::string& command) {
+// Every outside command runs under timeout(1): xdotool's --sync waits and
+// ImageMagick's import can wait for ever (import, given a window that has
+// gone, waits for a click that picks another), and one command that never
+// returns would hang the whole tier until ctest kills it, with no word of
+// which test or why (the CI run of 751fdc4 did so after a program died).
+std::string run(const std::string& command, int timeoutSeconds = 20) {
   std::string out;
-  if (FILE* p = popen(command.c_str(), "r")) {
+  const std::string bounded = "timeout -k 2 " + std::to_string(timeoutSeconds) + " " + command;
+  if (FILE* p = popen(bounded.c_str(), "r")) {
     char buffer[256];
     while (std::fgets(buffer, sizeof buffer, p)) out += buffer;
     pclose(p);
@@ -29,6 +38,31 @@ std::string run(const std::string& command) {
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
   return out;
 }
+
+// The programs' XDG_CACHE_HOME: one folder for this run of the tests, made
+// at the first launch and removed at the end. Within a run the programs
+// share Mesa's shader cache, as one user's programs do; across runs
+// nothing carries over, so a test meets the cache a fresh machine has (cold,
+// then warmed by the tests before it) and never a user's, and writes
+// nothing under HOME.
+class CacheFolder : public ::testing::Environment {
+ public:
+  static const std::filesystem::path& path() {
+    static const std::filesystem::path dir = [] {
+      auto d = std::filesystem::temp_directory_path() / ("ps-gui-cache-" + std::to_string(::getpid()));
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+      std::filesystem::create_directories(d, ec);
+      return d;
+    }();
+    return dir;
+  }
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(path(), ec);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const cacheFolder = ::testing::AddGlobalTestEnvironment(new CacheFolder);
 
 }  // namespace
 
@@ -58,6 +92,8 @@ GuiSession::GuiSession(const std::filesystem::path& workDir, const std::vector<s
 }
 
 void GuiSession::launch(const std::vector<std::string>& args, const Environment& env) {
+  // Made before the fork, so that every program of the run finds it.
+  const std::string cacheFolder = CacheFolder::path().string();
   pid_ = fork();
   if (pid_ < 0) {
     // Not waited on below: waitpid(-1) would reap any child at all.
@@ -69,6 +105,7 @@ void GuiSession::launch(const std::vector<std::string>& args, const Environment&
     if (setenv("XDG_CONFIG_HOME", configDir().c_str(), 1) != 0) _exit(127);
     if (setenv("PS_UI_MAP", itemMapFile().c_str(), 1) != 0) _exit(127);
     if (setenv("PS_FONT", "builtin", 1) != 0) _exit(127);
+    if (setenv("XDG_CACHE_HOME", cacheFolder.c_str(), 1) != 0) _exit(127);
     for (const auto& [name, value] : env) {
       if (setenv(name.c_str(), value.c_str(), 1) != 0) _exit(127);
     }
@@ -106,11 +143,20 @@ void GuiSession::launch(const std::vector<std::string>& args, const Environment&
 }
 
 GuiSession::~GuiSession() {
-  if (pid_ > 0) {
-    kill(pid_, SIGTERM);
+  if (pid_ <= 0) return;
+  kill(pid_, SIGTERM);
+  // A program stuck in the driver may not end on SIGTERM; the next test
+  // must not wait on it for ever.
+  if (!waitForExit(std::chrono::seconds(10))) {
+    kill(pid_, SIGKILL);
     int status = 0;
     waitpid(pid_, &status, 0);
   }
+}
+
+bool GuiSession::running() {
+  if (pid_ <= 0) return false;
+  return !waitForExit(std::chrono::seconds(0));
 }
 
 void GuiSession::noteEnd(int status) {
@@ -132,10 +178,23 @@ std::string GuiSession::log() const {
   return text;
 }
 
-void GuiSession::xdotool(const std::string& args) { run("xdotool " + args + " 2>&1"); }
+void GuiSession::xdotool(const std::string& args, int timeoutSeconds) {
+  run("xdotool " + args + " 2>&1", timeoutSeconds);
+}
+
+// xdotool picks, for each event, XTEST if the window has the focus and a
+// synthetic event sent to the window otherwise (xdo.c, _xdo_send_key). A key
+// that takes the window away (Escape hides it at once during a long build)
+// loses the focus between its press and its release: the press went through
+// XTEST, the release went to the window, and the server held the key down,
+// repeating it into the next test's window, which quit at once (IdeIdle and
+// UniformsPanel after IdeReload's quit test, on CI). A release through XTEST
+// afterwards undoes that; the server drops a release of a key that is up.
+void GuiSession::releaseThroughXtest(const std::string& keys) { xdotool("keyup " + keys); }
 
 void GuiSession::key(const std::string& keysym) {
   xdotool("key --window " + window_ + " " + keysym);
+  releaseThroughXtest(keysym);
   // Give the event loop a moment to draw before the next synthetic event.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
 }
@@ -146,6 +205,7 @@ void GuiSession::chord(const std::string& modifier, const std::string& keysym) {
   xdotool("key --window " + window_ + " " + keysym);
   std::this_thread::sleep_for(std::chrono::milliseconds(600));
   xdotool("keyup --window " + window_ + " " + modifier);
+  releaseThroughXtest(modifier + " " + keysym);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
 }
 
@@ -153,12 +213,19 @@ void GuiSession::typeBurst(const std::vector<std::string>& parts, int delayMs) {
   // xdotool's type and key each take the rest of the command line, so every
   // part is a run of its own, straight after the one before.
   const std::string delay = " --delay " + std::to_string(delayMs) + " ";
+  std::string keys;  // the keys and chords, to release through XTEST
   for (const std::string& part : parts) {
-    if (!part.empty() && part.front() == '@')
-      xdotool("key --window " + window_ + delay + part.substr(1));
-    else
-      xdotool("type --window " + window_ + delay + "-- '" + part + "'");
+    // Long enough for every keystroke of the part at its delay.
+    const int timeout = 20 + int(part.size()) * delayMs / 1000;
+    if (!part.empty() && part.front() == '@') {
+      xdotool("key --window " + window_ + delay + part.substr(1), timeout);
+      keys += " " + part.substr(1);
+    } else {
+      xdotool("type --window " + window_ + delay + "-- '" + part + "'", timeout);
+    }
   }
+  // After the burst, which has no pause between its parts.
+  if (!keys.empty()) releaseThroughXtest(keys);
 }
 
 bool GuiSession::windowVisible() const {
@@ -279,7 +346,15 @@ void GuiSession::mouseDown(int button) { xdotool("mousedown " + std::to_string(b
 void GuiSession::mouseUp(int button) { xdotool("mouseup " + std::to_string(button)); }
 
 bool GuiSession::capture(const std::filesystem::path& png) {
-  const std::string cmd = "import -window " + window_ + " '" + png.string() + "' 2>/dev/null";
+  // A window whose program has ended is gone, and import would wait for a
+  // click instead; say why the capture fails where the test's output shows it.
+  if (!running()) {
+    if (std::exchange(toldEnd_, true)) return false;
+    std::fprintf(stderr, "[GuiSession: no capture, the program %s; its log:]\n%s\n",
+                 ended_.empty() ? "was never started" : ended_.c_str(), log().c_str());
+    return false;
+  }
+  const std::string cmd = "timeout -k 2 20 import -window " + window_ + " '" + png.string() + "' 2>/dev/null";
   return std::system(cmd.c_str()) == 0;
 }
 

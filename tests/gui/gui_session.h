@@ -27,7 +27,8 @@ class GuiSession {
   using Environment = std::vector<std::pair<std::string, std::string>>;
   // Starts the program in workDir with args and waits for its window. Its
   // XDG_CONFIG_HOME is workDir/config (configDir()), so a user's saved
-  // window layout never reaches a test, and what it saves stays there.
+  // window layout never reaches a test, and what it saves stays there; its
+  // XDG_CACHE_HOME is one folder for the whole run (gui_session.cpp).
   // PS_FONT=builtin, unless env says otherwise: most tests click by pixel
   // coordinates measured with ImGui's built-in 13-pixel font. env's
   // variables are set for the program on top of that.
@@ -57,6 +58,9 @@ class GuiSession {
   void typeBurst(const std::vector<std::string>& parts, int delayMs);
   // Waits for the program to end by itself; false if it is still running.
   bool waitForExit(std::chrono::seconds timeout);
+  // Whether the program is still running now (one that ended is noted, and
+  // log() then says how).
+  bool running();
   // Whether the program has a window on screen (mapped) now.
   bool windowVisible() const;
   // Presses button (1 left, 3 right) at from, moves to `to` in steps, releases.
@@ -78,7 +82,8 @@ class GuiSession {
                  std::chrono::seconds timeout = std::chrono::seconds(20));
   std::filesystem::path itemMapFile() const { return dir_ / "ui_map.txt"; }
 
-  // Grabs what the window shows right now (UI included) as PNG.
+  // Grabs what the window shows right now (UI included) as PNG; false, with
+  // the program's log on stderr, once the program has ended.
   bool capture(const std::filesystem::path& png);
 
   // Presses s and waits until screenshot.jpg appears; false on timeout.
@@ -86,13 +91,15 @@ class GuiSession {
 
  private:
   void launch(const std::vector<std::string>& args, const Environment& env);
-  void xdotool(const std::string& args);
+  void xdotool(const std::string& args, int timeoutSeconds = 20);
+  void releaseThroughXtest(const std::string& keys);
   void noteEnd(int status);
   std::filesystem::path dir_;
   std::filesystem::path log_;
   pid_t pid_ = -1;
   std::string window_;
   std::string ended_;  // how the program ended, once it has; see log()
+  bool toldEnd_ = false;  // capture() has printed the log of a program that ended
 };
 
 }  // namespace ps::test

@@ -1,17 +1,26 @@
 #pragma once
 // Fragment shaders that are slow on purpose, for the GUI tests of what the
 // window does about them (the build thread, the watchdog).
+#include <unistd.h>
+
+#include <chrono>
 #include <string>
 
 namespace ps::test {
 
 // Slow to compile: each line one more dependent step, each unique, so that
 // nothing folds away (1500 lines: about 6 s of compile and code generation
-// on llvmpipe here). seed makes it a text the driver's shader cache has not
-// seen, so a second run of a test is as slow as the first.
-inline std::string slowToCompile(int statements, long seed) {
-  std::string text = "#version 330 core\nout vec4 fragColor;\nvoid main() {\n    vec3 c = vec3(gl_FragCoord.xy * 0.001, " +
-                     std::to_string(seed % 1000) + ".0 / 1000.0);\n";
+// on llvmpipe here). Every call's text is new to the driver's shader cache
+// (a name made of this process, a count and the clock), so a second run of
+// a test, or a second test of the run, is as slow as the first. (It once
+// differed only by the clock's second modulo 1000, and a run here met a
+// cached copy.)
+inline std::string slowToCompile(int statements) {
+  static int made = 0;
+  const std::string unique = std::to_string(::getpid()) + "_" + std::to_string(++made) + "_" +
+                             std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+  std::string text = "#version 330 core\nout vec4 fragColor;\nvoid main() {\n    float unique_" + unique +
+                     " = 0.001;\n    vec3 c = vec3(gl_FragCoord.xy * unique_" + unique + ", 0.5);\n";
   for (int i = 0; i < statements; ++i)
     text += "    c = sin(c * " + std::to_string(1.0 + i * 1e-4) + " + vec3(" + std::to_string(i % 7 * 0.01) + ", " +
             std::to_string(i % 5 * 0.01) + ", " + std::to_string(i % 3 * 0.01) + ")).zxy;\n";

@@ -56,13 +56,19 @@ TEST(IdeIdle, NoInputAndNothingAnimatingUsesNoCpu) {
     // One frame of the IDE on llvmpipe costs tens of milliseconds (several
     // ticks); a second without frames costs at most a tick of bookkeeping.
     EXPECT_LE(used, 2) << "the idle window used " << used * 10 << " ms of CPU in every second watched";
+    // A program that has ended uses no CPU either (and /proc has no ticks
+    // for it): that is a failure of its own, with the log to say why.
+    ASSERT_TRUE(app.running()) << "the program ended while it should idle; log:\n" << app.log();
 
     // And the measurement can see frames: moving the mouse over the window
     // makes it draw, which costs CPU.
     const long busyBefore = cpuTicks(app.pid());
     for (int i = 0; i < 10; ++i) app.moveMouse(200 + 20 * i, 200);
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    EXPECT_GT(cpuTicks(app.pid()) - busyBefore, 2) << "mouse motion drew no frames, so the idle check proves nothing";
+    EXPECT_GT(cpuTicks(app.pid()) - busyBefore, 2)
+        << "mouse motion drew no frames, so the idle check proves nothing; the program "
+        << (app.running() ? "runs" : "has ended") << "; log:\n"
+        << app.log();
   }
   std::error_code ec;
   fs::remove_all(dir, ec);

@@ -11,7 +11,6 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -145,8 +144,8 @@ TEST_F(IdeReload, OutsideEditShowsWithinOneSecondAndBrokenEditShowsBanner) {
 
 // The item map's "thread=1" says the last build's compile+link was the build
 // thread's (ReloadRecord::buildThreadMs); the picture says the window drew
-// the result. The shader cache is on here (HOME is set), which the build
-// thread needs.
+// the result. The shader cache is on here (GuiSession gives the
+// program an XDG_CACHE_HOME), which the build thread needs.
 TEST_F(IdeReload, AnEditIsBuiltOnTheBuildThreadUnlessItIsOff) {
   const fs::path src(PS_SOURCE_DIR);
   for (const bool on : {true, false}) {
@@ -181,8 +180,7 @@ TEST_F(IdeReload, QuittingDuringALongBuildTakesTheWindowAwayAtOnce) {
   ASSERT_TRUE(ps::test::waitFor([&] { return app.state("shaders").value_or("").starts_with("builds=1 ok=1"); },
                                 std::chrono::seconds(60)))
       << app.log();
-  const long seed = long(::getpid()) * 1000 + long(std::time(nullptr) % 1000);
-  writeFile(dir_ / "solid.frag", ps::test::slowToCompile(1500, seed));
+  writeFile(dir_ / "solid.frag", ps::test::slowToCompile(1500));
   ASSERT_TRUE(ps::test::waitFor(
       [&] { return app.state("shaders").value_or("").find("building=1") != std::string::npos; },
       std::chrono::seconds(30)))
@@ -201,6 +199,15 @@ TEST_F(IdeReload, QuittingDuringALongBuildTakesTheWindowAwayAtOnce) {
   ASSERT_TRUE(app.waitForExit(std::chrono::seconds(120))) << app.log();
   EXPECT_NE(app.log().find("waiting for the shader build in progress to end"), std::string::npos) << app.log();
   EXPECT_NE(app.log().find("exit code 0"), std::string::npos) << app.log();
+
+  // The Escape that took the window away within its own keystroke must not be
+  // left held down in the X server (GuiSession::releaseThroughXtest): its
+  // repeats would quit the next program as soon as it has the focus.
+  fs::create_directories(dir_ / "next");
+  GuiSession next(dir_ / "next", {});
+  ASSERT_TRUE(next.hasWindow()) << next.log();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  EXPECT_TRUE(next.running()) << "the next program ended by itself; log:\n" << next.log();
 }
 
 }  // namespace

@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -203,7 +202,7 @@ TEST_F(SceneWindow, OpeningASceneDuringALongBuildSaysWhyItWaits) {
   ASSERT_TRUE(waitFor([&] { return app.state("shaders").value_or("").starts_with("builds=1 ok=1"); },
                       std::chrono::seconds(60)))
       << app.log();
-  writeFile(dir_ / "shaders/phong.frag", ps::test::slowToCompile(1500, long(::getpid()) * 1000 + std::time(nullptr) % 1000));
+  writeFile(dir_ / "shaders/phong.frag", ps::test::slowToCompile(1500));
   ASSERT_TRUE(waitFor([&] { return app.state("shaders").value_or("").find("building=1") != std::string::npos; },
                       std::chrono::seconds(30)))
       << app.state("shaders").value_or("") << "\n" << app.log();
