@@ -1,8 +1,12 @@
 #include "bench/bench_frames.h"
 
+#include <array>
 #include <fstream>
 #include <iostream>
 #include <optional>
+
+#include <GL/glew.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "bench/frames_floor.h"
 #include "bench/frames_measure.h"
@@ -121,6 +125,39 @@ Result<std::vector<SceneResult>> measureDraw(const FrameDraw& draw, const std::v
   return results;
 }
 
+// Three copies of the draw's object side by side, drawn as a frame that is
+// not timed and as one the watchdog times object by object, which
+// finishes the GPU's work after each (ui/scene_view.cpp): the timed frames
+// of a scene file pay those syncs.
+Result<ObjectsResult> measureObjects(const FrameDraw& draw, const FrameVariant& v, const FrameTimer& timer,
+                                     const FrameCount& frames) {
+  auto scene = loadFrameDraw(draw);
+  if (!scene) return fail(scene.error());
+  auto target = render::RenderTarget::create(v.width, v.height, v.samples);
+  if (!target) return fail(target.error());
+  const render::OrbitCamera camera;
+  render::SceneParams params = render::defaultSceneParams();
+  params.time = 1.0f;
+  const render::UniformHook hook = [&scene](const gl::Program& p) { scene->shaders().uniforms().apply(p); };
+  const gl::Program& program = scene->shaders().program();
+  const render::GpuMesh& mesh = scene->mesh(draw.mesh);
+  const auto beside = [](float x) { return glm::translate(glm::mat4(1.0f), glm::vec3(x, 0.0f, 0.0f)); };
+  const std::array<render::ObjectDraw, 2> more{
+      render::ObjectDraw{program, mesh, scene->textures(), beside(-1.5f), 0, hook},
+      render::ObjectDraw{program, mesh, scene->textures(), beside(1.5f), 0, hook}};
+  render::FrameInputs together{program, mesh, camera, params, scene->textures()};
+  together.more = more;
+  render::FrameInputs oneByOne = together;
+  oneByOne.afterObject = [](std::size_t) { glFinish(); };
+  SceneResult times;
+  summarise(interleave(
+                timer, [&] { render::drawFrame(together, *target, hook); },
+                [&] { render::drawFrame(oneByOne, *target, hook); }, frames),
+            times);
+  return ObjectsResult{sceneName(draw, v), times.frames, times.oursMs, times.floorMs, times.oursWallMs,
+                       times.floorWallMs};
+}
+
 std::optional<Exit> report(const cli::BenchFramesOptions& options, const FramesRun& run) {
   std::cout << framesTable(run) << "\n" << framesJson(run);
   if (!options.json.empty()) {
@@ -168,6 +205,14 @@ int runBenchFrames(const cli::BenchFramesOptions& options, const IdeMeasure& mea
       return cli::kExitInput;
     }
     run.scenes.insert(run.scenes.end(), results->begin(), results->end());
+  }
+  if (options.scene.empty()) {
+    auto objects = measureObjects(frameDraws(options.quick).front(), variants.front(), timer, frames);
+    if (!objects) {
+      std::cerr << kMe << "three objects: " << objects.error() << "\n";
+      return cli::kExitInput;
+    }
+    run.objects.push_back(std::move(*objects));
   }
   if (!measureIde) {
     run.ideNote = "this binary was built without the IDE";

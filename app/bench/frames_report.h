@@ -7,7 +7,9 @@
 // ("ide" is null where the IDE was not drawn), and one key more:
 // "ide_viewports", what "ide" was measured on (the window, the Viewport's
 // picture and its quality: the renderer's default) and the other quality,
-// where that was measured too, each with the same three figures.
+// where that was measured too, each with the same three figures; and
+// "objects_one_by_one", what the watchdog's timing of a scene's objects one
+// by one costs a frame (null where it was not measured).
 #include <string>
 #include <vector>
 
@@ -45,6 +47,16 @@ struct IdeResult {
   int panelsDrawLists = 0, panelsDrawCommands = 0, panelsVertices = 0, panelsIndices = 0;
 };
 
+// A scene of three objects drawn as an untimed frame is, and as a frame the
+// watchdog times object by object (the GPU's work finished after each,
+// render::FrameInputs::afterObject): what those syncs cost.
+struct ObjectsResult {
+  std::string name;  // the scene of one object the three are copies of
+  int frames = 0;    // timed frames of each
+  // Medians by the run's clock and of the wall to glFinish.
+  double togetherMs = 0, oneByOneMs = 0, togetherWallMs = 0, oneByOneWallMs = 0;
+};
+
 struct FramesRun {
   std::string renderer, version, vendor, platform;
   std::string clock;  // clockName()
@@ -53,6 +65,7 @@ struct FramesRun {
   std::vector<SceneResult> scenes;
   std::vector<IdeResult> ide;  // empty: not measured; first: the renderer's default viewport
   std::string ideNote;         // why there is no IDE figure
+  std::vector<ObjectsResult> objects;  // empty: not measured (--scene)
 };
 
 std::string framesTable(const FramesRun& run);

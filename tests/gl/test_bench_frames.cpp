@@ -30,7 +30,15 @@ std::set<std::string> keys(const nlohmann::json& object) {
 
 void expectQuickReport(const nlohmann::json& report) {
   ASSERT_TRUE(report.is_object()) << report.dump();
-  EXPECT_EQ(keys(report), (std::set<std::string>{"gl", "scenes", "ide", "ide_viewports"}));
+  EXPECT_EQ(keys(report), (std::set<std::string>{"gl", "scenes", "ide", "ide_viewports", "objects_one_by_one"}));
+  // The watchdog's syncs: three objects of the first scene, timed both ways.
+  const auto& objects = report.at("objects_one_by_one");
+  ASSERT_TRUE(objects.is_object()) << report.dump();
+  EXPECT_EQ(objects.at("name").get<std::string>(), "plane256-phong-64x36-msaa4");
+  EXPECT_GT(objects.at("together_ms").get<double>(), 0.0) << objects.dump();
+  EXPECT_GT(objects.at("one_by_one_ms").get<double>(), 0.0) << objects.dump();
+  EXPECT_DOUBLE_EQ(objects.at("ratio").get<double>(),
+                   objects.at("one_by_one_ms").get<double>() / objects.at("together_ms").get<double>());
   EXPECT_EQ(keys(report.at("gl")), (std::set<std::string>{"renderer", "version"}));
   EXPECT_FALSE(report.at("gl").at("renderer").get<std::string>().empty());
   // Both binaries carry the IDE, so both measure it: --quick, the
@@ -129,6 +137,7 @@ TEST(BenchFrames, SceneChoosesTheScenesOrTheIdeAlone) {
   ASSERT_TRUE(plasma.is_object());
   EXPECT_EQ(plasma.at("scenes").size(), 2u) << plasma.dump();
   EXPECT_TRUE(plasma.at("ide").is_null()) << plasma.dump();
+  EXPECT_TRUE(plasma.at("objects_one_by_one").is_null()) << plasma.dump();
   const auto ide = runScene("ide");
   ASSERT_TRUE(ide.is_object());
   EXPECT_TRUE(ide.at("scenes").empty()) << ide.dump();
