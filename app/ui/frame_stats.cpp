@@ -1,19 +1,23 @@
 #include "ui/frame_stats.h"
 
+#include <algorithm>
+#include <vector>
+
 namespace ps::ui {
 
 void FrameStats::frameDone(std::chrono::steady_clock::time_point start, std::chrono::steady_clock::time_point end) {
-  // Exponential smoothing over roughly ten frames.
-  constexpr double kBlend = 0.1;
-  const double ms = std::chrono::duration<double, std::milli>(end - start).count();
-  frameMs_ = frameMs_ == 0.0 ? ms : frameMs_ + kBlend * (ms - frameMs_);
-  if (lastEnd_ != std::chrono::steady_clock::time_point{}) {
-    // The app sleeps when nothing changes, so fps counts frames actually
-    // drawn; an idle window rightly shows a low number.
-    const double interval = std::chrono::duration<double>(end - lastEnd_).count();
-    if (interval > 0.0) fps_ = fps_ == 0.0 ? 1.0 / interval : fps_ + kBlend * (1.0 / interval - fps_);
-  }
-  lastEnd_ = end;
+  costs_.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+  if (costs_.size() > kCostFrames) costs_.pop_front();
+  ends_.push_back(end);
+  while (end - ends_.front() >= std::chrono::seconds(1)) ends_.pop_front();
+}
+
+double FrameStats::frameMs() const {
+  if (costs_.empty()) return 0.0;
+  std::vector<double> sorted(costs_.begin(), costs_.end());
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  return n % 2 == 1 ? sorted[n / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2.0;
 }
 
 }  // namespace ps::ui

@@ -19,7 +19,9 @@ void drawStatusBar(const FrameStats& stats, const SceneStatus& scene, const live
   // are saved, as those of every docked window must be, to stay docked.
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar;
   if (ImGui::Begin(panel::kStatus, nullptr, flags)) {
-    ImGui::Text("%5.1f fps  %6.2f ms/frame", stats.fps(), stats.frameMs());
+    // Frames drawn in the last second (the window draws only on a change)
+    // and what the recent ones cost (ui/frame_stats.h).
+    ImGui::Text("%3.0f fps  %6.1f ms/frame", stats.fps(), stats.frameMs());
     ImGui::SameLine(0.0f, 24.0f);
     ImGui::Text("scene frames: %llu", static_cast<unsigned long long>(scene.framesDrawn));
     if (scene.lastFullMs) {
