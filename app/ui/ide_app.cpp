@@ -393,6 +393,7 @@ void IdeApp::writeItemMap() {
     if (i != selected_ && !row.builds) add("object", "'" + row.name + "' failed to build");
     if (i != selected_ && row.builds && row.dropped) add("object", "'" + row.name + "' was too slow for the watchdog");
   }
+  if (!ws_.exportNote.empty()) add("export", ws_.exportNote);
   itemMap_->state("log messages", messages);
   itemMap_->state("banner", bannerText());
   itemMap_->state("textures",
@@ -701,6 +702,8 @@ void IdeApp::handleExport(ExportAction action) {
         exportPanel_.sequence = {};
       else
         exportPanel_.sequence = {started.error(), true};
+      ws_.exportNote = exportPanel_.sequence.text;
+      ws_.exportFailed = exportPanel_.sequence.failed;
       break;
     case ExportAction::CancelSequence: sequence_.cancel(); break;
   }
@@ -720,6 +723,8 @@ void IdeApp::runPendingExport() {
   }
   (exportPanel_.still.failed ? std::cerr : std::cout) << "ProgrammableShading: export: " << exportPanel_.still.text
                                                       << std::endl;
+  ws_.exportNote = exportPanel_.still.text;
+  ws_.exportFailed = exportPanel_.still.failed;
   framesPending_ = std::max(framesPending_, 2);  // show the outcome
 }
 
@@ -731,6 +736,8 @@ void IdeApp::stepSequence() {
   if (auto done = sequence_.step(std::chrono::milliseconds(30))) {
     exportPanel_.sequence = *done;
     (done->failed ? std::cerr : std::cout) << "ProgrammableShading: sequence: " << done->text << std::endl;
+    ws_.exportNote = done->text;
+    ws_.exportFailed = done->failed;
   }
 }
 

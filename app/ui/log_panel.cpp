@@ -49,7 +49,7 @@ void drawDiagnostics(Workspace& ws) {
   for (std::size_t i = 0; i < ws.objects.size(); ++i)
     if ((!ws.objects[i].builds || ws.objects[i].dropped) && i != ws.selectedObject) brokenOthers.push_back(i);
   if (diagnostics.empty() && ws.imageErrors.empty() && ws.meshMessages.empty() && textureErrors.empty() &&
-      ws.warnings.empty() && brokenOthers.empty()) {
+      ws.warnings.empty() && brokenOthers.empty() && ws.exportNote.empty()) {
     ImGui::TextDisabled("No messages: the last build was clean.");
     return;
   }
@@ -131,6 +131,13 @@ void drawDiagnostics(Workspace& ws) {
     ImGui::TextColored(severityColour(ws.meshFailed ? live::Severity::Error : live::Severity::Warning), "mesh");
     ImGui::TableSetColumnIndex(4);
     ImGui::TextWrapped("%s", m.c_str());
+  }
+  if (!ws.exportNote.empty()) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextColored(severityColour(ws.exportFailed ? live::Severity::Error : live::Severity::Note), "export");
+    ImGui::TableSetColumnIndex(4);
+    ImGui::TextWrapped("%s", ws.exportNote.c_str());
   }
   ImGui::EndTable();
 }

@@ -72,6 +72,12 @@ struct Workspace {
   // warning); shown in the Log until it next loads.
   std::vector<std::string> meshMessages;
   bool meshFailed = false;  // meshMessages says why it did not load, not what it lacks
+  // The latest export's outcome (a still's or a sequence's), also under the
+  // Export button; the Log shows it too, because at the default window size
+  // that line is below the Uniforms panel's fold and a click on Export
+  // seemed to do nothing.
+  std::string exportNote;
+  bool exportFailed = false;
   std::string watcherMode;
   std::array<PathField, 2> stageFields;  // the Shaders panel's vertex and fragment paths
   PathField presetField;                 // the Uniforms panel's preset file

@@ -213,6 +213,15 @@ TEST_F(ExportPanel, ExportsTheSceneAtTwiceTheViewportWithoutOverwriting) {
   // The defaults: the viewport's size, 1x, scene only, no overwriting.
   click(app, l.exportButtonX(), l.rowY(layout::kRowExport));
   ASSERT_TRUE(waitForFile(dir_ / "export.png")) << "Export wrote nothing; program log:\n" << app.log();
+  // The outcome shows in the Log as well: at 1024x768 its line under the
+  // Export button is below the panel's fold.
+  EXPECT_TRUE(waitFor(
+      [&] {
+        const std::string log = app.state("log messages").value_or("");
+        return log.find("export: wrote ") != std::string::npos && log.find("export.png") != std::string::npos;
+      },
+      std::chrono::seconds(10)))
+      << "the Log does not say what the export wrote: " << app.state("log messages").value_or("");
   auto single = ps::io::loadImage(dir_ / "export.png");
   ASSERT_TRUE(single) << single.error();
   EXPECT_NEAR(single->width, l.viewportWidth(), 2) << "not the viewport's width";
