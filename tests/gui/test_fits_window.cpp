@@ -8,7 +8,7 @@
 //
 // With PS_SCREENSHOT_DIR set, the captures are also copied there (README's
 // images/ide_800x600.png and images/ide_scale2x.png):
-//   PS_SCREENSHOT_DIR=images xvfb-run -a -s '-screen 0 1920x1200x24' build/tests/gui/gui_tests --gtest_filter='Fits*'
+//   PS_SCREENSHOT_DIR=images xvfb-run -a -s '-screen 0 1920x1200x24' build/tests/gui/gui_tests --gtest_filter='*FitsWindow*'
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
