@@ -15,6 +15,7 @@
 #include "render/window_frame.h"
 #include "ui/editor_panel.h"
 #include "ui/log_panel.h"
+#include "ui/log_rows.h"
 #include "ui/main_menu.h"
 #include "ui/menu_dispatch.h"
 #include "ui/shaders_panel.h"
@@ -380,20 +381,11 @@ void IdeApp::writeItemMap() {
   // The Log's rows that are not the build's diagnostics, as the panel
   // lists them, on one line: what the hostile-input tests read.
   std::string messages;
-  const auto add = [&messages](const char* kind, std::string text) {
+  for (const LogRow& row : otherLogRows(ws_)) {
+    std::string text = row.text;
     std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\t'; }, ' ');
-    messages += (messages.empty() ? "" : " | ") + std::string(kind) + ": " + text;
-  };
-  for (const auto& e : ws_.imageErrors) add("image", e);
-  for (const auto& e : shown.userTextureErrors()) add("texture", e);
-  for (const auto& w : ws_.warnings) add("warning", w);
-  for (const auto& m : ws_.meshMessages) add("mesh", m);
-  for (std::size_t i = 0; i < ws_.objects.size(); ++i) {
-    const auto& row = ws_.objects[i];
-    if (i != selected_ && !row.builds) add("object", "'" + row.name + "' failed to build");
-    if (i != selected_ && row.builds && row.dropped) add("object", "'" + row.name + "' was too slow for the watchdog");
+    messages += (messages.empty() ? "" : " | ") + std::string(row.kind) + ": " + text;
   }
-  if (!ws_.exportNote.empty()) add("export", ws_.exportNote);
   itemMap_->state("log messages", messages);
   itemMap_->state("banner", bannerText());
   itemMap_->state("textures",

@@ -8,6 +8,7 @@
 #include <imgui_stdlib.h>
 
 #include "ui/dock_layout.h"
+#include "ui/log_rows.h"
 
 namespace ps::ui {
 
@@ -42,14 +43,8 @@ std::string counts(const std::vector<live::Diagnostic>& diagnostics) {
 
 void drawDiagnostics(Workspace& ws) {
   const auto& diagnostics = ws.scene->shaders().lastOutcome().diagnostics;
-  const std::vector<std::string> textureErrors = ws.scene->userTextureErrors();
-  // A scene's other objects that do not build: the table shows the
-  // selected object's build, and these say where else to look.
-  std::vector<std::size_t> brokenOthers;
-  for (std::size_t i = 0; i < ws.objects.size(); ++i)
-    if ((!ws.objects[i].builds || ws.objects[i].dropped) && i != ws.selectedObject) brokenOthers.push_back(i);
-  if (diagnostics.empty() && ws.imageErrors.empty() && ws.meshMessages.empty() && textureErrors.empty() &&
-      ws.warnings.empty() && brokenOthers.empty() && ws.exportNote.empty()) {
+  const std::vector<LogRow> others = otherLogRows(ws);
+  if (diagnostics.empty() && others.empty()) {
     ImGui::TextDisabled("No messages: the last build was clean.");
     return;
   }
@@ -91,53 +86,19 @@ void drawDiagnostics(Workspace& ws) {
     ImGui::TableSetColumnIndex(4);
     ImGui::TextDisabled("... and %zu more (the driver's raw text has them all)", diagnostics.size() - shown);
   }
-  for (const std::size_t i : brokenOthers) {
+  for (std::size_t i = 0; i < others.size(); ++i) {
+    const LogRow& row = others[i];
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::PushID(int(kMaxRows + i));
-    if (ImGui::Selectable("##object", false, ImGuiSelectableFlags_SpanAllColumns)) ws.selectObject = i;
-    ImGui::SameLine();
-    ImGui::TextColored(severityColour(live::Severity::Error), "object");
+    if (row.object) {
+      ImGui::PushID(int(kMaxRows + i));
+      if (ImGui::Selectable("##object", false, ImGuiSelectableFlags_SpanAllColumns)) ws.selectObject = *row.object;
+      ImGui::PopID();
+      ImGui::SameLine();
+    }
+    ImGui::TextColored(severityColour(row.severity), "%s", row.kind);
     ImGui::TableSetColumnIndex(4);
-    if (!ws.objects[i].builds)
-      ImGui::TextWrapped("'%s' failed to build; click here to select it and see its messages", ws.objects[i].name.c_str());
-    else
-      ImGui::TextWrapped("'%s' was too slow for the watchdog: the fallback draws it until it builds again; click here "
-                         "to select it", ws.objects[i].name.c_str());
-    ImGui::PopID();
-  }
-  for (const auto& e : ws.imageErrors) {
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextColored(severityColour(live::Severity::Error), "image");
-    ImGui::TableSetColumnIndex(4);
-    ImGui::TextWrapped("%s", e.c_str());
-  }
-  // A texture slot's image that does not load: the shader reads its last
-  // good image (or black) meanwhile, so it is a warning.
-  const auto warningRow = [](const char* what, const std::string& text) {
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextColored(severityColour(live::Severity::Warning), "%s", what);
-    ImGui::TableSetColumnIndex(4);
-    ImGui::TextWrapped("%s", text.c_str());
-  };
-  for (const auto& e : textureErrors) warningRow("texture", e);
-  for (const auto& w : ws.warnings) warningRow("warning", w);
-  // The OBJ file's: an error (it did not load) or a warning (what it lacks).
-  for (const auto& m : ws.meshMessages) {
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextColored(severityColour(ws.meshFailed ? live::Severity::Error : live::Severity::Warning), "mesh");
-    ImGui::TableSetColumnIndex(4);
-    ImGui::TextWrapped("%s", m.c_str());
-  }
-  if (!ws.exportNote.empty()) {
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextColored(severityColour(ws.exportFailed ? live::Severity::Error : live::Severity::Note), "export");
-    ImGui::TableSetColumnIndex(4);
-    ImGui::TextWrapped("%s", ws.exportNote.c_str());
+    ImGui::TextWrapped("%s", row.text.c_str());
   }
   ImGui::EndTable();
 }
