@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -122,10 +123,19 @@ TEST(AtomicWrite, AReaderNeverSeesHalfAFile) {
       ++reads;
     }
   });
-  for (int i = 0; i < 40; ++i) ASSERT_TRUE(writeFileAtomically(file, i % 2 ? a : b).ok());
+  // The reads must overlap the writes: on a loaded machine 40 writes can end
+  // before the reader's thread first runs (a CI run here saw no read at
+  // all), so the writes start after its first read and go on until it has
+  // read 20 times more, or 5 s have passed.
+  while (reads.load() == 0) std::this_thread::yield();
+  const int readsBefore = reads.load();
+  const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  for (int i = 0; i < 40 || (reads.load() < readsBefore + 20 && std::chrono::steady_clock::now() < giveUp); ++i)
+    ASSERT_TRUE(writeFileAtomically(file, i % 2 ? a : b).ok());
+  const int readsDuring = reads.load() - readsBefore;
   done = true;
   reader.join();
-  EXPECT_GT(reads.load(), 0);
+  EXPECT_GT(readsDuring, 0) << "no read overlapped the writes, so the check proves nothing";
   EXPECT_EQ(torn.load(), 0) << "a reader saw a file that was neither the old nor the new text";
 }
 
