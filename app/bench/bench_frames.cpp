@@ -212,7 +212,7 @@ int runBenchFrames(const cli::BenchFramesOptions& options, const IdeMeasure& mea
       std::cerr << kMe << "three objects: " << objects.error() << "\n";
       return cli::kExitInput;
     }
-    run.objects.push_back(std::move(*objects));
+    run.objects = std::move(*objects);
   }
   if (!measureIde) {
     run.ideNote = "this binary was built without the IDE";

@@ -42,11 +42,11 @@ std::string framesTable(const FramesRun& run) {
     out << " " << fixed(s.oursCpuMs, 3) << " | " << fixed(s.floorCpuMs, 3) << " | "
         << fixed(s.oursCpuMs / s.floorCpuMs, 3) << " | " << fixed(s.maxDifference, 4) << " |\n";
   }
-  for (const ObjectsResult& o : run.objects)
-    out << "\nThree objects of " << o.name << ", the watchdog's timing one by one against none (" << o.frames
-        << " frames each): " << fixed(o.oneByOneMs, 3) << " against " << fixed(o.togetherMs, 3) << " ms, ratio "
-        << fixed(o.oneByOneMs / o.togetherMs, 3) << " (wall " << fixed(o.oneByOneWallMs, 3) << " against "
-        << fixed(o.togetherWallMs, 3) << " ms, ratio " << fixed(o.oneByOneWallMs / o.togetherWallMs, 3) << ")\n";
+  if (const auto& o = run.objects)
+    out << "\nThree objects of " << o->name << ", the watchdog's timing one by one against none (" << o->frames
+        << " frames each): " << fixed(o->oneByOneMs, 3) << " against " << fixed(o->togetherMs, 3) << " ms, ratio "
+        << fixed(o->oneByOneMs / o->togetherMs, 3) << " (wall " << fixed(o->oneByOneWallMs, 3) << " against "
+        << fixed(o->togetherWallMs, 3) << " ms, ratio " << fixed(o->oneByOneWallMs / o->togetherWallMs, 3) << ")\n";
   if (run.ide.empty()) {
     out << "\nIDE overhead: not measured (" << run.ideNote << ")\n";
     return out.str();
@@ -130,15 +130,15 @@ std::string framesJson(const FramesRun& run) {
   j["ide_viewports"] = nlohmann::ordered_json::array();
   for (const IdeResult& i : run.ide) j["ide_viewports"].push_back(ideJson(i));
   j["objects_one_by_one"] = nullptr;
-  for (const ObjectsResult& o : run.objects)
-    j["objects_one_by_one"] = {{"name", o.name},
-                               {"frames", o.frames},
-                               {"together_ms", o.togetherMs},
-                               {"one_by_one_ms", o.oneByOneMs},
-                               {"ratio", o.oneByOneMs / o.togetherMs},
-                               {"together_wall_ms", o.togetherWallMs},
-                               {"one_by_one_wall_ms", o.oneByOneWallMs},
-                               {"wall_ratio", o.oneByOneWallMs / o.togetherWallMs}};
+  if (const auto& o = run.objects)
+    j["objects_one_by_one"] = {{"name", o->name},
+                               {"frames", o->frames},
+                               {"together_ms", o->togetherMs},
+                               {"one_by_one_ms", o->oneByOneMs},
+                               {"ratio", o->oneByOneMs / o->togetherMs},
+                               {"together_wall_ms", o->togetherWallMs},
+                               {"one_by_one_wall_ms", o->oneByOneWallMs},
+                               {"wall_ratio", o->oneByOneWallMs / o->togetherWallMs}};
   return j.dump(1) + "\n";
 }
 

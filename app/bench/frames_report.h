@@ -10,6 +10,7 @@
 // where that was measured too, each with the same three figures; and
 // "objects_one_by_one", what the watchdog's timing of a scene's objects one
 // by one costs a frame (null where it was not measured).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,7 +66,7 @@ struct FramesRun {
   std::vector<SceneResult> scenes;
   std::vector<IdeResult> ide;  // empty: not measured; first: the renderer's default viewport
   std::string ideNote;         // why there is no IDE figure
-  std::vector<ObjectsResult> objects;  // empty: not measured (--scene)
+  std::optional<ObjectsResult> objects;  // not measured with --scene
 };
 
 std::string framesTable(const FramesRun& run);

@@ -694,8 +694,7 @@ void IdeApp::handleExport(ExportAction action) {
         exportPanel_.sequence = {};
       else
         exportPanel_.sequence = {started.error(), true};
-      ws_.exportNote = exportPanel_.sequence.text;
-      ws_.exportFailed = exportPanel_.sequence.failed;
+      reportExport("sequence", exportPanel_.sequence);
       break;
     case ExportAction::CancelSequence: sequence_.cancel(); break;
   }
@@ -713,11 +712,15 @@ void IdeApp::runPendingExport() {
   } else {
     exportPanel_.still = exportSceneStill(exportScene(), settings, {viewportWidth_, viewportHeight_});
   }
-  (exportPanel_.still.failed ? std::cerr : std::cout) << "ProgrammableShading: export: " << exportPanel_.still.text
-                                                      << std::endl;
-  ws_.exportNote = exportPanel_.still.text;
-  ws_.exportFailed = exportPanel_.still.failed;
+  reportExport("export", exportPanel_.still);
   framesPending_ = std::max(framesPending_, 2);  // show the outcome
+}
+
+void IdeApp::reportExport(const char* what, const ExportOutcome& outcome) {
+  ws_.exportNote = outcome.text;
+  ws_.exportFailed = outcome.failed;
+  if (!outcome.text.empty())
+    (outcome.failed ? std::cerr : std::cout) << "ProgrammableShading: " << what << ": " << outcome.text << std::endl;
 }
 
 void IdeApp::stepSequence() {
@@ -727,9 +730,7 @@ void IdeApp::stepSequence() {
   framesPending_ = std::max(framesPending_, 2);
   if (auto done = sequence_.step(std::chrono::milliseconds(30))) {
     exportPanel_.sequence = *done;
-    (done->failed ? std::cerr : std::cout) << "ProgrammableShading: sequence: " << done->text << std::endl;
-    ws_.exportNote = done->text;
-    ws_.exportFailed = done->failed;
+    reportExport("sequence", exportPanel_.sequence);
   }
 }
 

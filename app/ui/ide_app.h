@@ -180,6 +180,8 @@ class IdeApp final : public platform::InputHandler {
   void handleExport(ExportAction action);
   void stepSequence();
   void runPendingExport();
+  // An export's outcome to the terminal and to the Log (Workspace::exportNote).
+  void reportExport(const char* what, const ExportOutcome& outcome);
   // True while an image the program samples is being read (its placeholder draws).
   bool texturesLoading() const;
   void finishTextures();
