@@ -46,10 +46,6 @@ struct Tiff {
 
 }  // namespace
 
-bool isExifTextName(const std::string& name) {
-  return std::any_of(std::begin(kTags), std::end(kTags), [&](const auto& t) { return name == t.second; });
-}
-
 std::string exifSegment(const Metadata& metadata) {
   std::vector<std::pair<std::uint16_t, const std::string*>> entries;
   for (const auto& [tag, name] : kTags)

@@ -12,9 +12,6 @@
 
 namespace ps::io::detail {
 
-// True for the names exifSegment can hold.
-bool isExifTextName(const std::string& name);
-
 // The APP1 payload: "Exif\0\0", then a little-endian TIFF structure with one
 // IFD of ASCII tags, sorted by tag as TIFF asks. Names it cannot hold are left
 // out (metadata_packing.h never sends any).

@@ -100,16 +100,6 @@ std::vector<render::ObjectDraw> SceneObjects::drawsAfterFirst(float time, std::o
   return out;
 }
 
-std::vector<std::string> SceneObjects::buildFailures() const {
-  std::vector<std::string> out;
-  for (const auto& object : objects_) {
-    const ShaderSession& shaders = object->session.shaders();
-    if (shaders.history().empty() || !shaders.history().back().ok)
-      out.push_back(object->where + ": the shaders do not build:\n" + shaders.lastOutcome().report());
-  }
-  return out;
-}
-
 namespace {
 
 // The table's values as preset JSON, less each light uniform whose value is

@@ -71,9 +71,6 @@ class SceneObjects {
   // refer to the sessions: they must not outlive them.
   std::vector<render::ObjectDraw> drawsAfterFirst(float time, std::optional<int> frame = std::nullopt) const;
 
-  // The objects whose latest build failed, one line each with its report.
-  std::vector<std::string> buildFailures() const;
-
   // The scene as it is now, for writing back (scene::sceneFileJson): the
   // file's scene with `camera`, and each object's shader files, mesh, images
   // and uniform values as its session has them. A light uniform that still

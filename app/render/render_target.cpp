@@ -75,11 +75,4 @@ Image RenderTarget::readPixels() const {
   return image;
 }
 
-void RenderTarget::presentToDefaultFramebuffer(int width, int height) const {
-  resolvedFbo_.bind(GL_READ_FRAMEBUFFER);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
 }  // namespace ps::render

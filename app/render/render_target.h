@@ -34,8 +34,6 @@ class RenderTarget {
   void resolveRows(int first, int end) const;
   // RGBA floats, top row first (image order, not GL's).
   Image readPixels() const;
-  // Copies the resolved image to the window's framebuffer (0), scaled to fit.
-  void presentToDefaultFramebuffer(int width, int height) const;
   const gl::Texture2D& colorTexture() const { return resolved_; }
 
  private:
