@@ -34,6 +34,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # Wavefront OBJ meshes (--mesh FILE.obj): Debian's libtinyobjloader-dev.
 find_package(tinyobjloader REQUIRED)
+# The IDE's fonts come from Debian's font packages; fontconfig finds them
+# where the packages' paths do not (ui/font_files.h).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 
 option(PS_BUILD_TESTS "Build the test suite" ON)
 # Sanitizers for everything built, ours and vendored: a memory error or
@@ -109,7 +113,3 @@ endif()
 # ../assets/meshes, so the installed folder keeps the same layout.
 install(DIRECTORY shaders images scenes DESTINATION ${PS_INSTALL_DATADIR})
 install(DIRECTORY assets/meshes DESTINATION ${PS_INSTALL_DATADIR}/assets)
-# The IDE's fonts (ui/font_files.h finds them in fonts/ of the data folder),
-# from the vendored ImGui; third_party/README.md names their licences.
-install(FILES third_party/imgui/misc/fonts/Roboto-Medium.ttf third_party/imgui/misc/fonts/Cousine-Regular.ttf
-  DESTINATION ${PS_INSTALL_DATADIR}/fonts)

@@ -9,6 +9,8 @@ packages=(
   # the design card's libraries
   libglfw3-dev libglew-dev libglm-dev libopenimageio-dev libegl-dev libgl-dev
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
+  # the IDE's fonts, found at their installed paths or through fontconfig (app/ui/font_files.h)
+  fonts-roboto-unhinted fonts-croscore libfontconfig-dev
   # PNG and JPEG linked in (app/io); OpenImageIO only in the plugin loaded for other formats
   libpng-dev libjpeg62-turbo-dev
   # OpenImageIO's CMake config names Imath's Python module; without it CMake warns

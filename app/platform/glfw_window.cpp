@@ -6,12 +6,15 @@
 #include <algorithm>
 #include <vector>
 
+#include "platform/glfw_input_event.h"
+
 namespace ps::platform {
 
 struct GlfwWindow::State {
   GLFWwindow* window = nullptr;
   bool compatibility = false;  // the profile the window's context has
   InputHandler* handler = nullptr;
+  InputEventSink* sink = nullptr;
   ~State() {
     if (window) glfwDestroyWindow(window);
     glfwTerminate();
@@ -80,35 +83,58 @@ Key translateKey(int key) {
   }
 }
 
-// The window's user pointer is the address of State::handler, so callbacks
-// reach the current handler without knowing State.
-InputHandler* handlerOf(GLFWwindow* w) {
-  auto* slot = static_cast<InputHandler**>(glfwGetWindowUserPointer(w));
-  return slot ? *slot : nullptr;
+// The window's user pointer is its State, which outlives the callbacks:
+// the window is destroyed first.
+GlfwWindow::State& stateOf(GLFWwindow* w) { return *static_cast<GlfwWindow::State*>(glfwGetWindowUserPointer(w)); }
+
+void tell(GLFWwindow* w, const InputEvent& e) {
+  if (InputEventSink* sink = stateOf(w).sink) sink->onInputEvent(e);
 }
 
-void installCallbacks(GLFWwindow* w) {
-  glfwSetKeyCallback(w, [](GLFWwindow* win, int key, int, int action, int) {
-    if (auto* h = handlerOf(win)) h->onKey(translateKey(key), action != GLFW_RELEASE, action == GLFW_REPEAT);
+MouseButton translateButton(int button) {
+  return button == GLFW_MOUSE_BUTTON_RIGHT    ? MouseButton::Right
+         : button == GLFW_MOUSE_BUTTON_MIDDLE ? MouseButton::Middle
+                                              : MouseButton::Left;
+}
+
+// The viewer's handler hears what it acts on; the sink (the UI's input
+// queue) hears everything but key repeats, which ImGui makes itself from
+// how long a key is held.
+void installInputCallbacks(GLFWwindow* w) {
+  glfwSetKeyCallback(w, [](GLFWwindow* win, int key, int, int action, int mods) {
+    if (auto* h = stateOf(win).handler) h->onKey(translateKey(key), action != GLFW_RELEASE, action == GLFW_REPEAT);
+    if (action != GLFW_REPEAT) tell(win, glfwKeyEvent(key, action == GLFW_PRESS, mods));
   });
-  glfwSetMouseButtonCallback(w, [](GLFWwindow* win, int button, int action, int) {
-    auto* h = handlerOf(win);
-    if (!h) return;
+  glfwSetMouseButtonCallback(w, [](GLFWwindow* win, int button, int action, int mods) {
     double x = 0, y = 0;
     glfwGetCursorPos(win, &x, &y);
-    const MouseButton b = button == GLFW_MOUSE_BUTTON_RIGHT    ? MouseButton::Right
-                          : button == GLFW_MOUSE_BUTTON_MIDDLE ? MouseButton::Middle
-                                                               : MouseButton::Left;
-    h->onMouseButton(b, action == GLFW_PRESS, x, y);
+    if (auto* h = stateOf(win).handler) h->onMouseButton(translateButton(button), action == GLFW_PRESS, x, y);
+    tell(win, glfwButtonEvent(button, action == GLFW_PRESS, mods));
   });
   glfwSetCursorPosCallback(w, [](GLFWwindow* win, double x, double y) {
-    if (auto* h = handlerOf(win)) h->onCursor(x, y);
+    if (auto* h = stateOf(win).handler) h->onCursor(x, y);
+    tell(win, glfwPointerEvent(x, y));
   });
+  glfwSetCharCallback(w, [](GLFWwindow* win, unsigned codepoint) { tell(win, glfwCharEvent(codepoint)); });
+  glfwSetScrollCallback(w, [](GLFWwindow* win, double x, double y) { tell(win, glfwWheelEvent(x, y)); });
+  glfwSetWindowFocusCallback(w, [](GLFWwindow* win, int focused) { tell(win, glfwFocusEvent(focused == GLFW_TRUE)); });
+  glfwSetCursorEnterCallback(w, [](GLFWwindow* win, int entered) {
+    if (entered == GLFW_TRUE) {
+      double x = 0, y = 0;
+      glfwGetCursorPos(win, &x, &y);
+      tell(win, glfwPointerEvent(x, y));
+    } else {
+      tell(win, glfwPointerLeftEvent());
+    }
+  });
+}
+
+void installWindowCallbacks(GLFWwindow* w) {
   glfwSetFramebufferSizeCallback(w, [](GLFWwindow* win, int width, int height) {
-    if (auto* h = handlerOf(win)) h->onFramebufferResize(width, height);
+    if (auto* h = stateOf(win).handler) h->onFramebufferResize(width, height);
   });
   glfwSetDropCallback(w, [](GLFWwindow* win, int count, const char** paths) {
-    auto* h = handlerOf(win);
+    auto* h = stateOf(win).handler;
     if (!h) return;
     // GLFW frees the strings when the callback returns.
     const std::vector<std::string> copies(paths, paths + count);
@@ -117,7 +143,7 @@ void installCallbacks(GLFWwindow* w) {
     h->onDrop(copies, x, y);
   });
   glfwSetWindowContentScaleCallback(w, [](GLFWwindow* win, float x, float y) {
-    if (auto* h = handlerOf(win)) h->onContentScale(x, y);
+    if (auto* h = stateOf(win).handler) h->onContentScale(x, y);
   });
 }
 
@@ -150,8 +176,9 @@ Result<GlfwWindow> GlfwWindow::create(const WindowConfig& config) {
   glfwSwapInterval(1);
   if (auto loaded = gl::loadEntryPoints(gl::ContextKind::Glx); !loaded) return Error{loaded.error()};
   result.info_ = gl::queryContext();
-  glfwSetWindowUserPointer(w, &result.state_->handler);
-  installCallbacks(w);
+  glfwSetWindowUserPointer(w, result.state_.get());
+  installInputCallbacks(w);
+  installWindowCallbacks(w);
   return result;
 }
 
@@ -160,6 +187,7 @@ GlfwWindow& GlfwWindow::operator=(GlfwWindow&&) noexcept = default;
 GlfwWindow::~GlfwWindow() = default;
 
 void GlfwWindow::setInputHandler(InputHandler* handler) { state_->handler = handler; }
+void GlfwWindow::setInputEventSink(InputEventSink* sink) { state_->sink = sink; }
 void GlfwWindow::pollEvents() { glfwPollEvents(); }
 void GlfwWindow::waitEvents(double timeoutSeconds) {
   if (timeoutSeconds > 0.0) {

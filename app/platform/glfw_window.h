@@ -6,6 +6,7 @@
 #include <string>
 
 #include "base/result.h"
+#include "platform/input_event.h"
 #include "platform/window.h"
 
 struct GLFWwindow;
@@ -20,6 +21,9 @@ struct WindowConfig {
 
 class GlfwWindow final : public Window {
  public:
+  // Public so that the window's GLFW callbacks (in the .cpp) may name it.
+  struct State;
+
   // On a machine that cannot give 3.3 core, the error names what it offers.
   static Result<GlfwWindow> create(const WindowConfig& config);
 
@@ -28,6 +32,9 @@ class GlfwWindow final : public Window {
   ~GlfwWindow() override;
 
   void setInputHandler(InputHandler* handler) override;
+  // Every key (in GLFW's numbering), character, button, pointer, wheel and
+  // focus event as it comes, for the UI's input queue; null: none.
+  void setInputEventSink(InputEventSink* sink);
   void pollEvents() override;
   void waitEvents(double timeoutSeconds) override;
   void postEmptyEvent() override;
@@ -45,7 +52,6 @@ class GlfwWindow final : public Window {
   Result<std::unique_ptr<gl::ThreadContext>> createSharedContext() const override;
 
  private:
-  struct State;
   GlfwWindow() = default;
   std::unique_ptr<State> state_;
   gl::ContextInfo info_;

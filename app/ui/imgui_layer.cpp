@@ -7,9 +7,9 @@
 #include <iostream>
 #include <utility>
 
-#include "cli/data_paths.h"
 #include "ui/config_files.h"
 #include "ui/font_files.h"
+#include "ui/imgui_input.h"
 #include "ui/layout_file.h"
 #include "ui/layout_report.h"
 #include "watch/atomic_write.h"
@@ -67,20 +67,17 @@ void ImGuiLayer::loadFonts() {
   const char* choice = std::getenv("PS_FONT");
   if (choice != nullptr && std::string(choice) == "builtin") return;
   ImGuiIO& io = ImGui::GetIO();
-  const auto dirs = cli::defaultDataDirs();
-  const auto load = [&](const char* name, float size) -> ImFont* {
-    const auto file = findFont(name, dirs);
+  const auto load = [&](const FontRequest& request, float size) -> ImFont* {
+    const auto file = findFont(request);
     ImFont* font = file ? io.Fonts->AddFontFromFileTTF(file->string().c_str(), size) : nullptr;
-    if (!font)
-      messages_.push_back(std::string("font ") + name + " not found (looked in fonts/ of the data folders); " +
-                          "using ImGui's built-in font, which looks coarse when scaled");
+    if (!font) messages_.push_back(missingFontMessage(request));
     return font;
   };
   // Without the UI font, ImGui adds its built-in one on the first frame,
   // and a null codeFont means "the current font" to PushFont.
-  uiFont_ = load(kUiFontFile, kUiFontSize);
+  uiFont_ = load(uiFontRequest(), kUiFontSize);
   if (!uiFont_) return;
-  codeFont_ = load(kCodeFontFile, kCodeFontSize);
+  codeFont_ = load(codeFontRequest(), kCodeFontSize);
   io.FontDefault = uiFont_;
   ImGui::GetStyle().FontSizeBase = kUiFontSize;
 }
@@ -117,10 +114,7 @@ void ImGuiLayer::beginFrame() {
   applyScale();
   ImGui_ImplOpenGL3_NewFrame();
   platform_->newFrame();
-  ImGuiContext& g = *ImGui::GetCurrentContext();
-  chords_.beforeNewFrame(g.InputEventsQueue);
   ImGui::NewFrame();
-  chords_.afterNewFrame(g.InputEventsQueue);
 }
 
 void ImGuiLayer::endFrame() {
@@ -135,8 +129,6 @@ void ImGuiLayer::endFrame() {
   lastReport_ = std::move(report);
 }
 
-bool ImGuiLayer::inputQueued() const {
-  return !ImGui::GetCurrentContext()->InputEventsQueue.empty();
-}
+bool ImGuiLayer::inputQueued() const { return platform_->inputQueued() || imguiHoldsInput(); }
 
 }  // namespace ps::ui

@@ -14,7 +14,6 @@
 
 #include <imgui.h>
 
-#include "ui/chord_guard.h"
 #include "ui/imgui_platform.h"
 #include "ui/ui_scale.h"
 
@@ -34,9 +33,10 @@ class ImGuiLayer {
   void beginFrame();
   // Builds the draw lists and draws them into the bound window framebuffer.
   void endFrame();
-  // Input ImGui has queued but not yet applied: its queue hands a frame at
-  // most one press or release of a key or button (so that a tap shorter than
-  // a frame still registers), and the rest wait for the following frames.
+  // Input not yet applied: the platform's queue hands a frame at most one
+  // press or release of a key or button (so that a tap shorter than a frame
+  // still registers, platform/input_queue.h), and the rest wait for the
+  // following frames.
   bool inputQueued() const;
 
   // The UI's font (the default) and the code editor's monospaced one, for
@@ -83,7 +83,6 @@ class ImGuiLayer {
   std::vector<std::string> messages_;
   std::string reportFile_;  // PS_LAYOUT_REPORT (ui/layout_report.h); empty: none
   std::string lastReport_;
-  ChordGuard chords_;  // ui/chord_guard.h: a quick Ctrl+S stays Ctrl+S in a slow frame
 };
 
 }  // namespace ps::ui

@@ -26,6 +26,9 @@ class ImGuiPlatform {
   virtual void newFrame() = 0;
   // Before ImGui's context goes.
   virtual void shutdown() = 0;
+  // Whether input waits for the coming frames (a window's queue hands each
+  // frame at most one change of a key, platform/input_queue.h).
+  virtual bool inputQueued() const { return false; }
 };
 
 class OffscreenImGuiPlatform final : public ImGuiPlatform {

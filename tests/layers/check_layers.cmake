@@ -110,7 +110,7 @@ set(window_ui_image "^(glfw|PkgConfig::IMGUI|imgui.*|ps_imgui.*|OpenImageIO::.*|
 forbid_links("ps_gl;ps_render;ps_watch;ps_shader;ps_uniforms;ps_live" "${window_ui_image}" "the core links no window system, ImGui or image library")
 forbid_links("ps_io;ps_watch;ps_scene;ps_image_commands" "^(ps_gl|ps_render|GLEW::GLEW|OpenGL::.*|ps_platform_.*)$" "no GL here")
 forbid_links("ps_bench" "${window_ui_image}" "the benchmark travels without them")
-forbid_links("ps_ui;ps_ide_bench" "^(glfw|ps_imgui_glfw|ps_platform_glfw|ps_window|OpenImageIO::.*)$" "the IDE draws headless too: only window links GLFW")
+forbid_links("ps_ui;ps_ide_bench" "^(glfw|ps_platform_glfw|ps_window|OpenImageIO::.*)$" "the IDE draws headless too: only window links GLFW")
 forbid_links("ps_io;ps_image_commands" "^OpenImageIO::.*$" "OpenImageIO is loaded from the plugin ps_oiio, never linked")
 
 if(DEFINED EXPECT)

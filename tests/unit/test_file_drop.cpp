@@ -1,12 +1,11 @@
 // Files dropped on the window (ui/file_drop.h): what each is, and where it
-// goes depending on where it landed; and where the fonts are found.
+// goes depending on where it landed.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "temp_dir.h"
 #include "ui/file_drop.h"
-#include "ui/font_files.h"
 
 namespace {
 
@@ -54,18 +53,6 @@ TEST(FileDrop, ShadersOpenAnywhereImagesOnlyOnATextureField) {
   EXPECT_EQ(mesh[0].file, "/m/boat.obj");
   // The field's rectangle is half open: its right edge is outside.
   EXPECT_EQ(routeDrop({"/i/n.png"}, 300, 230, targets)[0].what, DropStep::What::Message);
-}
-
-TEST(FontFiles, FoundInTheSourceTreeAndInAnInstalledFontsFolder) {
-  const auto inSource = findFont(kUiFontFile, {fs::path("/nonexistent"), fs::path(PS_SOURCE_DIR)});
-  ASSERT_TRUE(inSource.has_value());
-  EXPECT_EQ(*inSource, fs::path(PS_SOURCE_DIR) / "third_party/imgui/misc/fonts" / kUiFontFile);
-  ASSERT_TRUE(findFont(kCodeFontFile, {fs::path(PS_SOURCE_DIR)}).has_value());
-
-  ps::test::TempDir installed("font_files");
-  const auto copy = installed.write("fonts", kCodeFontFile, "ttf");
-  EXPECT_EQ(findFont(kCodeFontFile, {installed.path(), fs::path(PS_SOURCE_DIR)}), copy);
-  EXPECT_FALSE(findFont("NoSuchFont.ttf", {installed.path(), fs::path(PS_SOURCE_DIR)}).has_value());
 }
 
 }  // namespace
