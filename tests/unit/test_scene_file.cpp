@@ -91,6 +91,51 @@ TEST(SceneFile, ModelMatrixScalesThenRotatesXYZThenTranslates) {
   EXPECT_NEAR(p.z, 3.0f, 1e-5);
 }
 
+void expectMoves(const Transform& t, glm::vec3 from, glm::vec3 to) {
+  const glm::vec4 p = modelMatrix(t) * glm::vec4(from, 1.0f);
+  EXPECT_NEAR(p.x, to.x, 1e-5) << "x of " << from.x << "," << from.y << "," << from.z;
+  EXPECT_NEAR(p.y, to.y, 1e-5) << "y of " << from.x << "," << from.y << "," << from.z;
+  EXPECT_NEAR(p.z, to.z, 1e-5) << "z of " << from.x << "," << from.y << "," << from.z;
+}
+
+// 90 degrees each, alone: a rotation read as radians (90 rad) would turn
+// the axes somewhere else.
+TEST(SceneFile, ModelMatrixTurnsEachAxisByItsDegreesAlone) {
+  Transform t;
+  t.rotateDegrees = {90, 0, 0};
+  expectMoves(t, {0, 1, 0}, {0, 0, 1});
+  t.rotateDegrees = {0, 90, 0};
+  expectMoves(t, {0, 0, 1}, {1, 0, 0});
+  t.rotateDegrees = {0, 0, 90};
+  expectMoves(t, {1, 0, 0}, {0, 1, 0});
+  expectMoves(t, {0, 1, 0}, {-1, 0, 0});
+}
+
+// The documented order, worked on the point in doubles with sines and
+// cosines of its own rather than through glm.
+glm::vec3 scaledTurnedMoved(const Transform& t, glm::vec3 point) {
+  double x = double(point.x) * t.scale.x, y = double(point.y) * t.scale.y, z = double(point.z) * t.scale.z;
+  const auto turn = [](double degrees, double& a, double& b) {
+    const double r = degrees * M_PI / 180.0, c = std::cos(r), s = std::sin(r);
+    const double a2 = c * a - s * b;
+    b = s * a + c * b;
+    a = a2;
+  };
+  turn(t.rotateDegrees.x, y, z);
+  turn(t.rotateDegrees.y, z, x);
+  turn(t.rotateDegrees.z, x, y);
+  return {float(x + t.translate.x), float(y + t.translate.y), float(z + t.translate.z)};
+}
+
+TEST(SceneFile, ModelMatrixMatchesScaleThenXThenYThenZThenTranslate) {
+  Transform t;
+  t.translate = {0.5f, -1, 2};
+  t.rotateDegrees = {20, -35, 70};
+  t.scale = {1.5f, 0.5f, 2};
+  for (const glm::vec3 point : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1), glm::vec3(-2, 3, 0.25f)})
+    expectMoves(t, point, scaledTurnedMoved(t, point));
+}
+
 TEST(SceneFile, BadJsonSaysWhere) {
   const std::string e = errorOf("{\n  \"objects\": [\n    {\"name\": }\n  ]\n}");
   EXPECT_EQ(e.rfind("/s/a.json:3:", 0), 0u) << e;
