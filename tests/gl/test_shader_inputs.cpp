@@ -1,11 +1,13 @@
 // The inputs the program feeds every shader besides the scene (the shader
 // contract's resolution, frame and mouse), read back from what a shader
-// wrote into its colour; that each contract uniform is set once per draw;
+// wrote into its colour, the mouse also through the window's SceneView at a
+// drag's preview size; that each contract uniform is set once per draw;
 // and gl::Program's typed setters, read back from GL.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +26,7 @@
 #include "render/still_render.h"
 #include "run_program.h"
 #include "shader/program_builder.h"
+#include "ui/scene_view.h"
 
 namespace {
 
@@ -180,6 +183,45 @@ TEST_F(ShaderInputs, MouseIsTheGivenInputStateAsShadertoysIMouse) {
   mouse.release();
   in.mouse = mouse.value();
   EXPECT_EQ(uniformPixel(draw(in, 8, 8)), glm::dvec4(20.0, 9.0, -12.5, -7.5));
+}
+
+std::string rgba(glm::vec4 v) {
+  return std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + ", " + std::to_string(v.w);
+}
+
+// What a drawn SceneView shows, every texel of its texture (GL's order:
+// bottom row first; all are compared alike).
+std::vector<glm::vec4> shownTexels(const ui::SceneView& view, int width, int height) {
+  std::vector<glm::vec4> out(std::size_t(width) * std::size_t(height), glm::vec4(-1.0f));
+  glBindTexture(GL_TEXTURE_2D, view.textureId());
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, out.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return out;
+}
+
+// A drag's preview is 1/divisor of each side and gl_FragCoord counts its
+// pixels, so the shader's mouse must be in those pixels too, or a shader
+// drawing at the mouse draws divisor times too far from the corner.
+TEST_F(ShaderInputs, APreviewSeesTheMouseInItsOwnSmallerPixels) {
+  auto program = build(kMouse);
+  ASSERT_TRUE(program);
+  render::FrameInputs in = inputs(*program);
+  in.mouse = {40.0f, 24.0f, -12.0f, -8.0f};  // a release at (40, 24) after a press at (12, 8)
+  live::SceneInputs scene;
+  scene.width = 64;
+  scene.height = 48;
+  scene.floatColour = true;  // half floats hold these values exactly
+  scene.mouse = in.mouse;
+  for (const int divisor : {1, 2, 4}) {
+    SCOPED_TRACE("divisor " + std::to_string(divisor));
+    ui::SceneView view;
+    ASSERT_TRUE(view.draw(in, {}, scene, live::ScenePlan{true, divisor}));
+    const glm::vec4 expected = glm::vec4(40.0f, 24.0f, -12.0f, -8.0f) / float(divisor);
+    const auto texels = shownTexels(view, 64 / divisor, 48 / divisor);
+    const auto wrong = std::count_if(texels.begin(), texels.end(), [&](glm::vec4 t) { return t != expected; });
+    EXPECT_EQ(wrong, 0) << "of " << texels.size() << " texels; the first is " << rgba(texels[0]) << ", not "
+                        << rgba(expected);
+  }
 }
 
 // The contract's User rows are set once a draw: by the hook (the uniform
