@@ -7,6 +7,7 @@
 //  - four coloured texels land in the right quadrants: (0,0) is the image's
 //    bottom-left corner;
 //  - nearest against linear across a black-white edge;
+//  - mipmap against linear where a fine checkerboard is drawn small;
 //  - repeat, clamp and mirror at uv from -1 to 2;
 //  - @srgb decodes an 8-bit file, and without it the values are as stored;
 //    an EXR stays float (4.0 reads as 4.0);
@@ -197,6 +198,44 @@ TEST_F(UserTextures, LinearBlendsAcrossAnEdgeAndNearestDoesNot) {
   }
   EXPECT_GT(largestStep[0], 0.99) << "nearest jumps from black to white";
   EXPECT_LT(largestStep[1], 0.1) << "linear ramps";
+}
+
+// Black and white texels alternating, one texel each.
+ps::Image checkerboard(int n) {
+  ps::Image image(n, n, 1);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) *image.at(x, y) = float((x + y) % 2);
+  return image;
+}
+
+// Five texels a pixel, an odd number, so each pixel's centre falls on a
+// texel's centre: linear reads that one texel, black or white. Every mip
+// level below the first is the checkerboard's mean, 0.5, and at five texels
+// a pixel trilinear filtering reads levels 2 and 3.
+TEST_F(UserTextures, MipmapAveragesAFineCheckerboardWhereLinearAliases) {
+  constexpr int kTexelsPerPixel = 5;
+  const ps::Image image = checkerboard(kSize * kTexelsPerPixel);
+  for (const bool mipmap : {true, false}) {
+    SCOPED_TRACE(mipmap ? "mipmap" : "linear");
+    session_.reset();
+    start(shaderText(mipmap ? "@filter(mipmap)" : "@filter(linear)", 1.0, 0.0));
+    if (HasFatalFailure()) return;
+    bind(image);
+    const ps::Image out = render();
+    ASSERT_EQ(out.width, kSize);
+    int wrong = 0;
+    for (int row = 0; row < kSize; ++row) {
+      for (int x = 0; x < kSize; ++x) {
+        const int i = x * kTexelsPerPixel + kTexelsPerPixel / 2;
+        const int j = (kSize - 1 - row) * kTexelsPerPixel + kTexelsPerPixel / 2;  // from the bottom
+        const double expected = mipmap ? 0.5 : *image.at(i, image.height - 1 - j);
+        const double got = test::pixel(out, x, row).r;
+        if (std::abs(got - expected) > kBlend && wrong++ < 3)
+          ADD_FAILURE() << "pixel " << x << "," << row << " is " << got << ", not " << expected;
+      }
+    }
+    EXPECT_EQ(wrong, 0);
+  }
 }
 
 TEST_F(UserTextures, SrgbDecodesAnEightBitFileAndFloatsStayFloat) {
