@@ -46,9 +46,16 @@ void main() {
         while (j < i) { s += p.x * 0.01; ++j; }
     }
     do { s *= 0.9; } while (s > 1.0);
+    for (int k = 0; k < 3; ++k) if (p.x > 0.5) s += 0.1; else s -= 0.05;
+    while (s < 0.0) if (p.y > 0.5) s += 0.2; else s += 0.1;
+    for (int k = 0; k < 2; ++k) if (p.y > 0.7) s += 0.01; else if (p.y < 0.3) s -= 0.01;
+        else for (int m = 0; m < 2; ++m) if (p.x > 0.5) s += 0.02; else s += 0.03;
+    do if (s > 2.0) s -= 1.0; else s += 0.01; while (s > 2.0);
     colour = vec4(s, p.y, 0.5, 1.0);
 }
 )";
+// kEndingLoops' loops, five of them with one if ... else statement as their body.
+constexpr std::size_t kEndingLoopCount = 8;
 
 class LoopGuardTest : public GlTest {
  protected:
@@ -133,7 +140,10 @@ TEST_F(LoopGuardTest, EndlessLoopsStopAtTheGuardAndAreNamed) {
 TEST_F(LoopGuardTest, LoopsThatEndDrawTheSamePixelsGuardedOrNot) {
   auto guarded = session(kEndingLoops, 65536);
   ASSERT_EQ(guarded.state(), live::ProgramState::Good) << guarded.lastOutcome().report();
-  EXPECT_EQ(guarded.lastOutcome().guardedLoops.size(), 3u) << guarded.lastOutcome().report();
+  // A guarded text that does not compile falls back to the unguarded one,
+  // which would draw the same pixels: the count of loops guarded tells.
+  EXPECT_EQ(guarded.lastOutcome().guardedLoops.size(), kEndingLoopCount) << guarded.lastOutcome().report();
+  EXPECT_TRUE(guarded.lastOutcome().guardNotes.empty()) << guarded.lastOutcome().guardNotes.front();
   auto plain = session(kEndingLoops, 65536, false);
   ASSERT_EQ(plain.state(), live::ProgramState::Good);
   EXPECT_FALSE(plain.loopGuardOn());

@@ -50,15 +50,20 @@ TEST(LoopGuard, EachKindOfLoopGetsOneGuard) {
                                    "  while (s > 0.0) s -= 1.0;\n"
                                    "  do { s += 2.0; } while (s < 8.0);\n"
                                    "  for (;;) for (;;) break;\n"
+                                   "  for (int k = 0; k < 2; ++k) if (s > 1.0) s -= 1.0; else s += 1.0;\n"
+                                   "  while (s > 9.0) if (s > 10.0) s -= 2.0; else s -= 1.0;\n"
+                                   "  for (;;) if (s > 3.0) s -= 1.0; else if (s < 1.0) s += 1.0; else while (s < 2.0) "
+                                   "if (s < 1.5) s += 0.5; else s += 0.25;\n"
+                                   "  do if (s > 1.0) s -= 1.0; else s += 1.0; while (s > 5.0);\n"
                                    "  c = vec4(s);\n"
                                    "}\n"),
                             options());
   ASSERT_TRUE(g.guarded) << g.why;
   const std::string text = joined(g);
-  EXPECT_EQ(count(text, "if (++psLoopGuard_ > 100)"), 5) << text;
-  ASSERT_EQ(g.loops.size(), 5u);
-  const int lines[] = {5, 6, 7, 8, 8};
-  for (std::size_t i = 0; i < 5; ++i) {
+  EXPECT_EQ(count(text, "if (++psLoopGuard_ > 100)"), 10) << text;
+  ASSERT_EQ(g.loops.size(), 10u);
+  const int lines[] = {5, 6, 7, 8, 8, 9, 10, 11, 11, 12};
+  for (std::size_t i = 0; i < 10; ++i) {
     EXPECT_EQ(g.loops[i].file, "a.frag");
     EXPECT_EQ(g.loops[i].line, lines[i]) << "loop " << i;
   }
@@ -69,6 +74,21 @@ TEST(LoopGuard, EachKindOfLoopGetsOneGuard) {
   // The do's own while is not a loop of its own.
   EXPECT_NE(text.find("} while (s < 8.0);"), std::string::npos) << text;
   EXPECT_NE(text.find("psLoopGuardHit_(4); break; } break;}}"), std::string::npos) << text;
+  // A body that is one if ... else statement: its braces close after the
+  // else's statement, or the else would be left outside, without its if.
+  EXPECT_NE(text.find("psLoopGuardHit_(5); break; } if (s > 1.0) s -= 1.0; else s += 1.0;}\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("psLoopGuardHit_(6); break; } if (s > 10.0) s -= 2.0; else s -= 1.0;}\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("for (;;) { if (++psLoopGuard_ > 100) { psLoopGuardHit_(7); break; } if (s > 3.0) s -= 1.0; "
+                      "else if (s < 1.0) s += 1.0; else while (s < 2.0) { if (++psLoopGuard_ > 100) { "
+                      "psLoopGuardHit_(8); break; } if (s < 1.5) s += 0.5; else s += 0.25;}}\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("do { if (++psLoopGuard_ > 100) { psLoopGuardHit_(9); break; } if (s > 1.0) s -= 1.0; "
+                      "else s += 1.0;} while (s > 5.0);\n"),
+            std::string::npos)
+      << text;
 }
 
 TEST(LoopGuard, DeclarationsGoBeforeTheFirstDeclarationWithTheLineRestored) {
