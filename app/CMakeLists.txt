@@ -2,6 +2,7 @@
 #   base <- gl <- render <- shader <- uniforms <- live <- export <- commands <- ui <- window <- main
 #   base <- scene <- live (scene files: plain data and their JSON)
 #   base <- watch <- shader;  base <- io <- export;  gl <- platform;  base <- cli
+#   base <- editor <- ui (the code editor's model: no ImGui, no GL)
 # io reads PNG and JPEG itself and loads OpenImageIO from the plugin module
 # ps_oiio (app/oiio) only when a file needs another format: nothing links it.
 # The core (gl, render, and the live layer: watch, shader, uniforms, live)
@@ -12,6 +13,7 @@
 set(PS_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/ProgrammableShading")
 add_subdirectory(base)
 add_subdirectory(scene)
+add_subdirectory(editor)
 add_subdirectory(gl)
 add_subdirectory(render)
 add_subdirectory(watch)

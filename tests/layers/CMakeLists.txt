@@ -2,7 +2,7 @@
 # checker on app/ with the links CMake resolved for each target, and on a
 # fixture tree that breaks every rule, which must be caught exactly.
 set(PS_LAYER_TARGETS ps_base ps_scene ps_gl ps_render ps_watch ps_shader ps_uniforms ps_live ps_io ps_export
-  ps_platform_egl ps_platform_glfw ps_cli ps_bench ps_image_commands ps_commands ps_ui ps_window ps_ide_bench ps_oiio)
+  ps_platform_egl ps_platform_glfw ps_cli ps_bench ps_image_commands ps_commands ps_editor ps_ui ps_window ps_ide_bench ps_oiio)
 set(_ps_links "")
 foreach(_target IN LISTS PS_LAYER_TARGETS)
   string(APPEND _ps_links "${_target}|$<TARGET_PROPERTY:${_target},LINK_LIBRARIES>\n")

@@ -9,6 +9,10 @@
 #                  render/, platform/): image tools, the watcher and the
 #                  scene-file reader need no context, and the watcher
 #                  touches no GL object;
+#   editor-includes the code editor's model (editor) includes no ImGui,
+#                  GLFW, GL or OpenImageIO header (nor render/ or
+#                  platform/), so the model is tested without a frame and
+#                  the view moves to another ImGui without touching it;
 #   links          the link closure of each core target holds no glfw, ImGui
 #                  or OpenImageIO; that of io, watch and the image commands
 #                  (probe, normalmap: CPU only) no GL; that of the
@@ -17,7 +21,8 @@
 #                  binary that travels to the GPU machine carries) no glfw
 #                  or OpenImageIO, so only window links GLFW; that of io and the image
 #                  commands no OpenImageIO (the program loads it from the
-#                  plugin ps_oiio when a file needs it, issue 14).
+#                  plugin ps_oiio when a file needs it, issue 14); that of
+#                  editor nothing but base.
 #
 # cmake -DAPP_DIR=<app/> -DLINKS_FILE=<target|lib;lib per line> -P check_layers.cmake
 # With -DEXPECT=<file>, it passes only if the violations found are exactly
@@ -60,6 +65,7 @@ set(core gl render watch shader uniforms live)
 scan_folders(core-includes "#include[ \t]*[<\"](GLFW/|imgui|OpenImageIO/)" ${core})
 scan_folders(ui-calls-gl "(^|[^A-Za-z0-9_:.>])gl[A-Z][A-Za-z0-9_]*[ \t]*\\(" ui)
 scan_folders(no-gl-includes "#include[ \t]*[<\"](GL/|EGL/|gl/|render/|platform/)" io watch scene)
+scan_folders(editor-includes "#include[ \t]*[<\"](GLFW/|imgui|OpenImageIO/|GL/|EGL/|gl/|render/|platform/)" editor)
 
 # Direct links per target, as CMake resolved them (file(GENERATE) in
 # tests/layers/CMakeLists.txt), then each target's closure.
@@ -111,6 +117,8 @@ forbid_links("ps_gl;ps_render;ps_watch;ps_shader;ps_uniforms;ps_live" "${window_
 forbid_links("ps_io;ps_watch;ps_scene;ps_image_commands" "^(ps_gl|ps_render|GLEW::GLEW|OpenGL::.*|ps_platform_.*)$" "no GL here")
 forbid_links("ps_bench" "${window_ui_image}" "the benchmark travels without them")
 forbid_links("ps_ui;ps_ide_bench" "^(glfw|ps_imgui_glfw|ps_platform_glfw|ps_window|OpenImageIO::.*)$" "the IDE draws headless too: only window links GLFW")
+forbid_links("ps_editor" "^(glfw|PkgConfig::IMGUI|imgui.*|ps_imgui.*|OpenImageIO::.*|ps_[a-z_]*ui|ps_io|ps_gl|ps_render|ps_platform_.*|GLEW::GLEW|OpenGL::.*)$"
+  "the editor's model draws nothing: no ImGui, window system, GL or image library")
 forbid_links("ps_io;ps_image_commands" "^OpenImageIO::.*$" "OpenImageIO is loaded from the plugin ps_oiio, never linked")
 
 if(DEFINED EXPECT)
