@@ -1,164 +1,150 @@
 #include "ui/code_editor.h"
 
-#include <TextEditor.h>
-
 #include <algorithm>
-#include <string_view>
+#include <cmath>
+#include <optional>
+
+#include "editor/brackets.h"
+#include "editor/editor.h"
+#include "ui/code_input.h"
+#include "ui/code_palette.h"
+#include "ui/code_view.h"
+#include "ui/find_bar.h"
+#include "ui/imgui_compat.h"
 
 namespace ps::ui {
 
 struct CodeEditor::State {
-  TextEditor editor;
+  editor::Editor model;
+  FindBar find;
   std::uint64_t revision = 0;
   bool followed = false;
-  bool changed = false;  // set by the widget's transaction callback
+  unsigned long reported = 0;  // the model's revision the caller last saw
   std::vector<LineMarker> markers;
-  // What each marked line's user data points at: the widget moves a line's
-  // user data with the line, so a mark stays on its code as lines are added
-  // or removed above it until the next build says otherwise.
-  std::vector<std::unique_ptr<LineMarker>> lineData;
+  bool focusNext = false;
+  std::optional<int> centreLine;  // goTo's line, centred on the next draw
+  bool revealCaret = false;
+  double lastActivity = 0.0;
+  // The bracket pair by the cursor, found again only when text or cursor change.
+  unsigned long bracketRevision = ~0ul;
+  editor::Pos bracketCursor{-1, -1};
+  std::optional<editor::BracketPair> brackets;
+  // The widest line, for the horizontal scroll range.
+  unsigned long widthRevision = ~0ul;
+  int widestLine = 0;
 
   void applyMarkers();
-  void replaceChangedLines(const std::string& now, const std::string& wanted);
+  void handleMouse(const CodeView& view);
+  void scrollIntoView(const CodeView& view);
+  void drawChild(const char* id, ImVec2 size);
+  CodeLook look(bool focused);
 };
 
 namespace {
 
-constexpr std::size_t kDecorationGlyphs = 2;
-
-ImU32 severityColour(live::Severity s, int alpha) {
+editor::Severity severityOf(live::Severity s) {
   switch (s) {
-    case live::Severity::Error: return IM_COL32(235, 80, 80, alpha);
-    case live::Severity::Warning: return IM_COL32(230, 185, 60, alpha);
-    case live::Severity::Note: return IM_COL32(150, 150, 160, alpha);
+    case live::Severity::Error: return editor::Severity::Error;
+    case live::Severity::Warning: return editor::Severity::Warning;
+    case live::Severity::Note: return editor::Severity::Note;
   }
-  return IM_COL32(255, 255, 255, alpha);
-}
-
-std::vector<std::string_view> splitLines(std::string_view text) {
-  std::vector<std::string_view> lines;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) {
-      lines.push_back(text.substr(start));
-      return lines;
-    }
-    lines.push_back(text.substr(start, end - start));
-    start = end + 1;
-  }
-}
-
-// The widget counts glyphs (code points), not bytes, within a line.
-std::size_t glyphCount(std::string_view line) {
-  return std::size_t(std::count_if(line.begin(), line.end(), [](char c) { return (c & 0xC0) != 0x80; }));
-}
-
-std::string joinLines(const std::vector<std::string_view>& lines, std::size_t from, std::size_t to, bool newlineAfterEach) {
-  std::string out;
-  for (std::size_t i = from; i < to; ++i) {
-    out += lines[i];
-    if (newlineAfterEach || i + 1 < to) out += '\n';
-  }
-  return out;
+  return editor::Severity::Error;
 }
 
 }  // namespace
 
-// The part that differs, found by whole lines from either end, goes in as
-// one replacement: the lines around it keep their marks, the undo history
-// keeps the old text, and a cursor outside it stays on its line.
-void CodeEditor::State::replaceChangedLines(const std::string& now, const std::string& wanted) {
-  const auto oldLines = splitLines(now), newLines = splitLines(wanted);
-  const std::size_t nOld = oldLines.size(), nNew = newLines.size();
-  std::size_t prefix = 0;
-  while (prefix < std::min(nOld, nNew) && oldLines[prefix] == newLines[prefix]) ++prefix;
-  std::size_t suffix = 0;
-  while (suffix < std::min(nOld, nNew) - prefix && oldLines[nOld - 1 - suffix] == newLines[nNew - 1 - suffix]) ++suffix;
-
-  const TextEditor::DocPos cursor = editor.GetMainCursorPosition();
-  const std::size_t firstRow = editor.GetFirstVisibleRow();
-  TextEditor::DocPos start(prefix, 0), end;
-  std::string replacement;
-  if (suffix > 0) {
-    end = TextEditor::DocPos(nOld - suffix, 0);
-    replacement = joinLines(newLines, prefix, nNew - suffix, true);
-  } else if (prefix == nNew) {
-    // Lines were cut from the end: the newline before them goes too.
-    start = TextEditor::DocPos(prefix - 1, glyphCount(oldLines[prefix - 1]));
-    end = TextEditor::DocPos(nOld - 1, glyphCount(oldLines[nOld - 1]));
-  } else {
-    end = TextEditor::DocPos(nOld - 1, glyphCount(oldLines[nOld - 1]));
-    replacement = joinLines(newLines, prefix, nNew, false);
-  }
-  editor.ReplaceSectionText(start, end, replacement);
-
-  TextEditor::DocPos place = cursor;
-  if (cursor.line >= nOld - suffix) place.line = cursor.line + nNew - nOld;
-  place.line = std::min(place.line, nNew - 1);
-  editor.SetCursor(place);
-  editor.ScrollToLine(firstRow, TextEditor::Scroll::alignTop);
-}
-
 void CodeEditor::State::applyMarkers() {
-  editor.ClearMarkers();
-  std::vector<std::size_t> withData;
-  editor.IterateUserData([&](std::size_t line, void*) { withData.push_back(line); });
-  for (std::size_t line : withData) editor.SetUserData(line, nullptr);
-  lineData.clear();
-  const int lines = int(editor.GetLineCount());
-  for (const LineMarker& m : markers) {
-    if (m.line < 1 || m.line > lines) continue;
-    auto* existing = static_cast<LineMarker*>(editor.GetUserData(std::size_t(m.line - 1)));
-    if (existing != nullptr) {
-      // Two messages on one line: one mark, both messages, the worse colour.
-      existing->message += "\n" + m.message;
-      if (m.severity == live::Severity::Error) existing->severity = m.severity;
-      continue;
+  std::vector<editor::Marker> marks;
+  for (const LineMarker& m : markers) marks.push_back({m.line - 1, m.column - 1, severityOf(m.severity), m.message});
+  model.markers().set(std::move(marks), model.document().lineCount());
+}
+
+void CodeEditor::State::handleMouse(const CodeView& view) {
+  // A button over the visible code takes the clicks, so a drag selects
+  // instead of moving the window.
+  ImGui::SetCursorPos(ImVec2(ImGui::GetScrollX(), ImGui::GetScrollY()));
+  ImGui::InvisibleButton("##text", ImVec2(std::max(view.size.x, 1.0f), std::max(view.size.y, 1.0f)));
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  const editor::Pos at = placeAt(view, model.document(), mouse);
+  if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(0)) {
+    if (ImGui::IsMouseDoubleClicked(0)) model.selectWordAt(at);
+    else model.setCursor(at, ImGui::GetIO().KeyShift);
+    lastActivity = ImGui::GetTime();
+  } else if (ImGui::IsItemActive() && ImGui::IsMouseDragging(0) && !(model.selection().head == at)) {
+    model.setCursor(at, true);
+    revealCaret = true;  // a drag past the edge scrolls
+    lastActivity = ImGui::GetTime();
+  }
+}
+
+void CodeEditor::State::scrollIntoView(const CodeView& view) {
+  const ImVec2 caret = caretOffset(view, model.document(), model.selection().head);
+  const float top = ImGui::GetScrollY(), left = ImGui::GetScrollX();
+  if (caret.y < top) ImGui::SetScrollY(caret.y);
+  else if (caret.y + view.lineHeight > top + view.size.y) ImGui::SetScrollY(caret.y + view.lineHeight - view.size.y);
+  const float codeWidth = view.size.x - view.gutter - view.charWidth * 2.0f;
+  const float codeX = caret.x - (view.origin.x - view.window.x + left);  // from the code's left edge
+  if (codeX < 0.0f) ImGui::SetScrollX(std::max(0.0f, left + codeX - view.charWidth * 4.0f));
+  else if (codeX > codeWidth) ImGui::SetScrollX(left + codeX - codeWidth + view.charWidth * 4.0f);
+}
+
+CodeLook CodeEditor::State::look(bool focused) {
+  CodeLook look;
+  // The caret shows for 0.6 s of every second, and always right after a key.
+  look.caretOn = focused && std::fmod(ImGui::GetTime() - lastActivity, 1.0) < 0.6;
+  const editor::Pos cursor = model.selection().head;
+  if (bracketRevision != model.revision() || !(bracketCursor == cursor)) {
+    brackets = editor::matchBracket(model.document(), model.highlighter(), cursor);
+    bracketRevision = model.revision();
+    bracketCursor = cursor;
+  }
+  look.brackets = brackets;
+  return look;
+}
+
+void CodeEditor::State::drawChild(const char* id, ImVec2 size) {
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::PushStyleColor(ImGuiCol_ChildBg, palette::kBackground);
+  // No nav inputs: Tab, the arrows and Page keys belong to the code.
+  compat::beginChild(id, size, true, ImGuiWindowFlags_HorizontalScrollbar | ImGuiWindowFlags_NoNavInputs);
+  if (focusNext) ImGui::SetWindowFocus();
+  focusNext = false;
+  const bool focused = ImGui::IsWindowFocused();
+  const editor::Document& doc = model.document();
+  const CodeView view = measureView(doc);
+  handleMouse(view);
+  if (focused) {
+    compat::wantTextInput();
+    const KeyResult keys = handleKeys(model, view.pageLines());
+    if (keys.openFind) find.open(model);
+    if ((keys.findNext || keys.findPrevious) && find.isOpen()) find.find(model, keys.findPrevious);
+    if (compat::pressed(compat::Key::Escape)) find.close();
+    if (keys.moved || keys.findNext || keys.findPrevious) {
+      revealCaret = true;
+      lastActivity = ImGui::GetTime();
     }
-    lineData.push_back(std::make_unique<LineMarker>(m));
-    editor.SetUserData(std::size_t(m.line - 1), lineData.back().get());
   }
-  for (const auto& m : lineData) {
-    editor.AddMarker(std::size_t(m->line - 1), severityColour(m->severity, 255), severityColour(m->severity, 40),
-                     m->message, m->message);
+  if (centreLine) ImGui::SetScrollY(std::max(0.0f, float(*centreLine) * view.lineHeight - view.size.y * 0.5f));
+  else if (revealCaret) scrollIntoView(view);
+  centreLine.reset();
+  revealCaret = false;
+  if (widthRevision != model.revision()) {
+    widestLine = 0;
+    for (int l = 0; l < doc.lineCount(); ++l) widestLine = std::max(widestLine, doc.lineLength(l));
+    widthRevision = model.revision();
   }
+  // The content's size: every line, the widest one with room for a message
+  // after it, and half a view below the last line.
+  ImGui::SetCursorPos(ImVec2(0, 0));
+  ImGui::Dummy(ImVec2(view.gutter + view.charWidth * float(widestLine + 40),
+                      float(doc.lineCount()) * view.lineHeight + view.size.y * 0.5f));
+  drawCode(view, model, look(focused));
+  ImGui::EndChild();
+  ImGui::PopStyleColor();
+  ImGui::PopStyleVar();
 }
 
-CodeEditor::CodeEditor() : s_(std::make_unique<State>()) {
-  TextEditor& e = s_->editor;
-  e.SetLanguage(TextEditor::Language::Glsl());
-  e.SetPalette(TextEditor::GetDarkPalette());
-  e.SetTabSize(4);
-  e.SetInsertSpacesOnTabs(true);
-  e.SetAutoIndentEnabled(true);
-  e.SetShowMatchingBrackets(true);
-  // Typed text stays exactly what was typed: no closing bracket appears by
-  // itself, and whitespace shows as whitespace.
-  e.SetCompletePairedGlyphs(false);
-  e.SetShowWhitespacesEnabled(false);
-  State* state = s_.get();
-  e.SetTransactionCallback([state](const std::vector<TextEditor::Change>&) { state->changed = true; });
-  e.SetLineDecorator(kDecorationGlyphs, [state](TextEditor::Decorator& d) {
-    const auto* m = static_cast<const LineMarker*>(d.userData);
-    if (m == nullptr) return;
-    ImDrawList* draw = ImGui::GetWindowDrawList();
-    const ImVec2 at = ImGui::GetCursorScreenPos();
-    const float r = d.glyphSize.y * 0.25f;
-    const ImVec2 centre(at.x + d.width * 0.5f, at.y + d.height * 0.5f);
-    draw->AddCircleFilled(centre, r, severityColour(m->severity, 255));
-    if (ImGui::IsMouseHoveringRect(at, ImVec2(at.x + d.width, at.y + d.height))) ImGui::SetTooltip("%s", m->message.c_str());
-    // The message after the code, where the eye already is.
-    const std::string code = state->editor.GetLineText(d.line);
-    const auto end = state->editor.DocPos2VisPos(TextEditor::DocPos(d.line, glyphCount(code)));
-    const float textLeft = at.x - ImGui::GetScrollX() +
-                           float(kDecorationGlyphs + state->editor.GetTextLeftMargin()) * d.glyphSize.x;
-    const float x = textLeft + float(end.column + 3) * d.glyphSize.x;
-    const std::string_view firstLine = std::string_view(m->message).substr(0, m->message.find('\n'));
-    draw->AddText(ImVec2(x, at.y), severityColour(m->severity, 230), firstLine.data(), firstLine.data() + firstLine.size());
-  });
-}
-
+CodeEditor::CodeEditor() : s_(std::make_unique<State>()) {}
 CodeEditor::~CodeEditor() = default;
 CodeEditor::CodeEditor(CodeEditor&&) noexcept = default;
 CodeEditor& CodeEditor::operator=(CodeEditor&&) noexcept = default;
@@ -167,26 +153,30 @@ void CodeEditor::follow(const live::EditorBuffer& buffer) {
   State& s = *s_;
   if (s.followed && buffer.diskRevision() == s.revision) return;
   if (!s.followed) {
-    s.editor.SetText(buffer.text());  // the first text: no history to keep
+    s.model.setText(buffer.text());  // the first text: no history to keep
     s.applyMarkers();
-  } else if (const std::string now = s.editor.GetText(); now != buffer.text()) {
-    s.replaceChangedLines(now, buffer.text());
+  } else {
+    s.model.replaceChangedLines(buffer.text());
   }
   s.followed = true;
   s.revision = buffer.diskRevision();
-  s.changed = false;  // the widget now holds the buffer's text, not an edit
+  s.reported = s.model.revision();  // the buffer holds this text: it is no edit of the user's
 }
 
 bool CodeEditor::draw(const char* id, ImVec2 size, ImFont* font) {
-  s_->changed = false;
-  // 0: the size stays the UI's, so the code scales with it.
-  if (font != nullptr) ImGui::PushFont(font, 0.0f);
-  s_->editor.Render(id, size, ImGuiChildFlags_Borders);
-  if (font != nullptr) ImGui::PopFont();
-  return s_->changed;
+  State& s = *s_;
+  const float top = ImGui::GetCursorPosY();
+  if (s.find.draw(s.model)) s.revealCaret = true;
+  const ImVec2 rest(size.x, std::max(size.y - (ImGui::GetCursorPosY() - top), ImGui::GetFrameHeight()));
+  compat::pushFont(font);
+  s.drawChild(id, rest);
+  compat::popFont(font);
+  const bool changed = s.model.revision() != s.reported;
+  s.reported = s.model.revision();
+  return changed;
 }
 
-std::string CodeEditor::text() const { return s_->editor.GetText(); }
+std::string CodeEditor::text() const { return s_->model.text(); }
 
 void CodeEditor::setMarkers(const std::vector<LineMarker>& markers) {
   if (markers == s_->markers) return;  // marks already placed have moved with the text since
@@ -195,26 +185,28 @@ void CodeEditor::setMarkers(const std::vector<LineMarker>& markers) {
 }
 
 void CodeEditor::goTo(int line, int column) {
-  const int lines = lineCount();
-  const std::size_t l = std::size_t(std::clamp(line, 1, std::max(1, lines)) - 1);
-  const std::string code = s_->editor.GetLineText(l);
-  const std::size_t c = std::min(std::size_t(std::max(column, 1) - 1), glyphCount(code));
-  s_->editor.SetCursor(TextEditor::DocPos(l, c));
-  // Centred, so the lines before the error show too.
-  s_->editor.ScrollToLine(l, TextEditor::Scroll::alignMiddle);
-  s_->editor.SetFocus();
+  const editor::Document& doc = s_->model.document();
+  const int l = std::clamp(line, 1, doc.lineCount()) - 1;
+  const int c = std::min(std::max(column, 1) - 1, doc.lineLength(l));
+  s_->model.setCursor({l, c});
+  s_->centreLine = l;  // centred, so the lines before an error show too
+  s_->focusNext = true;
 }
 
 TextPlace CodeEditor::cursor() const {
-  const auto pos = s_->editor.GetMainCursorPosition();
-  return {int(pos.line) + 1, int(pos.index) + 1};
+  const editor::Pos p = s_->model.selection().head;
+  return {p.line + 1, p.column + 1};
 }
 
-int CodeEditor::lineCount() const { return int(s_->editor.GetLineCount()); }
-bool CodeEditor::canUndo() const { return s_->editor.CanUndo(); }
-bool CodeEditor::canRedo() const { return s_->editor.CanRedo(); }
-void CodeEditor::undo() { s_->editor.Undo(); }
-void CodeEditor::redo() { s_->editor.Redo(); }
-void CodeEditor::openFind() { s_->editor.OpenFindReplaceWindow(); }
+int CodeEditor::lineCount() const { return s_->model.document().lineCount(); }
+bool CodeEditor::canUndo() const { return s_->model.canUndo(); }
+bool CodeEditor::canRedo() const { return s_->model.canRedo(); }
+void CodeEditor::undo() { s_->model.undo(); }
+void CodeEditor::redo() { s_->model.redo(); }
+
+void CodeEditor::openFind() {
+  s_->find.open(s_->model);
+  s_->focusNext = false;  // the keyboard goes to the query
+}
 
 }  // namespace ps::ui

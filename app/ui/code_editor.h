@@ -1,7 +1,7 @@
 #pragma once
-// The code editor of one tab: ImGuiColorTextEdit's TextEditor (vendored in
-// third_party/ImGuiColorTextEdit) set up for GLSL, and kept in step with the
-// tab's EditorBuffer. The widget holds the text while the user types; the
+// The code editor of one tab: our editor model (app/editor: text, cursor,
+// undo, GLSL highlighting, find, marks) drawn and driven through ImGui, and
+// kept in step with the tab's EditorBuffer. The widget holds the text while the user types; the
 // buffer holds what the disk has. Each frame the panel hands the widget's
 // edits to the buffer (draw returns true), and the buffer's disk revisions
 // to the widget (follow), so neither side ever writes its old copy back over
@@ -65,8 +65,8 @@ class CodeEditor {
   void openFind();
 
  private:
-  // Behind a pointer: the widget's callbacks hold its address, which must
-  // not change when the tab list grows and moves its editors.
+  // Behind a pointer: the model and the view's state stay out of this
+  // header, and a tab moves its editor without copying them.
   struct State;
   std::unique_ptr<State> s_;
 };

@@ -1,7 +1,7 @@
 #pragma once
 // "Show the difference": what the disk holds beside what the editor holds,
-// side by side, with the changed lines coloured (ImGuiColorTextEdit's
-// TextDiff). It shows the two texts as they were when it opened, so it does
+// side by side, with the changed lines coloured (our line diff,
+// editor/line_diff.h). It shows the two texts as they were when it opened, so it does
 // not jump while the user reads it; reopening takes the current ones.
 #include <memory>
 #include <string>

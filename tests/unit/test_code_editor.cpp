@@ -2,7 +2,9 @@
 // null backend: a disk change to a clean buffer replaces only the lines that
 // differ, as one undoable edit, with the cursor kept on its line; typing
 // reaches the buffer through draw(); marks go on the lines named; goTo
-// clamps to the text. Typing is fed through ImGui's input queue.
+// clamps to the text. Typing is fed through ImGui's input queue, keys and
+// characters in the order they came even within one frame; an undo from
+// the toolbar (outside the frame) reaches the caller on the next draw.
 #include <gtest/gtest.h>
 
 #include <imgui.h>
@@ -45,6 +47,26 @@ class CodeEditorTest : public ::testing::Test {
     const bool changed = editor.draw("##code", ImGui::GetContentRegionAvail());
     ImGui::End();
     ImGui::Render();
+    return changed;
+  }
+
+  void key(ImGuiKey k, bool ctrl = false) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (ctrl) io.AddKeyEvent(ImGuiMod_Ctrl, true);
+    io.AddKeyEvent(k, true);
+    io.AddKeyEvent(k, false);
+    if (ctrl) io.AddKeyEvent(ImGuiMod_Ctrl, false);
+  }
+  // The editor on buffer's text, with the cursor at line:column and the keyboard.
+  void openAt(CodeEditor& editor, const EditorBuffer& buffer, int line, int column) {
+    editor.follow(buffer);
+    editor.goTo(line, column);
+    drain(editor);
+  }
+  // Frames until the input queue is empty; true when any reported an edit.
+  bool drain(CodeEditor& editor) {
+    bool changed = false;
+    for (int i = 0; i < 12; ++i) changed = frame(editor) || changed;
     return changed;
   }
 
@@ -167,6 +189,47 @@ TEST_F(CodeEditorTest, MarkersOnLinesThatExistAndNotBeyond) {
   // Drawing the marks (and their hover) must not trip an ImGui assert.
   for (int i = 0; i < 3; ++i) frame(editor);
   EXPECT_EQ(editor.text(), "a\nb\n");
+}
+
+TEST_F(CodeEditorTest, KeysAutoIndentAndUndo) {
+  auto buffer = bufferWith("void main() {\n}\n");
+  CodeEditor editor;
+  openAt(editor, buffer, 1, 14);
+  key(ImGuiKey_Enter);
+  ImGui::GetIO().AddInputCharactersUTF8("x;");
+  EXPECT_TRUE(drain(editor));
+  EXPECT_EQ(editor.text(), "void main() {\n    x;\n}\n");
+  key(ImGuiKey_Z, true);
+  drain(editor);
+  EXPECT_EQ(editor.text(), "void main() {\n}\n") << "Ctrl+Z takes the line back";
+}
+
+// Characters and then a key that came in one frame: the key must act after
+// the characters (the input queue hands them over in order only while the
+// editor says it wants text).
+TEST_F(CodeEditorTest, CharactersThenABackspaceInOneFrameKeepTheirOrder) {
+  auto buffer = bufferWith("end");
+  CodeEditor editor;
+  openAt(editor, buffer, 1, 1);
+  ImGui::GetIO().AddInputCharactersUTF8("ab");
+  key(ImGuiKey_Backspace);
+  ImGui::GetIO().AddInputCharactersUTF8("c");
+  drain(editor);
+  EXPECT_EQ(editor.text(), "acend");
+}
+
+TEST_F(CodeEditorTest, AnUndoOutsideTheFrameIsReportedByTheNextDraw) {
+  auto buffer = bufferWith("a");
+  CodeEditor editor;
+  openAt(editor, buffer, 1, 2);
+  ImGui::GetIO().AddInputCharactersUTF8("bc");
+  ASSERT_TRUE(drain(editor));
+  buffer.setText(editor.text());
+  ASSERT_TRUE(editor.canUndo());
+  editor.undo();  // the toolbar's Undo, between frames
+  EXPECT_TRUE(frame(editor)) << "the buffer would keep the undone text";
+  EXPECT_EQ(editor.text(), "a");
+  EXPECT_FALSE(frame(editor));
 }
 
 }  // namespace
