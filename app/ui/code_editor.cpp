@@ -107,9 +107,11 @@ void CodeEditor::State::drawChild(const char* id, ImVec2 size) {
   ImGui::PushStyleColor(ImGuiCol_ChildBg, palette::kBackground);
   // No nav inputs: Tab, the arrows and Page keys belong to the code.
   compat::beginChild(id, size, true, ImGuiWindowFlags_HorizontalScrollbar | ImGuiWindowFlags_NoNavInputs);
+  // The keyboard comes with the next frame: this frame's keys were for
+  // whatever asked for the focus (the Go to line field's Enter).
+  const bool focused = ImGui::IsWindowFocused();
   if (focusNext) ImGui::SetWindowFocus();
   focusNext = false;
-  const bool focused = ImGui::IsWindowFocused();
   const editor::Document& doc = model.document();
   const CodeView view = measureView(doc);
   handleMouse(view);

@@ -79,7 +79,10 @@ bool FindBar::draw(editor::Editor& editor) {
     moved = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button("Replace all")) replaceAll(editor);
+  if (ImGui::Button("Replace all")) {
+    replaceAll(editor);
+    moved = true;
+  }
   ImGui::SameLine();
   if (ImGui::Button("Close") || ((queryActive || replaceActive) && compat::pressed(compat::Key::Escape))) open_ = false;
   ImGui::SameLine();

@@ -5,6 +5,8 @@
 // them to the editor, in order: characters, Return, BackSpace and, at the
 // end of the burst, Ctrl+S. The file on disk must then hold exactly the text
 // typed. Quitting afterwards writes the window layout under XDG_CONFIG_HOME.
+// Then the editor's own keys and bar, in the same window: Tab and Shift+Tab
+// with auto-indent, Ctrl+F and Replace all, and Go to line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -117,6 +119,65 @@ TEST_F(EditorTyping, BurstFasterThanTheFrameRateArrivesWhole) {
   const fs::path ini = app.configDir() / "ProgrammableShading/imgui.ini";
   ASSERT_TRUE(fs::exists(ini)) << "no layout file at " << ini << "; program log:\n" << app.log();
   EXPECT_NE(readFile(ini).find("[Docking][Data]"), std::string::npos) << readFile(ini);
+}
+
+// The tab's cursor line in the item map's state, or -1.
+int cursorLine(const GuiSession& app) {
+  const auto state = app.state("tab phong.frag");
+  const auto at = state ? state->find("line=") : std::string::npos;
+  return at == std::string::npos ? -1 : std::atoi(state->c_str() + at + 5);
+}
+
+TEST_F(EditorTyping, TabFindReplaceAndGoToLine) {
+  const fs::path frag = dir_ / "shaders/phong.frag";
+  const std::string original = readFile(frag);
+  ASSERT_EQ(original.back(), '\n');
+  GuiSession app(dir_, {"--window-size", "1600x1000", "shaders/displacement.vert", "shaders/phong.frag"},
+                 GuiSession::Environment{{"PS_FONT", ""}});
+  ASSERT_TRUE(app.hasWindow()) << "no window appeared; program log:\n" << app.log();
+  ASSERT_TRUE(waitFor([&] { return app.findWindow("Editor/##code").has_value(); }, std::chrono::seconds(30)));
+  const auto code = app.findWindow("Editor/##code");
+  app.moveMouse(code->centreX(), code->centreY());
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  app.drag(1, code->centreX(), code->centreY(), code->centreX(), code->centreY());
+  // To the last line (an empty one: the file ends with a newline); a Ctrl
+  // that xdotool's chord lost is pressed again.
+  const int last = int(std::count(original.begin(), original.end(), '\n')) + 1;
+  for (int tries = 0; tries < 3 && cursorLine(app) != last; ++tries) {
+    app.key("ctrl+End");
+    waitFor([&] { return cursorLine(app) == last; }, std::chrono::seconds(5));
+  }
+  ASSERT_EQ(cursorLine(app), last) << app.state("tab phong.frag").value_or("?");
+  // Tab indents; Return keeps the indent; Shift+Tab takes it off again.
+  app.typeBurst({"@Tab", "// tabbed", "@Return", "@shift+Tab", "// back", "@ctrl+s"}, 30);
+  const std::string tabbed = original + "    // tabbed\n// back";
+  ASSERT_TRUE(waitFor([&] { return readFile(frag) == tabbed; }, std::chrono::seconds(30)))
+      << "the file holds:\n" << readFile(frag) << "\nlog:\n" << app.log();
+
+  // Ctrl+F opens the bar with the keyboard in its query; Replace all.
+  app.key("ctrl+f");
+  ASSERT_TRUE(waitFor([&] { return app.findItem("Replace all", "Editor").has_value(); }, std::chrono::seconds(20)));
+  app.typeBurst({"tabbed"}, 30);
+  ASSERT_TRUE(app.clickItem("##replace", "Editor"));
+  app.typeBurst({"replaced"}, 30);
+  ASSERT_TRUE(app.clickItem("Replace all", "Editor"));
+  app.key("ctrl+s");
+  const std::string replaced = original + "    // replaced\n// back";
+  ASSERT_TRUE(waitFor([&] { return readFile(frag) == replaced; }, std::chrono::seconds(30)))
+      << "the file holds:\n" << readFile(frag).substr(original.size());
+  if (const char* out = std::getenv("PS_SCREENSHOT_OUT")) app.capture(std::string(out) + ".find.png");
+
+  // Go to line 2, and what is typed next lands at its start.
+  ASSERT_TRUE(app.clickItem("Go to line", "Editor"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  app.typeBurst({"2", "@Return"}, 30);
+  ASSERT_TRUE(waitFor([&] { return cursorLine(app) == 2; }, std::chrono::seconds(20)))
+      << app.state("tab phong.frag").value_or("?");
+  app.typeBurst({"Q", "@ctrl+s"}, 30);
+  std::string want = replaced;
+  want.insert(want.find('\n') + 1, "Q");
+  EXPECT_TRUE(waitFor([&] { return readFile(frag) == want; }, std::chrono::seconds(30)))
+      << "the file begins:\n" << readFile(frag).substr(0, 120);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <cfloat>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include "temp_dir.h"
@@ -38,12 +39,14 @@ class CodeEditorTest : public ::testing::Test {
   }
   void TearDown() override { ImGui::DestroyContext(context_); }
 
-  // One frame with the editor filling a window; true when it reported an edit.
-  bool frame(CodeEditor& editor) {
+  // One frame with the editor filling a window; true when it reported an
+  // edit. `first` runs in the frame before the editor draws.
+  bool frame(CodeEditor& editor, const std::function<void()>& first = {}) {
     ImGui::NewFrame();
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(ImGui::GetIO().DisplaySize);
     ImGui::Begin("test", nullptr, ImGuiWindowFlags_NoSavedSettings);
+    if (first) first();
     const bool changed = editor.draw("##code", ImGui::GetContentRegionAvail());
     ImGui::End();
     ImGui::Render();
@@ -230,6 +233,21 @@ TEST_F(CodeEditorTest, AnUndoOutsideTheFrameIsReportedByTheNextDraw) {
   EXPECT_TRUE(frame(editor)) << "the buffer would keep the undone text";
   EXPECT_EQ(editor.text(), "a");
   EXPECT_FALSE(frame(editor));
+}
+
+// Go to line's Enter, in the frame that calls goTo before the editor draws,
+// is the field's and not a newline in the code.
+TEST_F(CodeEditorTest, TheKeyboardComesTheFrameAfterGoTo) {
+  auto buffer = bufferWith("a\nb\nc\n");
+  CodeEditor editor;
+  editor.follow(buffer);
+  drain(editor);  // the editor has not got the keyboard
+  ImGui::GetIO().AddKeyEvent(ImGuiKey_Enter, true);
+  frame(editor, [&] { editor.goTo(2, 1); });
+  ImGui::GetIO().AddKeyEvent(ImGuiKey_Enter, false);
+  drain(editor);
+  EXPECT_EQ(editor.text(), "a\nb\nc\n");
+  EXPECT_EQ(editor.cursor().line, 2);
 }
 
 }  // namespace
