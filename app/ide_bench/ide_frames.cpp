@@ -25,8 +25,8 @@ namespace {
 // What the Log holds: as many warnings as bench/ide_overhead.sh's window
 // gets from its --set values that name no uniform.
 constexpr int kLogMessages = 50;
-// Untimed frames before the timed ones: docking places the panels in the
-// second, and image uploads wait for ten (ui/ide_app.h).
+// Untimed frames before the timed ones: ImGui settles hover from the frame
+// before, and image uploads wait for ten at most (ui/ide_app.h).
 constexpr int kSettleFrames = 12;
 // For the panels alone: frames in a row that drew no scene before timing,
 // and the most frames to wait for them.
@@ -39,7 +39,7 @@ std::vector<std::string> logMessages(live::SceneSession& scene) {
   return commands::applyUniformOverrides(sets, scene).problems;
 }
 
-// The settled app: docking done, images uploaded, and (for a frame of the
+// The settled app: panels drawn, images uploaded, and (for a frame of the
 // panels alone) the scene's picture drawn and kept.
 Result<std::unique_ptr<ui::IdeApp>> settledApp(platform::OffscreenWindow& window, live::SceneSession& scene,
                                                live::FileWatcher& watcher, const std::vector<std::string>& messages,

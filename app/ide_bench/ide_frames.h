@@ -20,7 +20,7 @@
 // call returned, before glFinish.
 //
 // No user setting is read or written: the layout is the default one, at
-// scale 1, whatever the user's imgui.ini and UI scale say.
+// scale 1, whatever the user's layout.json and UI scale say.
 #include "base/result.h"
 #include "bench/bench_frames.h"
 #include "bench/frames_report.h"

@@ -11,8 +11,9 @@ namespace ps::render {
 void clearWindowFramebuffer(unsigned framebuffer, int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, width, height);
-  // ImGui's dark WindowBg, which the dockspace's host window no longer draws
-  // (ui/dock_layout.cpp): gaps between the panels look as they did.
+  // ImGui's dark WindowBg, which no window draws under the panels (their
+  // layout, ui/panel_window.h, leaves 2-pixel gaps): the gaps look as if
+  // one did, without a second fill of the whole window.
   glClearColor(0.06f, 0.06f, 0.06f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
 }

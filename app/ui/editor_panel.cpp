@@ -9,7 +9,7 @@
 
 #include "cli/edit_target.h"
 #include "ui/diff_view.h"
-#include "ui/dock_layout.h"
+#include "ui/panel_window.h"
 #include "ui/wrap_row.h"
 
 namespace ps::ui {
@@ -180,7 +180,7 @@ void drawDiffWindows(Workspace& ws) {
 }  // namespace
 
 void drawEditorPanel(Workspace& ws) {
-  if (ImGui::Begin(panel::kEditor, nullptr, ImGuiWindowFlags_NoCollapse)) {
+  if (ImGui::Begin(panel::kEditor, nullptr, kPanelWindowFlags)) {
     const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
     if (ws.tabs.empty()) ImGui::TextDisabled("Open a shader from the Shaders panel, or click a message in the Log.");
     std::optional<std::size_t> closeNow;

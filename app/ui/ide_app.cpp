@@ -14,6 +14,7 @@
 #include "render/warm_up.h"
 #include "render/window_frame.h"
 #include "ui/editor_panel.h"
+#include "ui/layout_file.h"
 #include "ui/log_panel.h"
 #include "ui/log_rows.h"
 #include "ui/main_menu.h"
@@ -63,6 +64,7 @@ IdeApp::IdeApp(IdeHost host, Drawn drawn, int samples, FrameOptions frames)
       ws_(*sessions_.front(), *reloaders_.front(), drawn.watchers.front()->modeDescription()),
       imgui_(std::move(host.imgui), host.userSettings),
       itemMap_(ItemMap::fromEnvironment()),
+      panels_(userLayoutFile(host.userSettings)),
       samples_(samples),
       sceneView_(frames.redraw),
       watchdogMs_(frames.watchdogMs),
@@ -83,9 +85,9 @@ IdeApp::IdeApp(IdeHost host, Drawn drawn, int samples, FrameOptions frames)
   window_.setInputHandler(this);
   ws_.wake = [&window = window_] { window.postEmptyEvent(); };
   examples_ = exampleScenes();
-  // No upload before the Viewport is laid out: the window and its panels
-  // come first, and the first scene frame takes what is decoded by then
-  // (see drawPanels()).
+  // No upload before the first frame: the window and its panels come
+  // first, and the first scene frame takes what is decoded by then (see
+  // placePanels()).
   for (live::SceneSession* s : sessions_) s->holdTextureUploadsAbove(0);
   if (objects_ != nullptr) {
     const scene::SceneCamera& c = objects_->scene().camera;
@@ -140,7 +142,7 @@ Status IdeApp::edit(const std::filesystem::path& file, int line, int column) {
   std::string why;
   if (ws_.open(file, &why) == nullptr) return fail(why);
   // The cursor and the keyboard go there once the panels have their places
-  // (run): a focus asked for before docking settles goes to the wrong window.
+  // (run): a focus asked for before the first frame goes to no window.
   startPlaces_.push_back({file, std::max(line, 1), column});
   return {};
 }
@@ -226,9 +228,9 @@ void IdeApp::onContentScale(float x, float y) {
 }
 
 int IdeApp::run() {
-  // Two frames before any input is read: docking puts the panels into their
-  // places in the second frame, and ImGui finds what is under the pointer
-  // from the frame before; a click queued earlier would miss its button.
+  // Two frames before any input is read: ImGui finds what is under the
+  // pointer from the frame before, so a click queued earlier would miss its
+  // button in the first.
   for (int i = 0; i < 2; ++i) frame();
   for (const auto& place : startPlaces_) ws_.openAt(place.file, place.line, place.column);
   startPlaces_.clear();
@@ -263,6 +265,10 @@ int IdeApp::run() {
     if (framesPending_ > 0) --framesPending_;
     if (imgui_.inputQueued()) framesPending_ = std::max(framesPending_, 1);
   }
+  // Saved at each change already; at the end too, so the file is there to
+  // be found (the View menu names it) even when nothing was changed.
+  panels_.save();
+  for (const auto& m : panels_.takeMessages()) std::cerr << "ProgrammableShading: " << m << "\n";
   return 0;
 }
 
@@ -278,7 +284,11 @@ void IdeApp::frame() {
   const bool rebuilt = pollObjects();
   if (finishProbeConversion(ws_)) framesPending_ = std::max(framesPending_, 2);
   stepSequence();
-  const bool sceneDrawn = viewportSettled_ && drawScene();
+  // ImGui's frame starts before the scene is drawn: the layout, which gives
+  // the scene its size, needs this frame's font and display sizes.
+  imgui_.beginFrame();
+  placePanels();
+  const bool sceneDrawn = drawScene();
   if (sceneDrawn) {
     // The GPU draws the scene while the CPU lays out the panels; NVIDIA's
     // driver otherwise holds the commands until the swap, and the two came
@@ -291,7 +301,6 @@ void IdeApp::frame() {
   // is no longer wanted (its inputs went back to what is shown) does not.
   // Two: run() counts this frame off as soon as it returns.
   if (sceneDrawn && sceneView_.midway()) framesPending_ = std::max(framesPending_, 2);
-  imgui_.beginFrame();
   drawPanels();
   replayInput();
   syncObjectMesh();  // after the Mesh menu, `t` and the OBJ dialog
@@ -318,10 +327,10 @@ void IdeApp::frame() {
 
 void IdeApp::openUploadsOnceShown() {
   ++uiFrames_;
-  // ImGui shows a new window from its second frame on: from then, a scene
-  // image drawn at the Viewport's laid-out size is on screen with the panels
-  // around it. Or after a few UI frames, for a layout whose Viewport draws
-  // nothing.
+  // This runs before the frame's swap: from the second UI frame on, the
+  // first one, whose scene image was drawn at the Viewport's laid-out size,
+  // is on screen with the panels around it. Or after a few UI frames, for
+  // a layout whose Viewport draws nothing.
   const bool sceneOnScreen = uiFrames_ >= 2 && sceneView_.framesDrawn() > 0 && sceneView_.shownDivisor() == 1 &&
                              sceneSize_ == std::pair(viewportWidth_, viewportHeight_);
   if (uploadsHeld_ && (sceneOnScreen || uiFrames_ >= kFramesBeforeUploads)) {
@@ -423,21 +432,26 @@ bool IdeApp::drawScene() {
   return sceneView_.draw(in, userUniforms(), inputs, plan);
 }
 
-void IdeApp::settleViewport(const ViewportFrame& vf) {
-  // A scene drawn before ImGui has laid out the dock is at the wrong size
-  // and drawn again at once: on llvmpipe, a wasted frame of a hundred
-  // milliseconds or more at every start. On its first frame a docked
-  // Viewport reports the whole dock space's size (and says it is docked),
-  // so the first scene frame waits until the panel reports the same size
-  // twice: two UI frames of 10 to 30 ms. Images decoded by then, if small,
-  // are uploaded in time for it; drawing it once with a placeholder and
-  // again with the image would cost a frame more, and llvmpipe compiles
-  // the shader again for the new texture format.
-  if (viewportSettled_ || vf.pixelWidth <= 0 || vf.pixelHeight <= 0) return;
-  const std::pair size{vf.pixelWidth, vf.pixelHeight};
-  viewportSettled_ = size == reportedSize_;
-  reportedSize_ = size;
-  if (viewportSettled_)
+void IdeApp::placePanels() {
+  panels_.place(imgui_.scale());
+  // The Viewport's size is known before any panel is drawn (the layout is
+  // numbers, ui/panel_layout.h), so the first scene frame is drawn once, at
+  // its final size, in the very frame that first shows the Viewport. What
+  // the panel reports afterwards only confirms it (drawPanels()).
+  const ImGuiViewport* main = ImGui::GetMainViewport();
+  const PanelRect r = viewportOnly_ ? PanelRect{main->Pos.x, main->Pos.y, main->Size.x, main->Size.y}
+                                    : panels_.windowRect(Panel::Viewport);
+  const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+  const int width = int(r.width * scale.x + 0.5f), height = int(r.height * scale.y + 0.5f);
+  if ((viewportOnly_ || panels_.shows(Panel::Viewport)) && width > 0 && height > 0) {
+    viewportWidth_ = width;
+    viewportHeight_ = height;
+  }
+  // Images decoded by now, if small, are uploaded in time for that frame;
+  // drawing it once with a placeholder and again with the image would cost
+  // a frame more, and llvmpipe compiles the shader again for the new
+  // texture format.
+  if (!std::exchange(viewportSettled_, true))
     for (live::SceneSession* s : sessions_) s->holdTextureUploadsAbove(kFirstFrameUploadTexels);
 }
 
@@ -519,7 +533,7 @@ void IdeApp::drawPanels() {
   // handout's key), so F11 is the way back too.
   if (ImGui::IsKeyPressed(ImGuiKey_F11, false)) toggleViewportOnly();
   if (!viewportOnly_) {
-    MenuContext menu{ws_, files_, imgui_, dock_};
+    MenuContext menu{ws_, files_, imgui_, panels_};
     MainMenuView menuShown = menuView(menu);
     if (objects_ != nullptr) menuShown.sceneFile = objects_->scene().path;
     menuShown.examples = examples_;
@@ -537,22 +551,22 @@ void IdeApp::drawPanels() {
     }
   }
   dropTargets_ = {};
-  // The panels are docked windows (ui/dock_layout.h): where each one is,
-  // and how big, is ImGui's to say; the viewport reports its size back.
-  if (viewportOnly_)
-    dock_.keepAlive();
-  else
-    dock_.draw();
+  // Each panel's window at its place in the layout (ui/panel_window.h),
+  // drawn only while it is its area's selected tab.
+  if (!viewportOnly_) panels_.drawTabs();
   ViewportView view;
   view.textureId = sceneView_.textureId();
   view.banner = bannerText();
   view.bannerIsError = !view.banner.empty() && waitNote_.empty();
   view.focusOnFirstFrame = focusViewport_;
   view.alone = viewportOnly_;
-  focusViewport_ = false;
-  const ViewportFrame vf = drawViewportPanel(view);
+  ViewportFrame vf;
+  if (viewportOnly_ || panels_.shows(Panel::Viewport)) {
+    focusViewport_ = false;
+    if (!viewportOnly_) panels_.placeNext(Panel::Viewport);
+    vf = drawViewportPanel(view);
+  }
   viewport_ = vf;
-  settleViewport(vf);
   if (vf.pixelWidth > 0 && vf.pixelHeight > 0 &&
       (vf.pixelWidth != viewportWidth_ || vf.pixelHeight != viewportHeight_)) {
     viewportWidth_ = vf.pixelWidth;
@@ -560,22 +574,40 @@ void IdeApp::drawPanels() {
     framesPending_ = std::max(framesPending_, 2);  // draw again at the new size
   }
   if (viewportOnly_) return;
-  drawLogPanel(ws_, showRawLog_);
-  if (const auto request = drawShadersPanel(ws_); request != ShadersPanelRequest::None)
-    files_.browseForStage(ws_, request == ShadersPanelRequest::BrowseVertex);
-  drawRightColumnTabs();
+  drawOtherPanels();
+  panels_.placeStatus();
+  drawStatusBar(stats_,
+                {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs(), ws_.viewport.fast,
+                 ws_.reloader->buildPending()},
+                ws_.scene->shaders());
+  panels_.drawSplitters();  // over the panels' edges
+  if (files_.dropsQueued()) files_.handleDrops(ws_, dropTargets_);
+  files_.draw(ws_);
+}
+
+void IdeApp::drawOtherPanels() {
+  if (panels_.shows(Panel::Log)) {
+    panels_.placeNext(Panel::Log);
+    drawLogPanel(ws_, showRawLog_);
+  }
+  if (panels_.shows(Panel::Shaders)) {
+    panels_.placeNext(Panel::Shaders);
+    if (const auto request = drawShadersPanel(ws_); request != ShadersPanelRequest::None)
+      files_.browseForStage(ws_, request == ShadersPanelRequest::BrowseVertex);
+  }
+  if (panels_.shows(Panel::Uniforms)) {
+    panels_.placeNext(Panel::Uniforms);
+    drawRightColumnTabs();
+  }
   if (ws_.textureBrowse) {
     files_.browseForTexture(ws_, *ws_.textureBrowse);
     ws_.textureBrowse.reset();
   }
   ws_.codeFont = imgui_.codeFont();
-  drawEditorPanel(ws_);
-  drawStatusBar(stats_,
-                {sceneView_.framesDrawn(), sceneView_.shownDivisor(), sceneView_.lastFullMs(), ws_.viewport.fast,
-                 ws_.reloader->buildPending()},
-                ws_.scene->shaders());
-  if (files_.dropsQueued()) files_.handleDrops(ws_, dropTargets_);
-  files_.draw(ws_);
+  if (panels_.shows(Panel::Editor)) {
+    panels_.placeNext(Panel::Editor);
+    drawEditorPanel(ws_);
+  }
 }
 
 void IdeApp::drawQuitDialog() {
@@ -652,7 +684,7 @@ void IdeApp::drawRightColumnTabs() {
   // later Begin of the same name to the same window, so the tab bar goes in
   // first and the chosen tab's contents follow it.
   // The Export tab's grid is wider than a narrow column: it scrolls sideways.
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar;
+  const ImGuiWindowFlags flags = kPanelWindowFlags | ImGuiWindowFlags_HorizontalScrollbar;
   bool exportTab = false;
   if (ImGui::Begin(panel::kUniforms, nullptr, flags) && ImGui::BeginTabBar("##rightColumn")) {
     if (ImGui::BeginTabItem("Uniforms")) ImGui::EndTabItem();

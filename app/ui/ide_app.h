@@ -24,7 +24,6 @@
 #include "render/scene_renderer.h"
 #include "render/shader_mouse.h"
 #include "ui/export_panel.h"
-#include "ui/dock_layout.h"
 #include "ui/export_runner.h"
 #include "ui/file_commands.h"
 #include "ui/frame_log.h"
@@ -32,6 +31,7 @@
 #include "ui/imgui_layer.h"
 #include "ui/imgui_platform.h"
 #include "ui/item_map.h"
+#include "ui/panel_window.h"
 #include "ui/scene_view.h"
 #include "ui/viewer_controls.h"
 #include "ui/viewport_panel.h"
@@ -91,8 +91,8 @@ class IdeApp final : public platform::InputHandler {
   int run();
   // One frame as run() draws it, without waiting for an event: for a caller
   // that drives the IDE itself (bench frames' headless IDE, the GL test of
-  // its panels). Call it twice before reading anything: docking places the
-  // panels in the second frame.
+  // its panels). Call it twice before reading anything: ImGui finds what is
+  // under the pointer from the frame before.
   void runFrame();
   // The latest scene picture's size (the Viewport's, in pixels) and what it
   // is drawn into: what a draw of the scene alone must match to be compared
@@ -172,7 +172,11 @@ class IdeApp final : public platform::InputHandler {
   bool drawScene();
   live::SceneInputs sceneInputs() const;
   void drawPanels();
-  void settleViewport(const ViewportFrame& vf);
+  // The Log, Shaders, Uniforms and Editor panels, those that are shown.
+  void drawOtherPanels();
+  // The layout's rectangles for this frame, and the Viewport's size from
+  // them, before the scene is drawn at that size.
+  void placePanels();
   // F11 and View > Viewport only: the viewport alone, or every panel again.
   void toggleViewportOnly();
   // The Uniforms panel's window, with its Uniforms and Export tabs.
@@ -219,7 +223,7 @@ class IdeApp final : public platform::InputHandler {
   Workspace ws_;
   ImGuiLayer imgui_;
   std::unique_ptr<ItemMap> itemMap_;  // after imgui_: it leaves the context first
-  DockLayout dock_;
+  PanelWindows panels_;  // where the panels are (ui/panel_window.h)
   int samples_;
   render::OrbitCamera camera_;
   ViewerControls controls_{camera_};
@@ -240,10 +244,9 @@ class IdeApp final : public platform::InputHandler {
   // Export pressed: it runs after the UI is drawn, so With UI reads back
   // a finished window.
   bool exportPending_ = false;
-  // The first scene frame waits for the Viewport's laid-out size, and
-  // large image uploads for that frame to be on screen (see drawPanels()).
+  // Large image uploads wait for the first scene frame to be on screen
+  // (see placePanels()).
   bool viewportSettled_ = false;
-  std::pair<int, int> reportedSize_{0, 0};  // the Viewport's, until settled
   bool uploadsHeld_ = true;
   static constexpr int kFramesBeforeUploads = 10;
   // Texels of an image uploaded in time for the first scene frame: at

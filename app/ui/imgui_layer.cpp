@@ -10,7 +10,6 @@
 #include "cli/data_paths.h"
 #include "ui/config_files.h"
 #include "ui/font_files.h"
-#include "ui/layout_file.h"
 #include "ui/layout_report.h"
 #include "watch/atomic_write.h"
 
@@ -23,16 +22,9 @@ ImGuiLayer::ImGuiLayer(std::unique_ptr<ImGuiPlatform> platform, bool userSetting
   // owner, and nothing else creates or destroys one.
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
-  io.ConfigFlags |= ImGuiConfigFlags_DockingEnable;
-  io.IniFilename = nullptr;  // no layout kept, unless the user's file is at hand
-  if (userSettings) {
-    if (auto file = prepareLayoutFile()) {
-      iniFile_ = file->string();
-      io.IniFilename = iniFile_.c_str();
-    } else {
-      std::cerr << "ProgrammableShading: " << file.error() << "\n";
-    }
-  }
+  // The panels' places are the layout's (ui/panel_window.h), kept in
+  // layout.json; ImGui's own settings file would keep nothing of use.
+  io.IniFilename = nullptr;
   ImGui::StyleColorsDark();
   loadFonts();
   baseStyle_ = ImGui::GetStyle();
@@ -58,7 +50,7 @@ ImGuiLayer::ImGuiLayer(std::unique_ptr<ImGuiPlatform> platform, bool userSetting
 ImGuiLayer::~ImGuiLayer() {
   ImGui_ImplOpenGL3_Shutdown();
   platform_->shutdown();
-  ImGui::DestroyContext();  // writes the layout to imgui.ini
+  ImGui::DestroyContext();
 }
 
 void ImGuiLayer::loadFonts() {
@@ -92,7 +84,6 @@ void ImGuiLayer::setContentScale(float scale) {
 void ImGuiLayer::setScaleChoice(const UiScaleChoice& choice) {
   if (choice == choice_) return;
   choice_ = choice;
-  choiceChanged_ = true;
   if (scaleFile_.empty()) return;
   if (auto saved = saveUiScale(scaleFile_, choice_); !saved) messages_.push_back("the UI scale was not kept: " + saved.error());
 }
@@ -101,9 +92,7 @@ std::vector<std::string> ImGuiLayer::takeMessages() { return std::exchange(messa
 
 void ImGuiLayer::applyScale() {
   const float s = scale();
-  const bool chosen = std::exchange(choiceChanged_, false);
   if (s == appliedScale_) return;
-  layoutResetDue_ = chosen && appliedScale_ != 0.0f;
   // Sizes are scaled from the unscaled style each time, so that going
   // 2x -> 1x -> 2x never compounds rounding.
   ImGuiStyle& style = ImGui::GetStyle();

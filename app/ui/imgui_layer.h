@@ -2,8 +2,7 @@
 // Dear ImGui's context, its platform backend (ui/imgui_platform.h) and its
 // OpenGL 3 backend, owned together: created after the window's context is
 // current, destroyed before it goes.
-// The context also owns the window layout, kept in the user's imgui.ini
-// (ui/layout_file.h), and the fonts: Roboto for the UI and Cousine for code
+// The context also owns the fonts: Roboto for the UI and Cousine for code
 // (ui/font_files.h), drawn at the UI scale (ui/ui_scale.h). ImGui 1.92 draws
 // glyphs at whatever size a frame asks for, so a new scale only changes the
 // style's factors; no font atlas is rebuilt.
@@ -22,9 +21,9 @@ namespace ps::ui {
 
 class ImGuiLayer {
  public:
-  // userSettings false: the user's layout (imgui.ini) and UI scale are
-  // neither read nor written, so a headless IDE draws the default layout at
-  // scale 1 and leaves the user's as they were.
+  // userSettings false: the user's UI scale is neither read nor written, so
+  // a headless IDE draws at scale 1 and leaves the user's as it was. (The
+  // panel layout is ui/panel_window.h's; ImGui keeps no settings file.)
   ImGuiLayer(std::unique_ptr<ImGuiPlatform> platform, bool userSettings);
   ~ImGuiLayer();
   ImGuiLayer(const ImGuiLayer&) = delete;
@@ -55,10 +54,6 @@ class ImGuiLayer {
   const UiScaleChoice& scaleChoice() const { return choice_; }
   // The factor the UI is drawn at now.
   float scale() const { return effectiveUiScale(choice_, contentScale_); }
-  // True once, in the first frame drawn at a scale the user chose in the
-  // menu: the time to lay the docked panels out again (their sizes are
-  // pixels), now that the style has the new sizes.
-  bool takeLayoutReset() { return std::exchange(layoutResetDue_, false); }
 
   // Problems met on the way (a missing font, an unreadable setting), in
   // words, for the UI to show once; the caller takes them.
@@ -69,7 +64,6 @@ class ImGuiLayer {
   void applyScale();
 
   std::unique_ptr<ImGuiPlatform> platform_;
-  std::string iniFile_;  // io.IniFilename points into it; empty: not kept
   std::string scaleFile_;  // ui_scale.json; empty: not kept
   ImFont* uiFont_ = nullptr;
   ImFont* codeFont_ = nullptr;
@@ -78,8 +72,6 @@ class ImGuiLayer {
   float contentScale_ = 1.0f;
   bool contentScaleForced_ = false;
   float appliedScale_ = 0.0f;  // what the style holds; 0: not yet applied
-  bool choiceChanged_ = false;  // setScaleChoice since the last applyScale
-  bool layoutResetDue_ = false;
   std::vector<std::string> messages_;
   std::string reportFile_;  // PS_LAYOUT_REPORT (ui/layout_report.h); empty: none
   std::string lastReport_;

@@ -1,19 +1,34 @@
 #pragma once
-// Where the IDE keeps its window layout (ImGui's imgui.ini): one file per
-// user, $XDG_CONFIG_HOME/ProgrammableShading/imgui.ini, or under
-// ~/.config when XDG_CONFIG_HOME is unset or empty (the XDG Base Directory
-// rule), so the layout follows the user rather than the working directory.
+// The panel layout (ui/panel_layout.h) in the user's settings folder, as
+// layout.json (ui/config_files.h), read at start and written whenever the
+// user changes the layout. A missing file is the default layout; a damaged
+// or unknown one is the default too, with a message saying why.
+//
+//   {"version": 1,
+//    "splits": {"columns": 0.58, "left": 0.66, "rightTop": null, "right": 0.5},
+//    "areas": {"top left": {"panels": ["Viewport"], "selected": 0}, ...}}
 #include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
 
 #include "base/result.h"
+#include "ui/panel_layout.h"
 
 namespace ps::ui {
 
-// The file for these values of XDG_CONFIG_HOME and HOME (either may be null);
-// an error when neither names an absolute folder.
-Result<std::filesystem::path> layoutFilePath(const char* xdgConfigHome, const char* home);
+std::string layoutJson(const PanelLayout& layout);
+// Every panel in exactly one area, every share within (0, 1); otherwise why not.
+Result<PanelLayout> parseLayout(std::string_view text);
 
-// layoutFilePath from the environment, with its folder created if missing.
-Result<std::filesystem::path> prepareLayoutFile();
+struct LoadedLayout {
+  PanelLayout layout;
+  std::string message;  // empty, or why the default stands in for the file
+};
+// The user's layout.json; none when userSettings is false (a headless IDE
+// keeps nothing) or there is no settings folder (the terminal says why).
+std::optional<std::filesystem::path> userLayoutFile(bool userSettings);
+LoadedLayout loadLayout(const std::filesystem::path& file);
+Status saveLayout(const std::filesystem::path& file, const PanelLayout& layout);
 
 }  // namespace ps::ui

@@ -7,7 +7,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "ui/dock_layout.h"
+#include "ui/panel_window.h"
 #include "ui/log_rows.h"
 
 namespace ps::ui {
@@ -106,7 +106,7 @@ void drawDiagnostics(Workspace& ws) {
 }  // namespace
 
 void drawLogPanel(Workspace& ws, bool& showRaw) {
-  if (ImGui::Begin(panel::kLog, nullptr, ImGuiWindowFlags_NoCollapse)) {
+  if (ImGui::Begin(panel::kLog, nullptr, kPanelWindowFlags)) {
     ImGui::Checkbox("Driver's raw text", &showRaw);
     if (const std::string n = counts(ws.scene->shaders().lastOutcome().diagnostics); !n.empty()) {
       ImGui::SameLine();

@@ -119,8 +119,7 @@ MenuAction drawMainMenu(const MainMenuView& view) {
     drawScaleMenu(view, action);
     drawViewportQualityMenu(view, action);
     // Where the arrangement is kept, so a user can copy or delete it.
-    const char* ini = ImGui::GetIO().IniFilename;
-    ImGui::TextDisabled("Layout file: %s", ini != nullptr ? ini : "none (not kept)");
+    ImGui::TextDisabled("Layout file: %s", view.layoutFile.empty() ? "none (not kept)" : view.layoutFile.c_str());
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();

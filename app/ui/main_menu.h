@@ -4,6 +4,7 @@
 // (the built-in meshes, an OBJ file) and View (layout, UI scale). It only reports what was chosen; IdeApp hands
 // the choice on (ui/file_commands.h does the File menu's work).
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "base/scene_state.h"
@@ -49,9 +50,10 @@ struct MainMenuView {
   std::vector<std::filesystem::path> examples;  // the shipped scene files (File > Examples)
   bool fastViewport = false;  // the Viewport draws fast (ui/viewport_quality.h)
   int fullSamples = 4;
+  std::string layoutFile;  // where the panel layout is kept; empty: nowhere
 };
 
-// Draws the bar; call before the dockspace, which fills the space below it.
+// Draws the bar; call before the panels, which fill the space below it.
 MenuAction drawMainMenu(const MainMenuView& view);
 
 }  // namespace ps::ui

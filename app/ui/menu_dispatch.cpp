@@ -10,22 +10,19 @@ MainMenuView menuView(const MenuContext& c) {
   view.mesh = c.ws.mesh;
   view.fastViewport = c.ws.viewport.fast;
   view.fullSamples = c.ws.viewport.fullSamples;
+  if (c.panels.file()) view.layoutFile = c.panels.file()->string();
   if (c.ws.scene->hasObjMesh()) view.objFile = c.ws.scene->files().mesh;
   return view;
 }
 
 bool dispatchMenu(const MenuAction& action, MenuContext& c) {
-  // What the ImGui layer met on the way (a font, a setting) is said once.
+  // What the ImGui layer and the layout met on the way (a font, a setting,
+  // a damaged layout file) is said once.
   for (auto& m : c.imgui.takeMessages()) c.files.addMessage(std::move(m));
-  // Docked panels keep their sizes in pixels, so the Status bar and the
-  // Shaders panel would stay sized for the old scale: after a scale chosen
-  // in the menu, the default arrangement is laid out again at the new one.
-  const bool rescaled = c.imgui.takeLayoutReset();
-  if (rescaled) c.dock.requestReset();
-  if (action.kind == MenuAction::Kind::None) return rescaled;
+  for (auto& m : c.panels.takeMessages()) c.files.addMessage(std::move(m));
   switch (action.kind) {
     case MenuAction::Kind::None: return false;
-    case MenuAction::Kind::ResetLayout: c.dock.requestReset(); return true;
+    case MenuAction::Kind::ResetLayout: c.panels.reset(); return true;
     case MenuAction::Kind::SetUiScale: c.imgui.setScaleChoice(action.scale); return true;
     case MenuAction::Kind::SetMesh: c.ws.mesh = action.mesh; return true;
     case MenuAction::Kind::SetViewportQuality: c.ws.viewport.fast = action.fastViewport; return true;

@@ -2,10 +2,10 @@
 // Between the menu bar and what its choices change: what the menus show,
 // and handing a choice to the part of the IDE it concerns. Kept out of
 // ide_app.cpp so that its frame loop stays about frames.
-#include "ui/dock_layout.h"
 #include "ui/file_commands.h"
 #include "ui/imgui_layer.h"
 #include "ui/main_menu.h"
+#include "ui/panel_window.h"
 #include "ui/workspace.h"
 
 namespace ps::ui {
@@ -14,7 +14,7 @@ struct MenuContext {
   Workspace& ws;
   FileCommands& files;
   ImGuiLayer& imgui;
-  DockLayout& dock;
+  PanelWindows& panels;
 };
 
 MainMenuView menuView(const MenuContext& c);

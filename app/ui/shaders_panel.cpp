@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cli/data_paths.h"
-#include "ui/dock_layout.h"
+#include "ui/panel_window.h"
 
 namespace ps::ui {
 
@@ -122,7 +122,7 @@ ShadersPanelRequest drawShadersPanel(Workspace& ws) {
   ShadersPanelRequest request = ShadersPanelRequest::None;
   // A stage's row (name, state, Edit, file name) scrolls sideways in a
   // column too narrow for it.
-  if (ImGui::Begin(panel::kShaders, nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar)) {
+  if (ImGui::Begin(panel::kShaders, nullptr, kPanelWindowFlags | ImGuiWindowFlags_HorizontalScrollbar)) {
     drawObjectList(ws);
     if (drawStage(ws, "vertex", true, ws.stageFields[0])) request = ShadersPanelRequest::BrowseVertex;
     if (drawStage(ws, "fragment", false, ws.stageFields[1])) request = ShadersPanelRequest::BrowseFragment;

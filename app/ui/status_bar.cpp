@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "ui/dock_layout.h"
+#include "ui/panel_window.h"
 
 namespace ps::ui {
 
@@ -15,9 +15,8 @@ std::string previewNote(int divisor) {
 }
 
 void drawStatusBar(const FrameStats& stats, const SceneStatus& scene, const live::ShaderSession& shaders) {
-  // Docked into a node without a tab bar (ui/dock_layout.cpp); its settings
-  // are saved, as those of every docked window must be, to stay docked.
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar;
+  // Across the bottom, without a tab (ui/panel_window.h): IdeApp places it.
+  const ImGuiWindowFlags flags = kPanelWindowFlags | ImGuiWindowFlags_NoScrollbar;
   if (ImGui::Begin(panel::kStatus, nullptr, flags)) {
     // Frames drawn in the last second (the window draws only on a change)
     // and what the recent ones cost (ui/frame_stats.h).

@@ -10,7 +10,7 @@
 
 #include "uniforms/preset.h"
 #include "watch/content_hash.h"
-#include "ui/dock_layout.h"
+#include "ui/panel_window.h"
 #include "ui/fixed_function_panel.h"
 #include "ui/texture_slot.h"
 #include "ui/time_panel.h"
@@ -204,7 +204,7 @@ void loadTextureField(Workspace& ws, std::size_t i, const std::string& file) {
 bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drops, render::SceneParams* fixedFunction) {
   if (drops) *drops = {};
   bool changed = false;
-  if (ImGui::Begin(panel::kUniforms, nullptr, ImGuiWindowFlags_NoCollapse)) {
+  if (ImGui::Begin(panel::kUniforms, nullptr, kPanelWindowFlags)) {
     auto& shaders = ws.scene->shaders();
     const std::uint64_t before = ws.scene->texturesRevision();
     changed |= drawUniformControls(shaders.uniforms(), time, shaders.program().has("time"),

@@ -4,13 +4,13 @@
 
 #include <cstdint>
 
-#include "ui/dock_layout.h"
+#include "ui/panel_window.h"
 
 namespace ps::ui {
 
 namespace {
 
-// Not saved, not dockable: the docked Viewport keeps its place meanwhile.
+// A window of its own, so the Viewport's place in the layout stays as it was.
 constexpr const char* kViewportAlone = "Viewport alone";
 
 void drawBanner(const ViewportView& view, ImVec2 origin, float width) {
@@ -34,8 +34,7 @@ glm::vec2 targetPixel(const ViewportFrame& f, double x, double y) {
 ViewportFrame drawViewportPanel(const ViewportView& view) {
   ViewportFrame out;
   if (view.focusOnFirstFrame) ImGui::SetNextWindowFocus();
-  ImGuiWindowFlags flags =
-      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
+  ImGuiWindowFlags flags = kPanelWindowFlags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
   // The picture covers the whole panel: a background under it would be
   // drawn and blended for nothing, which a software renderer pays for in
   // every UI frame (bench/README.md, "The IDE's overhead").
@@ -44,9 +43,7 @@ ViewportFrame drawViewportPanel(const ViewportView& view) {
     const ImGuiViewport* main = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(main->Pos);
     ImGui::SetNextWindowSize(main->Size);
-    ImGui::SetNextWindowViewport(main->ID);
-    flags |= ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-             ImGuiWindowFlags_NoDocking | ImGuiWindowFlags_NoSavedSettings;
+    flags |= ImGuiWindowFlags_NoDecoration;
   }
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, view.alone ? 0.0f : ImGui::GetStyle().WindowBorderSize);

@@ -16,7 +16,7 @@ struct ViewportView {
   bool bannerIsError = true;
   bool focusOnFirstFrame = true;
   // The viewport alone (F11): a window of its own over the whole of the
-  // main window, without a title, instead of the docked panel.
+  // main window, without a title, instead of its place in the layout.
   bool alone = false;
 };
 

@@ -199,7 +199,7 @@ TEST_F(HeadlessIdeTest, DrawsThePanelsAroundTheScenePictureAndLeavesTheUsersSett
     }
   EXPECT_GT(shades.size(), 50u) << "the panels around the Viewport look empty";
 
-  // No imgui.ini, no ui_scale.json: the user's folder is as it was.
+  // No layout.json, no ui_scale.json: the user's folder is as it was.
   for (const auto& e : fs::recursive_directory_iterator(config_)) ADD_FAILURE() << "written: " << e.path();
   EXPECT_TRUE(fs::is_empty(config_)) << "the headless IDE wrote into the user's settings folder";
 }

@@ -106,7 +106,8 @@ TEST_F(EditorTyping, BurstFasterThanTheFrameRateArrivesWhole) {
       << "the rest of the file changed";
 
   // Quit (Escape over the viewport, with nothing unsaved): the layout is
-  // written to the XDG config folder the session gave the program.
+  // written to the XDG config folder the session gave the program, though
+  // it did not change.
   const ps::ui::PanelRect viewport = ps::test::ideLayout(1600, 1000).viewport;
   const int vx = int(viewport.x + viewport.width / 2), vy = int(viewport.y + viewport.height / 2);
   app.moveMouse(vx, vy);
@@ -114,9 +115,9 @@ TEST_F(EditorTyping, BurstFasterThanTheFrameRateArrivesWhole) {
   app.drag(1, vx, vy, vx, vy);
   app.key("Escape");
   ASSERT_TRUE(app.waitForExit(std::chrono::seconds(30))) << "Escape did not quit; program log:\n" << app.log();
-  const fs::path ini = app.configDir() / "ProgrammableShading/imgui.ini";
-  ASSERT_TRUE(fs::exists(ini)) << "no layout file at " << ini << "; program log:\n" << app.log();
-  EXPECT_NE(readFile(ini).find("[Docking][Data]"), std::string::npos) << readFile(ini);
+  const fs::path layout = app.configDir() / "ProgrammableShading/layout.json";
+  ASSERT_TRUE(fs::exists(layout)) << "no layout file at " << layout << "; program log:\n" << app.log();
+  EXPECT_NE(readFile(layout).find("\"areas\""), std::string::npos) << readFile(layout);
 }
 
 }  // namespace

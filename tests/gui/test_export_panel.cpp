@@ -7,7 +7,7 @@
 // With PS_SCREENSHOT_OUT set, it also takes the README's screenshot of the tab:
 //   PS_SCREENSHOT_OUT=images/ide_export.png xvfb-run -a build/tests/gui/gui_tests --gtest_filter='Export*Twice*'
 //
-// The widgets are found from the default dock layout (ide_layout.h), the
+// The widgets are found from the default panel layout (ide_layout.h), the
 // tab's grid (app/ui/export_layout.h) and ImGui's default style, which the
 // IDE does not change: 13-pixel font, frames 19 pixels high, 4 pixels
 // between rows, 8 pixels of window padding.

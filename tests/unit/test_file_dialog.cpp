@@ -25,7 +25,7 @@ class NullImGui {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
     io.DisplaySize = ImVec2(800, 600);
-    io.BackendFlags |= ImGuiBackendFlags_RendererHasTextures;  // see test_dock_layout.cpp
+    io.BackendFlags |= ImGuiBackendFlags_RendererHasTextures;  // ImGui 1.92 rasterises glyphs as frames ask; none is drawn here
   }
   ~NullImGui() { ImGui::DestroyContext(context_); }
   NullImGui(const NullImGui&) = delete;
