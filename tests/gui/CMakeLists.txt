@@ -4,12 +4,13 @@ add_executable(gui_tests test_viewer_window.cpp test_hostile_window.cpp test_ide
   test_editor_typing.cpp test_editor_disk.cpp test_scene_redraw.cpp test_fits_window.cpp test_mesh_window.cpp
   test_texture_slot.cpp test_texture_streaming.cpp test_startup_frames.cpp test_hostile_files_window.cpp
   test_gui_session.cpp test_scene_window.cpp test_course_window.cpp test_probe_button.cpp test_viewport_quality.cpp
+  test_panel_layout_window.cpp
   gui_session.cpp)
 ps_target_warnings(gui_tests)
 target_compile_definitions(gui_tests PRIVATE ${PS_TEST_DEFINITIONS}
   PS_BINARY="$<TARGET_FILE:ProgrammableShading>")
 # ps_export for the scene record the Export tab's files carry.
-# ps_ui for export_layout.h and dock_layout.h, where the Export tab's rows
+# ps_ui for export_layout.h and panel_layout.h, where the Export tab's rows
 # and the panels are, so a click lands on the control the panel draws there.
 # nlohmann_json reads the layout report (test_fits_window.cpp).
 target_link_libraries(gui_tests PRIVATE ps_io ps_export ps_ui nlohmann_json::nlohmann_json GTest::gtest_main)

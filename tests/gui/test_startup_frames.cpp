@@ -1,8 +1,10 @@
 // The window's first scene frame (issue 14): it is drawn once, at the size
-// the dock gives the Viewport, not first at the size the window guessed and
-// again at the panel's size before that (on llvmpipe each such frame costs a
-// hundred milliseconds or more of every start). The frame log
-// (ui/frame_log.h) says which UI frames drew the scene and at what size.
+// the layout gives the Viewport, not first at the size the window guessed
+// and again at the panel's size (on llvmpipe each such frame costs a hundred
+// milliseconds or more of every start); and it is drawn in the first UI
+// frame, the first swap that shows the Viewport, so the panel never shows
+// without its picture. The frame log (ui/frame_log.h) says which UI frames
+// drew the scene and at what size.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,6 +86,13 @@ TEST_F(StartupFrames, TheSceneIsDrawnOnceAtTheViewportsLaidOutSize) {
   const auto draws = sceneDraws(log);
   ASSERT_FALSE(draws.empty());
   const auto viewport = ps::test::ideLayout(kWidth, kHeight).viewport;
+  int firstUiFrame = -1;
+  {
+    std::ifstream in(log);
+    std::string line;
+    while (firstUiFrame < 0 && std::getline(in, line))
+      if (!line.empty() && line[0] != '#') firstUiFrame = std::stoi(line);
+  }
   std::cout << "first scene frame: UI frame " << draws.front().uiFrame << " at " << draws.front().width << "x"
             << draws.front().height << (draws.front().texturesLoading ? ", normal map still loading" : ", with the normal map")
             << "; " << draws.size() << " full scene frame(s) at start\n";
@@ -91,11 +100,11 @@ TEST_F(StartupFrames, TheSceneIsDrawnOnceAtTheViewportsLaidOutSize) {
     EXPECT_EQ(std::pair(d.width, d.height), std::pair(draws.front().width, draws.front().height))
         << "UI frame " << d.uiFrame << " drew the scene at another size than the first scene frame";
   }
-  // The panel's content: its whole width (no padding), its height less the
-  // tab bar.
-  EXPECT_NEAR(draws.front().width, viewport.width, 2.0) << "not the Viewport's width";
-  EXPECT_LT(draws.front().height, viewport.height);
-  EXPECT_GT(draws.front().height, viewport.height - 30.0f);
+  EXPECT_EQ(draws.front().uiFrame, firstUiFrame) << "the first frame showed the Viewport without its picture";
+  // The panel's content: its area's whole width (no padding), its height
+  // less the tab strip (one frame high: 19 pixels).
+  EXPECT_EQ(draws.front().width, int(viewport.width)) << "not the Viewport's width";
+  EXPECT_EQ(draws.front().height, int(viewport.height) - 19) << "not the Viewport's height";
   // One frame with the placeholder at most, then one with the image.
   EXPECT_LE(draws.size(), 2u) << "the scene was drawn again at start with nothing changed";
 }
