@@ -1,6 +1,7 @@
 #include "ui/panel_window.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "ui/layout_file.h"
 #include "ui/splitter_bar.h"
@@ -30,6 +31,28 @@ bool moveMenu(PanelLayout& layout, Panel p) {
     ImGui::EndMenu();
   }
   ImGui::EndPopup();
+  return moved;
+}
+
+constexpr const char* kPanelPayload = "PS_PANEL";
+
+// A tab dragged onto a tab of another area moves its panel there, as with
+// docking; true when a panel was dropped on this tab's area.
+bool dragAndDrop(PanelLayout& layout, Panel p, Area area) {
+  if (ImGui::BeginDragDropSource()) {
+    ImGui::SetDragDropPayload(kPanelPayload, &p, sizeof p);
+    ImGui::Text("Move %s to another area's tabs", panelName(p));
+    ImGui::EndDragDropSource();
+  }
+  bool moved = false;
+  if (ImGui::BeginDragDropTarget()) {
+    if (const ImGuiPayload* payload = ImGui::AcceptDragDropPayload(kPanelPayload)) {
+      Panel dragged = Panel::Viewport;
+      std::memcpy(&dragged, payload->Data, sizeof dragged);
+      moved = movePanel(layout, dragged, area);
+    }
+    ImGui::EndDragDropTarget();
+  }
   return moved;
 }
 
@@ -88,9 +111,11 @@ void PanelWindows::placeStatus() const { setNext(rects_.status); }
 void PanelWindows::drawTabs() {
   // A click on a tab is a click on its panel, as it was with docking: its
   // keys (the Viewport's, the editor's Ctrl+S) apply without another click.
-  // A frame later, since ImGui gives the clicked window (the tab strip's)
-  // the focus at the end of the frame of the click.
-  if (focusNext_) ImGui::SetWindowFocus(panelName(*std::exchange(focusNext_, std::nullopt)));
+  // Once the button is up: ImGui gives the clicked window (the tab strip's)
+  // the focus at the end of the frame of the click, and a focus moved while
+  // the tab is held would end its drag.
+  if (focusNext_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left))
+    ImGui::SetWindowFocus(panelName(*std::exchange(focusNext_, std::nullopt)));
   bool anyChange = false;
   for (std::size_t i = 0; i < kAreaCount; ++i)
     if (!layout_.areas[i].panels.empty()) anyChange |= drawTabStrip(Area(i));
@@ -111,7 +136,8 @@ bool PanelWindows::drawTabStrip(Area area) {
   const bool open = ImGui::Begin(name.c_str(), nullptr, flags);
   ImGui::PopStyleColor();
   ImGui::PopStyleVar(3);
-  std::optional<Panel> clicked, moved;
+  std::optional<Panel> clicked;
+  bool tabsChanged = false;  // a panel moved in or out: the list changed under the loop
   AreaPanels& a = layout_.areas[std::size_t(area)];
   if (open && ImGui::BeginTabBar("##tabs", ImGuiTabBarFlags_FittingPolicyScroll)) {
     for (std::size_t i = 0; i < a.panels.size(); ++i) {
@@ -119,16 +145,16 @@ bool PanelWindows::drawTabStrip(Area area) {
       const bool select = selectionToShow_[std::size_t(area)] && i == a.selected;
       const bool tabOpen = ImGui::BeginTabItem(panelName(p), nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);
       if (ImGui::IsItemClicked(ImGuiMouseButton_Left)) clicked = p;
-      if (moveMenu(layout_, p)) moved = p;
+      tabsChanged = moveMenu(layout_, p) || dragAndDrop(layout_, p, area);
       if (tabOpen) ImGui::EndTabItem();
-      if (moved) break;  // the list changed under the loop
+      if (tabsChanged) break;
     }
     ImGui::EndTabBar();
     selectionToShow_[std::size_t(area)] = false;
   }
   ImGui::End();
   if (clicked) focusNext_ = clicked;
-  if (moved) {
+  if (tabsChanged) {
     selectionToShow_.fill(true);
     return true;
   }

@@ -4,7 +4,8 @@
 // stays there after a restart; a layout saved at 1600x1000 still gives the
 // Viewport its share at 1024x768, where `s` over the left half of the
 // window is the Viewport's screenshot key. Each start's XDG_CONFIG_HOME is
-// the test's own folder, so the restarts read what the first run saved.
+// the test's own folder, so the restarts read what the first run saved. A
+// tab dragged onto another area's tab moves its panel there too.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -145,6 +146,33 @@ TEST_F(PanelLayoutWindow, APanelMovedWithItsTabsMenuStaysThereAfterARestart) {
   const auto viewport = viewportOf(again);
   ASSERT_TRUE(viewport);
   EXPECT_NEAR(viewport->y1, defaults.log.y + defaults.log.height, 1.0f);
+}
+
+TEST_F(PanelLayoutWindow, ATabDraggedOntoAnotherAreasTabMovesItsPanel) {
+  const fs::path report = dir_ / "report.json";
+  GuiSession app(dir_, {"--window-size", "1600x1000"}, {{"PS_LAYOUT_REPORT", report.string()}});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  std::optional<std::pair<int, int>> log, shaders;
+  ASSERT_TRUE(waitFor(
+      [&] {
+        log = tabCentre(report, "Log");
+        shaders = tabCentre(report, "Shaders");
+        return log && shaders;
+      },
+      std::chrono::seconds(30)))
+      << app.log();
+  app.moveMouse(log->first, log->second);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  app.drag(1, log->first, log->second, shaders->first, shaders->second);
+  // The Log's tab now sits right of the Shaders tab, in the same strip.
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const auto moved = tabCentre(report, "Log");
+        return moved && moved->second == shaders->second && moved->first > shaders->first;
+      },
+      std::chrono::seconds(20)))
+      << "the Log's tab did not move; log:\n" << app.log();
+  ASSERT_TRUE(waitFor([&] { return fs::exists(layoutFile()); }, std::chrono::seconds(10))) << "the move was not saved";
 }
 
 TEST_F(PanelLayoutWindow, ALayoutSavedLargeKeepsTheViewportsShareSmall) {
