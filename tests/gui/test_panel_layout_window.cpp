@@ -140,8 +140,11 @@ TEST_F(PanelLayoutWindow, APanelMovedWithItsTabsMenuStaysThereAfterARestart) {
       << "the restart put the Log back; log:\n" << again.log();
   // The moved panel is its new area's selected tab, and the Viewport has
   // the whole left column now that the Log's old area is empty.
-  const auto log = again.findWindow(ps::ui::panel::kLog);
-  ASSERT_TRUE(log) << "the Log is not shown";
+  // The item map may come a frame after the report.
+  std::optional<ScreenRect> log;
+  ASSERT_TRUE(waitFor([&] { return (log = again.findWindow(ps::ui::panel::kLog)).has_value(); },
+                      std::chrono::seconds(20)))
+      << "the Log is not shown";
   EXPECT_NEAR(log->x0, defaults.shaders.x, 1.0f);
   const auto viewport = viewportOf(again);
   ASSERT_TRUE(viewport);
