@@ -116,8 +116,15 @@ LoadedLayout loadLayout(const std::filesystem::path& file) {
   auto text = live::readTextFile(file);
   auto parsed = text ? parseLayout(*text) : Result<PanelLayout>(fail(text.error()));
   if (parsed) return {std::move(*parsed), {}};
-  return {defaultPanelLayout(),
-          "the saved panel layout " + file.string() + " was not used (" + parsed.error() + "): the default layout is shown"};
+  // The layout is saved on every change and at exit, which would write the
+  // default over the file: it goes aside first, so a hand edit gone wrong is
+  // there to mend.
+  std::filesystem::path aside = file;
+  aside += ".damaged";
+  std::filesystem::rename(file, aside, ec);
+  const std::string kept = ec ? " (it could not be kept aside: " + ec.message() + ")" : "; it is kept as " + aside.string();
+  return {defaultPanelLayout(), "the saved panel layout " + file.string() + " was not used (" + parsed.error() +
+                                    "): the default layout is shown" + kept};
 }
 
 Status saveLayout(const std::filesystem::path& file, const PanelLayout& layout) {

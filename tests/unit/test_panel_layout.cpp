@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "temp_dir.h"
@@ -172,6 +174,11 @@ TEST(PanelLayout, DamagedFileGivesTheDefaultWithAMessage) {
     EXPECT_NE(loaded.message.find(why), std::string::npos) << loaded.message;
     EXPECT_NE(loaded.message.find((dir / "layout.json").string()), std::string::npos) << loaded.message;
     EXPECT_NE(loaded.message.find("default layout"), std::string::npos) << loaded.message;
+    // Set aside whole, before any save could write the default over it.
+    EXPECT_FALSE(std::filesystem::exists(dir / "layout.json"));
+    std::ifstream aside(dir / "layout.json.damaged");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(aside), {}), text);
+    EXPECT_NE(loaded.message.find("layout.json.damaged"), std::string::npos) << loaded.message;
   }
 }
 
