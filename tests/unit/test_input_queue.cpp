@@ -14,7 +14,7 @@ using ps::platform::InputQueue;
 using ps::platform::Modifiers;
 using Type = InputEvent::Type;
 
-constexpr int kS = 83, kA = 65, kB = 66, kCtrl = 341;
+constexpr int kS = 83, kA = 65, kCtrl = 341;
 
 InputEvent key(int code, bool down, Modifiers mods = {}) {
   return {Type::Key, code, down, code == kCtrl, mods, 0.0f, 0.0f};
