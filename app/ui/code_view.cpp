@@ -99,9 +99,12 @@ CodeView measureView(const editor::Document& doc) {
 }
 
 editor::Pos placeAt(const CodeView& v, const editor::Document& doc, ImVec2 at) {
-  const int line = int(std::floor((at.y - v.origin.y) / v.lineHeight));
-  if (line < 0) return {0, 0};
-  if (line >= doc.lineCount()) return doc.end();
+  // The row is judged as a float before it becomes an int: with the pointer
+  // outside the window ImGui's position is -FLT_MAX, which no int holds.
+  const float row = std::floor((at.y - v.origin.y) / v.lineHeight);
+  if (!(row >= 0.0f)) return {0, 0};
+  if (row >= float(doc.lineCount())) return doc.end();
+  const int line = int(row);
   return {line, columnAt(doc.line(line), at.x - v.origin.x)};
 }
 
