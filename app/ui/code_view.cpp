@@ -113,9 +113,14 @@ ImVec2 caretOffset(const CodeView& v, const editor::Document& doc, editor::Pos p
                 float(p.line) * v.lineHeight);
 }
 
-void drawCode(const CodeView& v, editor::Editor& e, const CodeLook& look) {
+void drawCode(const CodeView& measured, editor::Editor& e, const CodeLook& look) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const editor::Document& doc = e.document();
+  // The view was measured before this frame's keys: an undo or a cut since
+  // may have left fewer lines than it counted on.
+  CodeView v = measured;
+  v.lastLine = std::min(v.lastLine, doc.lineCount() - 1);
+  v.firstLine = std::min(v.firstLine, v.lastLine);
   const editor::Selection& sel = e.selection();
   draw->PushClipRect(ImVec2(codeLeft(v), v.window.y), ImVec2(v.window.x + v.size.x, v.window.y + v.size.y), true);
   for (int line = v.firstLine; line <= v.lastLine; ++line) {
