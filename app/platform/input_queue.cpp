@@ -12,6 +12,7 @@ struct FrameSoFar {
   std::vector<int> buttons;
   bool pressed = false;       // a key that is not a modifier, or a button, went down
   bool buttonOrWheel = false;  // a button changed or the wheel turned
+  bool moved = false;          // the pointer moved
 
   static bool has(const std::vector<int>& codes, int code) {
     return std::find(codes.begin(), codes.end(), code) != codes.end();
@@ -21,7 +22,7 @@ struct FrameSoFar {
   bool stopsBefore(const InputEvent& e) const {
     switch (e.type) {
       case InputEvent::Type::Key: return has(keys, e.code) || (e.modifierKey && pressed);
-      case InputEvent::Type::MouseButton: return has(buttons, e.code);
+      case InputEvent::Type::MouseButton: return has(buttons, e.code) || moved;
       case InputEvent::Type::MousePos: return buttonOrWheel;
       case InputEvent::Type::Char:
       case InputEvent::Type::Wheel:
@@ -42,8 +43,8 @@ struct FrameSoFar {
         buttonOrWheel = true;
         break;
       case InputEvent::Type::Wheel: buttonOrWheel = true; break;
+      case InputEvent::Type::MousePos: moved = true; break;
       case InputEvent::Type::Char:
-      case InputEvent::Type::MousePos:
       case InputEvent::Type::Focus: break;
     }
   }

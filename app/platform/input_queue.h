@@ -13,7 +13,9 @@
 //   quick Ctrl+S whose Ctrl is let go before the S reads as Ctrl+S in one
 //   frame and the release in the next, instead of a plain "s");
 // - a pointer move after a button change or a wheel turn (a click lands
-//   where the pointer was when it clicked).
+//   where the pointer was when it clicked), and a button change after a
+//   pointer move (a drag is seen held and moving for a frame before its
+//   release, or ImGui would see a release where no drag began).
 // The rest waits for the next frames. Characters go with the frame their
 // key press is in, and focus changes with whatever comes around them: a
 // window that loses and regains the focus between two frames (as a window

@@ -122,10 +122,17 @@ TEST_F(ImGuiInputTest, AClickLandsWhereThePointerWasWhenItClicked) {
   push(ps::platform::glfwButtonEvent(0, true, 0));
   push(ps::platform::glfwPointerEvent(300, 200));
   push(ps::platform::glfwButtonEvent(0, false, 0));
+  frame([] { EXPECT_FALSE(ImGui::IsMouseDown(0)); });
   frame([] {
     EXPECT_TRUE(ImGui::IsMouseClicked(0));
     EXPECT_FLOAT_EQ(ImGui::GetIO().MouseClickedPos[0].x, 10.0f);
     EXPECT_FLOAT_EQ(ImGui::GetIO().MouseClickedPos[0].y, 20.0f);
+  });
+  // Held and moved for a frame before the release: a drag, where ImGui's
+  // drag and drop can begin.
+  frame([] {
+    EXPECT_TRUE(ImGui::IsMouseDown(0));
+    EXPECT_FLOAT_EQ(ImGui::GetIO().MousePos.x, 300.0f);
   });
   frame([] { EXPECT_TRUE(ImGui::IsMouseReleased(0)); });
 }

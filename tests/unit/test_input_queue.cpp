@@ -84,11 +84,13 @@ TEST(InputQueue, AModifierPressedAfterAKeyDoesNotJoinItsFrame) {
 }
 
 TEST(InputQueue, AClickLandsWhereThePointerWasAndADoubleClickTakesFourFrames) {
-  InputQueue q = queueOf({pointer(10, 20), button(0, true), pointer(30, 40), button(0, false)});
+  // xdotool's drag: a press, moves, a release, each a frame of its own.
+  InputQueue q = queueOf({pointer(10, 20), button(0, true), pointer(20, 30), pointer(30, 40), button(0, false)});
   const auto f = frames(q);
-  ASSERT_EQ(f.size(), 2u);
-  EXPECT_EQ(f[0], (std::vector<InputEvent>{pointer(10, 20), button(0, true)}));
-  EXPECT_EQ(f[1], (std::vector<InputEvent>{pointer(30, 40), button(0, false)}));
+  ASSERT_EQ(f.size(), 4u);
+  EXPECT_EQ(f[1], (std::vector<InputEvent>{button(0, true)}));
+  EXPECT_EQ(f[2], (std::vector<InputEvent>{pointer(20, 30), pointer(30, 40)}));
+  EXPECT_EQ(f[3], (std::vector<InputEvent>{button(0, false)}));
 
   InputQueue dbl = queueOf({button(0, true), button(0, false), button(0, true), button(0, false)});
   EXPECT_EQ(frames(dbl).size(), 4u);
