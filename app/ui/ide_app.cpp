@@ -553,7 +553,7 @@ void IdeApp::drawPanels() {
   dropTargets_ = {};
   // Each panel's window at its place in the layout (ui/panel_window.h),
   // drawn only while it is its area's selected tab.
-  if (!viewportOnly_) panels_.drawTabs();
+  if (!viewportOnly_ && panels_.drawTabs()) framesPending_ = std::max(framesPending_, 3);
   ViewportView view;
   view.textureId = sceneView_.textureId();
   view.banner = bannerText();

@@ -80,6 +80,7 @@ void applyInputEvents(const std::vector<InputEvent>& events) {
 }
 
 bool imguiHoldsInput() {
+  if (ImGui::GetDragDropPayload() != nullptr) return true;
 #if IMGUI_VERSION_NUM >= 18700
   return !ImGui::GetCurrentContext()->InputEventsQueue.empty();
 #else

@@ -15,8 +15,12 @@ namespace ps::ui {
 // the index into io.KeysDown (the window system's own number) for 1.86.
 void applyInputEvents(const std::vector<platform::InputEvent>& events);
 
-// Whether ImGui still holds input it has not applied (1.92 keeps a queue of
-// its own; 1.86 none), so the program draws another frame for it.
+// Whether ImGui still holds input it has not acted on, so the program draws
+// another frame for it: its own event queue (1.92; 1.86 has none), or a drag
+// and drop in flight. A drop is delivered the frame after its target first
+// saw the payload; when press, moves and release came in one poll, that can
+// be a frame after the last event, and without it the drop would wait for
+// the next input.
 bool imguiHoldsInput();
 
 }  // namespace ps::ui

@@ -108,7 +108,7 @@ void PanelWindows::placeNext(Panel p) const { setNext(windowRect(p)); }
 
 void PanelWindows::placeStatus() const { setNext(rects_.status); }
 
-void PanelWindows::drawTabs() {
+bool PanelWindows::drawTabs() {
   // A click on a tab is a click on its panel, as it was with docking: its
   // keys (the Viewport's, the editor's Ctrl+S) apply without another click.
   // Once the button is up: ImGui gives the clicked window (the tab strip's)
@@ -120,6 +120,7 @@ void PanelWindows::drawTabs() {
   for (std::size_t i = 0; i < kAreaCount; ++i)
     if (!layout_.areas[i].panels.empty()) anyChange |= drawTabStrip(Area(i));
   if (anyChange) save();
+  return anyChange;
 }
 
 bool PanelWindows::drawTabStrip(Area area) {

@@ -53,8 +53,10 @@ class PanelWindows {
   void placeNext(Panel p) const;
   void placeStatus() const;
   // The tab strips, before the panels; the splitters, after them (so that
-  // they lie over the panels' edges). A changed layout is saved.
-  void drawTabs();
+  // they lie over the panels' edges). A changed layout is saved, and
+  // drawTabs says so: a tab moved into a strip is laid out by ImGui the
+  // frame after it first appears, so the caller draws two more frames.
+  bool drawTabs();
   void drawSplitters();
   // Problems met on the way (a damaged file, a failed save), in words.
   std::vector<std::string> takeMessages() { return std::exchange(messages_, {}); }

@@ -266,6 +266,16 @@ void GuiSession::drag(int button, int fromX, int fromY, int toX, int toY) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
 }
 
+void GuiSession::dragAtOnce(int button, int fromX, int fromY, int toX, int toY) {
+  const std::string b = std::to_string(button);
+  const auto at = [&](int x, int y) {
+    return "mousemove --window " + window_ + " " + std::to_string(x) + " " + std::to_string(y) + " ";
+  };
+  const int midX = (fromX + toX) / 2, midY = (fromY + toY) / 2;
+  xdotool(at(fromX, fromY) + "mousedown " + b + " " + at(midX, midY) + at(toX, toY) + "mouseup " + b);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+}
+
 namespace {
 
 struct MapLine {

@@ -65,6 +65,10 @@ class GuiSession {
   bool windowVisible() const;
   // Presses button (1 left, 3 right) at from, moves to `to` in steps, releases.
   void drag(int button, int fromX, int fromY, int toX, int toY);
+  // The same drag from one xdotool command: every event comes within a
+  // millisecond, so the program reads them all in one frame, as from a user
+  // who flicks a tab across while a slow frame is drawn.
+  void dragAtOnce(int button, int fromX, int fromY, int toX, int toY);
   // A drag in parts, for looking at the window while the button is held.
   void mouseDown(int button);
   void mouseUp(int button);

@@ -151,31 +151,48 @@ TEST_F(PanelLayoutWindow, APanelMovedWithItsTabsMenuStaysThereAfterARestart) {
   EXPECT_NEAR(viewport->y1, defaults.log.y + defaults.log.height, 1.0f);
 }
 
+// Drags the tab `from` onto the tab `onto` of another area, all in one
+// frame, and waits for it to sit right of `onto`, in the same strip.
+void flickTabOnto(GuiSession& app, const fs::path& report, const std::string& from, const std::string& onto) {
+  std::optional<std::pair<int, int>> source, target;
+  ASSERT_TRUE(waitFor(
+      [&] {
+        source = tabCentre(report, from);
+        target = tabCentre(report, onto);
+        return source && target;
+      },
+      std::chrono::seconds(30)))
+      << app.log();
+  app.moveMouse(source->first, source->second);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // All in one frame: ImGui delivers a drop the frame after its target first
+  // sees the payload (a frame later when the target's strip is drawn before
+  // the source's), and lays a moved tab out the frame after it appears; the
+  // program must keep drawing until both are done.
+  app.dragAtOnce(1, source->first, source->second, target->first, target->second);
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const auto moved = tabCentre(report, from);
+        return moved && moved->second == target->second && moved->first > target->first;
+      },
+      std::chrono::seconds(20)))
+      << "the " << from << " tab did not move; log:\n" << app.log();
+}
+
 TEST_F(PanelLayoutWindow, ATabDraggedOntoAnotherAreasTabMovesItsPanel) {
   const fs::path report = dir_ / "report.json";
   GuiSession app(dir_, {"--window-size", "1600x1000"}, {{"PS_LAYOUT_REPORT", report.string()}});
   ASSERT_TRUE(app.hasWindow()) << app.log();
-  std::optional<std::pair<int, int>> log, shaders;
-  ASSERT_TRUE(waitFor(
-      [&] {
-        log = tabCentre(report, "Log");
-        shaders = tabCentre(report, "Shaders");
-        return log && shaders;
-      },
-      std::chrono::seconds(30)))
-      << app.log();
-  app.moveMouse(log->first, log->second);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  app.drag(1, log->first, log->second, shaders->first, shaders->second);
-  // The Log's tab now sits right of the Shaders tab, in the same strip.
-  ASSERT_TRUE(waitFor(
-      [&] {
-        const auto moved = tabCentre(report, "Log");
-        return moved && moved->second == shaders->second && moved->first > shaders->first;
-      },
-      std::chrono::seconds(20)))
-      << "the Log's tab did not move; log:\n" << app.log();
+  // The Log's strip is drawn before the right column's, the Shaders' after.
+  flickTabOnto(app, report, "Log", "Shaders");
   ASSERT_TRUE(waitFor([&] { return fs::exists(layoutFile()); }, std::chrono::seconds(10))) << "the move was not saved";
+}
+
+TEST_F(PanelLayoutWindow, ATabDraggedOntoAnAreaDrawnBeforeItMovesItsPanel) {
+  const fs::path report = dir_ / "report.json";
+  GuiSession app(dir_, {"--window-size", "1600x1000"}, {{"PS_LAYOUT_REPORT", report.string()}});
+  ASSERT_TRUE(app.hasWindow()) << app.log();
+  flickTabOnto(app, report, "Shaders", "Log");
 }
 
 TEST_F(PanelLayoutWindow, ALayoutSavedLargeKeepsTheViewportsShareSmall) {
