@@ -10,8 +10,8 @@ endif()
 
 include(GNUInstallDirs)
 
-# Every dependency comes from Debian except Dear ImGui (third_party/imgui:
-# Debian's 1.86 has no input queue and no docking) and the teapot data.
+# Every dependency comes from Debian's archive (setup.sh installs them by
+# package name); the teapot's patches are data (third_party/teapot).
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(GLEW REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
@@ -38,6 +38,17 @@ find_package(tinyobjloader REQUIRED)
 # where the packages' paths do not (ui/font_files.h).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+# Dear ImGui is Debian's libimgui-dev (1.86): its libimgui.a holds the core,
+# the std::string helpers (imgui_stdlib) and the OpenGL 3 backend, whose
+# header is under backends/. What 1.86 lacks we write: the input queue
+# (platform/input_queue.h), the layout (ui/panel_layout.h), the code editor
+# (app/editor) and the item map's records (ui/item_record.h). Debian's
+# library is built with ImGui's default imconfig.h, so nothing here may
+# define an ImGui configuration macro: the headers would no longer describe
+# the library's structures.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(ps_imgui INTERFACE)
+target_link_libraries(ps_imgui INTERFACE PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 option(PS_BUILD_TESTS "Build the test suite" ON)
 # Sanitizers for everything built, ours and vendored: a memory error or
@@ -96,7 +107,6 @@ endfunction()
 # install prefix (for an installed copy).
 set(PS_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/ProgrammableShading")
 
-add_subdirectory(third_party)
 add_subdirectory(app)
 
 if(PS_FUZZ)

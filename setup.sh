@@ -11,7 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
   # the IDE's fonts, found at their installed paths or through fontconfig (app/ui/font_files.h)
   fonts-roboto-unhinted fonts-croscore libfontconfig-dev
-  # Debian's Dear ImGui 1.86, which the input bridge is built and tested against (tests/imgui186)
+  # Dear ImGui 1.86: the IDE's panels, with its OpenGL 3 backend and std::string helpers
   libimgui-dev
   # PNG and JPEG linked in (app/io); OpenImageIO only in the plugin loaded for other formats
   libpng-dev libjpeg62-turbo-dev

@@ -86,8 +86,8 @@ Medians medians(const std::vector<bench::FrameTime>& times) {
 void countPanelDraws(bench::IdeResult& r) {
   const ImDrawData* d = ImGui::GetDrawData();
   if (d == nullptr || !d->Valid) return;
-  r.panelsDrawLists = d->CmdLists.Size;
-  for (const ImDrawList* list : d->CmdLists) r.panelsDrawCommands += list->CmdBuffer.Size;
+  r.panelsDrawLists = d->CmdListsCount;
+  for (int i = 0; i < d->CmdListsCount; ++i) r.panelsDrawCommands += d->CmdLists[i]->CmdBuffer.Size;
   r.panelsVertices = d->TotalVtxCount;
   r.panelsIndices = d->TotalIdxCount;
 }

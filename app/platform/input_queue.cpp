@@ -13,6 +13,7 @@ struct FrameSoFar {
   bool pressed = false;       // a key that is not a modifier, or a button, went down
   bool buttonOrWheel = false;  // a button changed or the wheel turned
   bool moved = false;          // the pointer moved
+  bool typed = false;          // a character came
 
   static bool has(const std::vector<int>& codes, int code) {
     return std::find(codes.begin(), codes.end(), code) != codes.end();
@@ -21,7 +22,8 @@ struct FrameSoFar {
   // Whether `e` must wait for the next frame.
   bool stopsBefore(const InputEvent& e) const {
     switch (e.type) {
-      case InputEvent::Type::Key: return has(keys, e.code) || (e.modifierKey && pressed);
+      case InputEvent::Type::Key:
+        return has(keys, e.code) || (e.modifierKey && pressed) || (e.down && !e.modifierKey && typed);
       case InputEvent::Type::MouseButton: return has(buttons, e.code) || moved;
       case InputEvent::Type::MousePos: return buttonOrWheel;
       case InputEvent::Type::Char:
@@ -44,7 +46,7 @@ struct FrameSoFar {
         break;
       case InputEvent::Type::Wheel: buttonOrWheel = true; break;
       case InputEvent::Type::MousePos: moved = true; break;
-      case InputEvent::Type::Char:
+      case InputEvent::Type::Char: typed = true; break;
       case InputEvent::Type::Focus: break;
     }
   }

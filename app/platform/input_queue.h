@@ -12,6 +12,9 @@
 // - a change of a modifier after a press of another key or of a button (a
 //   quick Ctrl+S whose Ctrl is let go before the S reads as Ctrl+S in one
 //   frame and the release in the next, instead of a plain "s");
+// - a key press after a typed character (a text field reads a frame's keys
+//   before its characters, and "a" then Backspace, rolled over, would
+//   delete before it typed);
 // - a pointer move after a button change or a wheel turn (a click lands
 //   where the pointer was when it clicked), and a button change after a
 //   pointer move (a drag is seen held and moving for a frame before its

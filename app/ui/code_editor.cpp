@@ -11,6 +11,7 @@
 #include "ui/code_view.h"
 #include "ui/find_bar.h"
 #include "ui/imgui_compat.h"
+#include "ui/item_record.h"
 
 namespace ps::ui {
 
@@ -63,7 +64,7 @@ void CodeEditor::State::handleMouse(const CodeView& view) {
   // A button over the visible code takes the clicks, so a drag selects
   // instead of moving the window.
   ImGui::SetCursorPos(ImVec2(ImGui::GetScrollX(), ImGui::GetScrollY()));
-  ImGui::InvisibleButton("##text", ImVec2(std::max(view.size.x, 1.0f), std::max(view.size.y, 1.0f)));
+  item::InvisibleButton("##text", ImVec2(std::max(view.size.x, 1.0f), std::max(view.size.y, 1.0f)));
   const ImVec2 mouse = ImGui::GetIO().MousePos;
   const editor::Pos at = placeAt(view, model.document(), mouse);
   if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(0)) {

@@ -1,8 +1,9 @@
 #pragma once
 // The code editor's keyboard: ImGui's keys and typed characters this frame
 // turned into the editor model's calls. Keys are read before characters:
-// with the input queue kept in order (compat::wantTextInput), a frame holds
-// either keys that are no text or characters, never both out of order.
+// the input queue (platform/input_queue.h) ends a frame before a key that
+// would change what an earlier event meant, so a frame's keys and
+// characters never come out of order.
 #include "editor/editor.h"
 
 namespace ps::ui {

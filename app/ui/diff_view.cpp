@@ -12,6 +12,7 @@
 #include "ui/code_palette.h"
 #include "ui/code_text.h"
 #include "ui/imgui_compat.h"
+#include "ui/item_record.h"
 #include "ui/wrap_row.h"
 
 namespace ps::ui {
@@ -122,11 +123,11 @@ DiffView::Answer DiffView::draw(const std::string& fileName, ImFont* font) {
     ImGui::TextWrapped("Left: the file on disk now. Right: your unsaved text. Added lines are green, removed red.");
     WrapRow row;
     row.next(ImGui::CalcTextSize("Overwrite with mine").x);
-    if (ImGui::Button("Overwrite with mine")) answer = Answer::Overwrite;
+    if (item::Button("Overwrite with mine")) answer = Answer::Overwrite;
     row.next(ImGui::CalcTextSize("Reload from disk").x);
-    if (ImGui::Button("Reload from disk")) answer = Answer::Reload;
+    if (item::Button("Reload from disk")) answer = Answer::Reload;
     row.next(ImGui::CalcTextSize("Close").x);
-    if (ImGui::Button("Close")) answer = Answer::Close;
+    if (item::Button("Close")) answer = Answer::Close;
     compat::pushFont(font);
     s_->drawRows();
     compat::popFont(font);

@@ -9,6 +9,8 @@
 
 #include "cli/edit_target.h"
 #include "ui/diff_view.h"
+#include "ui/imgui_compat.h"
+#include "ui/item_record.h"
 #include "ui/panel_window.h"
 #include "ui/wrap_row.h"
 
@@ -34,14 +36,22 @@ std::vector<LineMarker> markersFor(const Workspace& ws, const std::filesystem::p
 bool button(WrapRow& row, const char* label, bool enabled = true) {
   row.next(ImGui::CalcTextSize(label, nullptr, true).x);
   ImGui::BeginDisabled(!enabled);
-  const bool pressed = ImGui::Button(label);
+  const bool pressed = item::Button(label);
   ImGui::EndDisabled();
   return pressed;
 }
 
+// A bar as tall as its contents, whatever they wrap to: drawn first, in the
+// draw list's front channel, and its background put behind it once its
+// height is known (1.86's child windows cannot fit their contents).
 void drawConflictBar(EditorTab& tab) {
-  ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0.45f, 0.28f, 0.04f, 1.0f));
-  ImGui::BeginChild("conflict", ImVec2(0, 0), ImGuiChildFlags_Borders | ImGuiChildFlags_AutoResizeY);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->ChannelsSplit(2);
+  draw->ChannelsSetCurrent(1);
+  const ImVec2 padding = ImGui::GetStyle().FramePadding;
+  ImGui::SetCursorPos(ImVec2(ImGui::GetCursorPosX() + padding.x, ImGui::GetCursorPosY() + padding.y));
+  ImGui::BeginGroup();
+  ImGui::PushTextWrapPos(ImGui::GetContentRegionMax().x - padding.x);
   ImGui::TextWrapped("%s changed on disk while you have unsaved edits. Saving waits until you choose:",
                      tab.buffer.path().filename().string().c_str());
   WrapRow row;
@@ -57,17 +67,24 @@ void drawConflictBar(EditorTab& tab) {
   }
   if (button(row, "Show the difference"))
     tab.diff = std::make_unique<DiffView>(tab.buffer.conflictingDiskText(), tab.buffer.text());
-  ImGui::EndChild();
-  ImGui::PopStyleColor();
+  ImGui::PopTextWrapPos();
+  ImGui::EndGroup();
+  const ImVec2 window = ImGui::GetWindowPos();
+  const ImVec2 min(window.x + ImGui::GetWindowContentRegionMin().x, ImGui::GetItemRectMin().y - padding.y);
+  const ImVec2 max(window.x + ImGui::GetWindowContentRegionMax().x, ImGui::GetItemRectMax().y + padding.y);
+  draw->ChannelsSetCurrent(0);
+  draw->AddRectFilled(min, max, ImGui::GetColorU32(ImVec4(0.45f, 0.28f, 0.04f, 1.0f)));
+  draw->ChannelsMerge();
+  ImGui::Dummy(ImVec2(0.0f, padding.y));
 }
 
 void drawGoToPopup(EditorTab& tab, std::string& field, std::string& error) {
   if (!ImGui::BeginPopup(kGoToPopup)) return;
   ImGui::TextUnformatted("Line, or line:column");
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-  const bool entered = ImGui::InputText("##line", &field, ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool entered = item::InputText("##line", &field, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  if (entered || ImGui::Button("Go")) {
+  if (entered || item::Button("Go")) {
     if (auto place = cli::parseLineColumn(field); place && place->line <= tab.editor.lineCount()) {
       tab.editor.goTo(place->line, place->column);
       error.clear();
@@ -115,12 +132,7 @@ void drawToolbar(Workspace& ws, EditorTab& tab) {
 void drawTab(Workspace& ws, EditorTab& tab, bool panelFocused) {
   if (tab.buffer.inConflict()) drawConflictBar(tab);
   drawToolbar(ws, tab);
-  // Ctrl+G is Go to line here; the widget would take it as "find next",
-  // so the key is claimed before the widget reads it this frame.
-  if (panelFocused && ImGui::IsKeyChordPressed(ImGuiMod_Ctrl | ImGuiKey_G)) {
-    ImGui::OpenPopup(kGoToPopup);
-    ImGui::SetKeyOwner(ImGuiKey_G, ImGui::GetID(kGoToPopup), ImGuiInputFlags_LockThisFrame);
-  }
+  if (panelFocused && compat::ctrlPressed(compat::Key::G)) ImGui::OpenPopup(kGoToPopup);
   drawGoToPopup(tab, ws.goToField, ws.goToError);
   if (!tab.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", tab.message.c_str());
   tab.editor.setMarkers(markersFor(ws, tab.buffer.path()));
@@ -140,17 +152,17 @@ void drawCloseDialog(Workspace& ws) {
   EditorTab& tab = ws.tabs[index];
   ImGui::Text("%s has unsaved edits.", tab.buffer.path().filename().string().c_str());
   bool done = false;
-  if (ImGui::Button("Save and close")) {
+  if (item::Button("Save and close")) {
     done = true;
     if (ws.save(tab)) ws.close(index);  // a refused save keeps the tab, saying why
   }
   ImGui::SameLine();
-  if (ImGui::Button("Close without saving")) {
+  if (item::Button("Close without saving")) {
     done = true;
     ws.close(index);
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) done = true;
+  if (item::Button("Cancel")) done = true;
   if (done) {
     ws.closingTab.reset();
     ImGui::CloseCurrentPopup();
@@ -191,7 +203,7 @@ void drawEditorPanel(Workspace& ws) {
         ImGuiTabItemFlags flags = tab.buffer.dirty() ? ImGuiTabItemFlags_UnsavedDocument : 0;
         if (ws.selectTab == i) flags |= ImGuiTabItemFlags_SetSelected;
         bool open = true;
-        if (ImGui::BeginTabItem(label.c_str(), &open, flags)) {
+        if (item::BeginTabItem(label.c_str(), &open, flags)) {
           ws.activeTab = i;
           drawTab(ws, tab, focused);
           ImGui::EndTabItem();
@@ -205,7 +217,7 @@ void drawEditorPanel(Workspace& ws) {
       ImGui::EndTabBar();
     }
     if (closeNow) ws.close(*closeNow);
-    if (focused && ImGui::IsKeyChordPressed(ImGuiMod_Ctrl | ImGuiKey_S) && ws.activeTab && *ws.activeTab < ws.tabs.size())
+    if (focused && compat::ctrlPressed(compat::Key::S) && ws.activeTab && *ws.activeTab < ws.tabs.size())
       ws.save(ws.tabs[*ws.activeTab]);
   }
   ImGui::End();

@@ -11,6 +11,7 @@
 #include "io/image_format.h"
 #include "render/still_render.h"
 #include "ui/export_layout.h"
+#include "ui/item_record.h"
 
 namespace ps::ui {
 
@@ -100,7 +101,7 @@ void rowLabel(const char* text) {
 template <class T>
 void radioAt(int slot, const char* label, T& value, T choice) {
   ImGui::SameLine(em(layout::kLabelColumn + float(slot) * layout::kSlotWidth));
-  if (ImGui::RadioButton(label, value == choice)) value = choice;
+  if (item::RadioButton(label, value == choice)) value = choice;
 }
 
 void drawFormatRows(ExportSettings& s, const Result<ImageFormat>& format) {
@@ -124,7 +125,7 @@ void drawFormatRows(ExportSettings& s, const Result<ImageFormat>& format) {
       rowLabel("Quality");
       ImGui::SameLine(em(layout::kLabelColumn));
       ImGui::SetNextItemWidth(2.0f * em(layout::kSlotWidth));
-      ImGui::SliderInt("##quality", &s.jpegQuality, 1, 100, "%d", ImGuiSliderFlags_AlwaysClamp);
+      item::SliderInt("##quality", &s.jpegQuality, 1, 100, "%d", ImGuiSliderFlags_AlwaysClamp);
       break;
     case ImageFormat::Exr:
       rowLabel("Channels");
@@ -162,12 +163,12 @@ void drawSizeRows(ExportSettings& s, const ExportPanelView& view) {
   ImGui::BeginDisabled(!editable);
   ImGui::SameLine(em(layout::kLabelColumn));
   ImGui::SetNextItemWidth(em(layout::kSlotWidth - 24.0f));
-  ImGui::InputInt("##width", &edited.width, 0, 0);
+  item::InputInt("##width", &edited.width, 0, 0);
   ImGui::SameLine();
   ImGui::TextUnformatted("x");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(em(layout::kSlotWidth - 24.0f));
-  ImGui::InputInt("##height", &edited.height, 0, 0);
+  item::InputInt("##height", &edited.height, 0, 0);
   ImGui::EndDisabled();
 
   ImGui::BeginDisabled(withUi);
@@ -186,7 +187,7 @@ void drawSourceRow(ExportSettings& s, const Result<ImageFormat>& format) {
   radioAt(1, "With UI", s.source, SourceChoice::WindowWithUi);
   ImGui::SameLine(em(layout::kLabelColumn + 2.0f * em(layout::kSlotWidth)));
   ImGui::BeginDisabled(!keepsAlpha(format) || s.source == SourceChoice::WindowWithUi);
-  ImGui::Checkbox("Transparent", &s.transparent);
+  item::Checkbox("Transparent", &s.transparent);
   ImGui::EndDisabled();
 }
 
@@ -230,7 +231,7 @@ bool drawSequenceProgress(const exporting::SequenceProgress& p) {
   const std::string overlay = std::to_string(p.written) + "/" + std::to_string(p.total) + " frames";
   ImGui::ProgressBar(fraction, ImVec2(-em(70.0f), 0.0f), overlay.c_str());
   ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel", ImVec2(-1.0f, 0.0f));
+  const bool cancel = item::Button("Cancel", ImVec2(-1.0f, 0.0f));
   ImGui::Text("%.1f frames/s, about %.0f s left", p.framesPerSecond(), p.remaining().count());
   return cancel;
 }
@@ -239,7 +240,7 @@ bool drawSequenceProgress(const exporting::SequenceProgress& p) {
 void drawSequenceTimes(ExportSettings& s) {
   auto number = [](const char* id, double& value, double lo, double hi, float width, const char* after) {
     ImGui::SetNextItemWidth(width);
-    ImGui::InputDouble(id, &value, 0.0, 0.0, "%.3g");
+    item::InputDouble(id, &value, 0.0, 0.0, "%.3g");
     if (!std::isfinite(value)) value = lo;
     value = std::clamp(value, lo, hi);
     ImGui::SameLine();
@@ -260,7 +261,7 @@ ExportAction drawSequence(ExportPanelState& state, const ExportPanelView& view) 
   rowLabel("Pattern");
   ImGui::SameLine(em(layout::kLabelColumn));
   ImGui::SetNextItemWidth(-1.0f);
-  ImGui::InputText("##pattern", &s.pattern);
+  item::InputText("##pattern", &s.pattern);
 
   const auto pattern = exporting::FramePattern::parse(s.pattern);
   const auto format = io::formatForPath(s.pattern);
@@ -279,7 +280,7 @@ ExportAction drawSequence(ExportPanelState& state, const ExportPanelView& view) 
     return action;
   }
   ImGui::BeginDisabled(!pattern || !format);
-  if (ImGui::Button("Export sequence")) action = ExportAction::StartSequence;
+  if (item::Button("Export sequence")) action = ExportAction::StartSequence;
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("Each frame is the scene alone (With UI is for stills), at the size, supersampling,\n"
@@ -297,7 +298,7 @@ ExportAction drawExportControls(ExportPanelState& state, const ExportPanelView& 
   rowLabel("File");
   ImGui::SameLine(em(layout::kLabelColumn));
   ImGui::SetNextItemWidth(-1.0f);
-  ImGui::InputText("##file", &s.file);
+  item::InputText("##file", &s.file);
   const auto format = io::formatForPath(s.file);
   drawFormatRows(s, format);
   drawSizeRows(s, view);
@@ -307,15 +308,15 @@ ExportAction drawExportControls(ExportPanelState& state, const ExportPanelView& 
 
   ExportAction action = ExportAction::None;
   ImGui::BeginDisabled(!format || view.running.has_value());
-  if (ImGui::Button("Export", ImVec2(em(layout::kExportButtonWidth), 0.0f))) action = ExportAction::Still;
+  if (item::Button("Export", ImVec2(em(layout::kExportButtonWidth), 0.0f))) action = ExportAction::Still;
   ImGui::EndDisabled();
   ImGui::SameLine(em(layout::kLabelColumn));
-  ImGui::Checkbox("Overwrite an existing file", &s.overwrite);
+  item::Checkbox("Overwrite an existing file", &s.overwrite);
   outcomeLine(state.still);
   drawNotes(state, format, view);
 
   ImGui::Separator();
-  if (ImGui::CollapsingHeader("Sequence")) {
+  if (item::CollapsingHeader("Sequence")) {
     const ExportAction sequence = drawSequence(state, view);
     if (sequence != ExportAction::None) action = sequence;
   }

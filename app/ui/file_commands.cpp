@@ -7,6 +7,8 @@
 
 #include "cli/data_paths.h"
 #include "ui/config_files.h"
+#include "ui/imgui_compat.h"
+#include "ui/item_record.h"
 #include "ui/texture_slot.h"
 #include "ui/uniforms_panel.h"
 #include "watch/atomic_write.h"
@@ -217,7 +219,7 @@ void FileCommands::drawMessages() {
   ImGui::SetNextWindowPos(vp->GetWorkCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal(kMessagesTitle, nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
   for (const std::string& m : messages_) ImGui::TextWrapped("%s", m.c_str());
-  if (ImGui::Button("OK") || ImGui::IsKeyPressed(ImGuiKey_Escape) || ImGui::IsKeyPressed(ImGuiKey_Enter)) {
+  if (item::Button("OK") || compat::pressed(compat::Key::Escape) || compat::pressed(compat::Key::Enter)) {
     messages_.clear();
     ImGui::CloseCurrentPopup();
   }

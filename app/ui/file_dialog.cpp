@@ -7,6 +7,9 @@
 #include <cfloat>
 #include <system_error>
 
+#include "ui/imgui_compat.h"
+#include "ui/item_record.h"
+
 namespace ps::ui {
 
 namespace fs = std::filesystem;
@@ -71,7 +74,7 @@ std::optional<fs::path> FileDialog::draw() {
     return std::nullopt;
   }
   // Read before the body: Escape in the replace question closes only that.
-  const bool escape = !replaceAsked_ && ImGui::IsKeyPressed(ImGuiKey_Escape);
+  const bool escape = !replaceAsked_ && compat::pressed(compat::Key::Escape);
   auto chosen = drawBody();
   const bool done = chosen.has_value() || cancelled_ || escape;
   if (done) ImGui::CloseCurrentPopup();
@@ -100,14 +103,14 @@ std::optional<fs::path> FileDialog::drawBody() {
 void FileDialog::drawTopRow() {
   FileBrowser& b = *browser_;
   ImGui::BeginDisabled(b.dir() == b.dir().root_path());
-  if (ImGui::Button("Up")) {
+  if (item::Button("Up")) {
     b.up();
     pathText_ = b.dir().string();
   }
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-FLT_MIN);
-  if (ImGui::InputText("##path", &pathText_, ImGuiInputTextFlags_EnterReturnsTrue)) {
+  if (item::InputText("##path", &pathText_, ImGuiInputTextFlags_EnterReturnsTrue)) {
     if (auto file = b.enter(pathText_)) {
       b.go(file->parent_path());
       selected_ = file->filename().string();
@@ -120,9 +123,9 @@ void FileDialog::drawTopRow() {
   const auto& filters = b.filters();
   const float comboWidth = std::min(ImGui::GetContentRegionAvail().x, 22.0f * ImGui::GetFontSize());
   ImGui::SetNextItemWidth(comboWidth);
-  if (ImGui::BeginCombo("##filter", filters[b.filterIndex()].label.c_str())) {
+  if (item::BeginCombo("##filter", filters[b.filterIndex()].label.c_str())) {
     for (std::size_t i = 0; i < filters.size(); ++i) {
-      if (ImGui::Selectable(filters[i].label.c_str(), i == b.filterIndex())) b.setFilter(i);
+      if (item::Selectable(filters[i].label.c_str(), i == b.filterIndex())) b.setFilter(i);
     }
     ImGui::EndCombo();
   }
@@ -132,24 +135,24 @@ void FileDialog::drawTopRow() {
   if (ImGui::GetContentRegionAvail().x - comboWidth - ImGui::GetStyle().ItemSpacing.x >= checkboxWidth)
     ImGui::SameLine();
   bool hidden = b.showHidden();
-  if (ImGui::Checkbox(hiddenLabel, &hidden)) b.setShowHidden(hidden);
+  if (item::Checkbox(hiddenLabel, &hidden)) b.setShowHidden(hidden);
 }
 
 std::optional<fs::path> FileDialog::drawListing(float footerHeight) {
   FileBrowser& b = *browser_;
   std::optional<fs::path> chosen;
-  ImGui::BeginChild("##entries", ImVec2(0.0f, -footerHeight), ImGuiChildFlags_Borders,
+  ImGui::BeginChild("##entries", ImVec2(0.0f, -footerHeight), true,
                     ImGuiWindowFlags_HorizontalScrollbar);
   const ImGuiSelectableFlags flags = ImGuiSelectableFlags_AllowDoubleClick;
   bool navigated = false;
-  if (b.dir() != b.dir().root_path() && ImGui::Selectable("../", false, flags) &&
+  if (b.dir() != b.dir().root_path() && item::Selectable("../", false, flags) &&
       ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
     b.up();
     navigated = true;
   }
   for (std::size_t i = 0; !navigated && i < b.entries().size(); ++i) {
     const DirEntry entry = b.entries()[i];  // a copy: activating a folder replaces the list
-    if (!ImGui::Selectable(entryLabel(entry).c_str(), selected_ == entry.name, flags)) continue;
+    if (!item::Selectable(entryLabel(entry).c_str(), selected_ == entry.name, flags)) continue;
     selected_ = entry.name;
     if (saveAs_ && !entry.directory) nameText_ = entry.name;
     if (!ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) continue;
@@ -176,12 +179,12 @@ std::optional<fs::path> FileDialog::drawFooter() {
     ImGui::TextUnformatted("File name");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-FLT_MIN);
-    confirm |= ImGui::InputText("##name", &nameText_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (!saveAs_->checkboxLabel.empty()) ImGui::Checkbox(saveAs_->checkboxLabel.c_str(), &checkbox_);
+    confirm |= item::InputText("##name", &nameText_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (!saveAs_->checkboxLabel.empty()) item::Checkbox(saveAs_->checkboxLabel.c_str(), &checkbox_);
   }
-  confirm |= ImGui::Button(saveAs_ ? "Save" : "Open");
+  confirm |= item::Button(saveAs_ ? "Save" : "Open");
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) cancelled_ = true;
+  if (item::Button("Cancel")) cancelled_ = true;
   if (!confirm) return std::nullopt;
   if (saveAs_) return confirmSave();
   // Open: the selected entry, else what the path field names.
@@ -221,12 +224,12 @@ std::optional<fs::path> FileDialog::drawReplaceQuestion() {
   std::optional<fs::path> chosen;
   if (ImGui::BeginPopupModal(kReplaceTitle, nullptr, ImGuiWindowFlags_NoSavedSettings)) {
     ImGui::TextWrapped("%s already exists. Replace it with the new file?", replaceAsked_->string().c_str());
-    if (ImGui::Button("Replace")) {
+    if (item::Button("Replace")) {
       chosen = replaceAsked_;
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Keep it") || ImGui::IsKeyPressed(ImGuiKey_Escape)) {
+    if (item::Button("Keep it") || compat::pressed(compat::Key::Escape)) {
       replaceAsked_.reset();
       ImGui::CloseCurrentPopup();
     }

@@ -4,6 +4,7 @@
 #include <imgui_stdlib.h>
 
 #include "ui/imgui_compat.h"
+#include "ui/item_record.h"
 
 namespace ps::ui {
 
@@ -57,34 +58,34 @@ bool FindBar::draw(editor::Editor& editor) {
   if (focusQuery_) ImGui::SetKeyboardFocusHere();
   focusQuery_ = false;
   ImGui::SetNextItemWidth(field);
-  if (ImGui::InputTextWithHint("##find", "Find", &query_, ImGuiInputTextFlags_EnterReturnsTrue)) {
+  if (item::InputTextWithHint("##find", "Find", &query_, ImGuiInputTextFlags_EnterReturnsTrue)) {
     moved = find(editor, ImGui::GetIO().KeyShift);
     focusQuery_ = true;  // Enter again finds the next one
   }
   const bool queryActive = ImGui::IsItemActive();
   ImGui::SameLine();
-  if (ImGui::Button("Next")) moved = find(editor, false);
+  if (item::Button("Next")) moved = find(editor, false);
   ImGui::SameLine();
-  if (ImGui::Button("Previous")) moved = find(editor, true);
+  if (item::Button("Previous")) moved = find(editor, true);
   ImGui::SameLine();
-  ImGui::Checkbox("Match case", &options_.caseSensitive);
+  item::Checkbox("Match case", &options_.caseSensitive);
   ImGui::SameLine();
-  ImGui::Checkbox("Whole word", &options_.wholeWord);
+  item::Checkbox("Whole word", &options_.wholeWord);
   ImGui::SetNextItemWidth(field);
-  ImGui::InputTextWithHint("##replace", "Replace with", &replacement_);
+  item::InputTextWithHint("##replace", "Replace with", &replacement_);
   const bool replaceActive = ImGui::IsItemActive();
   ImGui::SameLine();
-  if (ImGui::Button("Replace")) {
+  if (item::Button("Replace")) {
     replaceOne(editor);
     moved = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button("Replace all")) {
+  if (item::Button("Replace all")) {
     replaceAll(editor);
     moved = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button("Close") || ((queryActive || replaceActive) && compat::pressed(compat::Key::Escape))) open_ = false;
+  if (item::Button("Close") || ((queryActive || replaceActive) && compat::pressed(compat::Key::Escape))) open_ = false;
   ImGui::SameLine();
   std::string shown = status_;
   if (shown.empty() && !query_.empty()) {

@@ -4,16 +4,18 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "ui/item_record.h"
+
 namespace ps::ui {
 
 namespace {
 
-bool colour(const char* label, glm::vec3& c) { return ImGui::ColorEdit3(label, glm::value_ptr(c), ImGuiColorEditFlags_Float); }
+bool colour(const char* label, glm::vec3& c) { return item::ColorEdit3(label, glm::value_ptr(c), ImGuiColorEditFlags_Float); }
 
 }  // namespace
 
 bool drawFixedFunctionState(render::SceneParams& params) {
-  if (!ImGui::CollapsingHeader("Fixed-function state", ImGuiTreeNodeFlags_DefaultOpen)) return false;
+  if (!item::CollapsingHeader("Fixed-function state", ImGuiTreeNodeFlags_DefaultOpen)) return false;
   ImGui::TextWrapped("This shader reads GL's own light and material (gl_LightSource[0], gl_FrontMaterial): "
                      "they come from here.");
   bool changed = false;
@@ -23,13 +25,13 @@ bool drawFixedFunctionState(render::SceneParams& params) {
   changed |= colour("material diffuse", m.diffuse);
   changed |= colour("material specular", m.specular);
   // GL keeps a shininess within [0, 128].
-  changed |= ImGui::SliderFloat("shininess", &m.shininess, 0.0f, 128.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+  changed |= item::SliderFloat("shininess", &m.shininess, 0.0f, 128.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
   render::PointLight& l = params.light;
-  changed |= ImGui::DragFloat3("light position", glm::value_ptr(l.position), 0.02f);
+  changed |= item::DragFloat3("light position", glm::value_ptr(l.position), 0.02f);
   changed |= colour("light ambient", l.ambient);
   changed |= colour("light diffuse", l.diffuse);
   changed |= colour("light specular", l.specular);
-  if (ImGui::Button("Reset to the defaults")) {
+  if (item::Button("Reset to the defaults")) {
     const render::SceneParams d = render::defaultSceneParams();
     params.material = d.material;
     params.light = d.light;

@@ -9,11 +9,13 @@
 #include <iostream>
 
 #include "base/mesh_kind.h"
+#include "ui/item_record.h"
 #include "watch/text_file.h"
 #include "render/scene_renderer.h"
 #include "render/warm_up.h"
 #include "render/window_frame.h"
 #include "ui/editor_panel.h"
+#include "ui/imgui_compat.h"
 #include "ui/layout_file.h"
 #include "ui/log_panel.h"
 #include "ui/log_rows.h"
@@ -531,7 +533,7 @@ void IdeApp::drawPanels() {
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) uniformDrag_ = false;
   // ImGui sees every key, whichever widget has focus; Escape quits (the
   // handout's key), so F11 is the way back too.
-  if (ImGui::IsKeyPressed(ImGuiKey_F11, false)) toggleViewportOnly();
+  if (compat::pressed(compat::Key::F11, false)) toggleViewportOnly();
   if (!viewportOnly_) {
     MenuContext menu{ws_, files_, imgui_, panels_};
     MainMenuView menuShown = menuView(menu);
@@ -627,17 +629,17 @@ void IdeApp::drawQuitDialog() {
   };
   ImGui::TextUnformatted(forScene ? "Some files have unsaved edits. Open the scene anyway?"
                                   : "Some files have unsaved edits. Quit anyway?");
-  if (ImGui::Button(forScene ? "Save all and open" : "Save all and quit")) {
+  if (item::Button(forScene ? "Save all and open" : "Save all and quit")) {
     if (ws_.saveAll()) go();
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
-  if (ImGui::Button(forScene ? "Open without saving" : "Quit without saving")) {
+  if (item::Button(forScene ? "Open without saving" : "Quit without saving")) {
     go();
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) {
+  if (item::Button("Cancel")) {
     sceneAsked_.reset();
     ImGui::CloseCurrentPopup();
   }
@@ -687,8 +689,8 @@ void IdeApp::drawRightColumnTabs() {
   const ImGuiWindowFlags flags = kPanelWindowFlags | ImGuiWindowFlags_HorizontalScrollbar;
   bool exportTab = false;
   if (ImGui::Begin(panel::kUniforms, nullptr, flags) && ImGui::BeginTabBar("##rightColumn")) {
-    if (ImGui::BeginTabItem("Uniforms")) ImGui::EndTabItem();
-    if (ImGui::BeginTabItem("Export")) {
+    if (item::BeginTabItem("Uniforms")) ImGui::EndTabItem();
+    if (item::BeginTabItem("Export")) {
       exportTab = true;
       ImGui::EndTabItem();
     }

@@ -1,61 +1,74 @@
-// Dear ImGui 1.92's side of the calls that differ (see imgui_compat.h).
-// For 1.86: pressed() becomes ImGui::IsKeyPressed(ImGui::GetKeyIndex(k))
-// for the keys ImGuiKey_ names there, and the backend's key code (GLFW_KEY_F
-// is 'F', GLFW_KEY_F3 is 292) for F and F3; pushFont(font) is
-// ImGui::PushFont(font); beginChild passes `border` as the bool it takes;
-// wantTextInput() has nothing to do (1.86 has no event queue: keys and
-// characters of one frame arrive together and are read in that order).
 #include "ui/imgui_compat.h"
 
-#include <imgui_internal.h>
+#include <cstdint>
 
 namespace ps::ui::compat {
 
 namespace {
 
-ImGuiKey imguiKey(Key key) {
-  switch (key) {
-    case Key::Left: return ImGuiKey_LeftArrow;
-    case Key::Right: return ImGuiKey_RightArrow;
-    case Key::Up: return ImGuiKey_UpArrow;
-    case Key::Down: return ImGuiKey_DownArrow;
-    case Key::PageUp: return ImGuiKey_PageUp;
-    case Key::PageDown: return ImGuiKey_PageDown;
-    case Key::Home: return ImGuiKey_Home;
-    case Key::End: return ImGuiKey_End;
-    case Key::Backspace: return ImGuiKey_Backspace;
-    case Key::Delete: return ImGuiKey_Delete;
-    case Key::Enter: return ImGuiKey_Enter;
-    case Key::KeypadEnter: return ImGuiKey_KeypadEnter;
-    case Key::Tab: return ImGuiKey_Tab;
-    case Key::Escape: return ImGuiKey_Escape;
-    case Key::A: return ImGuiKey_A;
-    case Key::C: return ImGuiKey_C;
-    case Key::F: return ImGuiKey_F;
-    case Key::V: return ImGuiKey_V;
-    case Key::X: return ImGuiKey_X;
-    case Key::Y: return ImGuiKey_Y;
-    case Key::Z: return ImGuiKey_Z;
-    case Key::F3: return ImGuiKey_F3;
-  }
-  return ImGuiKey_None;
-}
+// GLFW numbers a letter by its capital's ASCII code and F1 as 290, and the
+// bridge passes its numbers through as the io.KeysDown index.
+constexpr int kLetter(char c) { return int(c); }
+constexpr int kFunction(int n) { return 289 + n; }
 
 }  // namespace
 
-bool pressed(Key key) { return ImGui::IsKeyPressed(imguiKey(key), true); }
+int keyIndex(Key key) {
+  switch (key) {
+    case Key::Left: return ImGui::GetKeyIndex(ImGuiKey_LeftArrow);
+    case Key::Right: return ImGui::GetKeyIndex(ImGuiKey_RightArrow);
+    case Key::Up: return ImGui::GetKeyIndex(ImGuiKey_UpArrow);
+    case Key::Down: return ImGui::GetKeyIndex(ImGuiKey_DownArrow);
+    case Key::PageUp: return ImGui::GetKeyIndex(ImGuiKey_PageUp);
+    case Key::PageDown: return ImGui::GetKeyIndex(ImGuiKey_PageDown);
+    case Key::Home: return ImGui::GetKeyIndex(ImGuiKey_Home);
+    case Key::End: return ImGui::GetKeyIndex(ImGuiKey_End);
+    case Key::Backspace: return ImGui::GetKeyIndex(ImGuiKey_Backspace);
+    case Key::Delete: return ImGui::GetKeyIndex(ImGuiKey_Delete);
+    case Key::Enter: return ImGui::GetKeyIndex(ImGuiKey_Enter);
+    case Key::KeypadEnter: return ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter);
+    case Key::Tab: return ImGui::GetKeyIndex(ImGuiKey_Tab);
+    case Key::Escape: return ImGui::GetKeyIndex(ImGuiKey_Escape);
+    case Key::A: return ImGui::GetKeyIndex(ImGuiKey_A);
+    case Key::C: return ImGui::GetKeyIndex(ImGuiKey_C);
+    case Key::V: return ImGui::GetKeyIndex(ImGuiKey_V);
+    case Key::X: return ImGui::GetKeyIndex(ImGuiKey_X);
+    case Key::Y: return ImGui::GetKeyIndex(ImGuiKey_Y);
+    case Key::Z: return ImGui::GetKeyIndex(ImGuiKey_Z);
+    case Key::F: return kLetter('F');
+    case Key::G: return kLetter('G');
+    case Key::O: return kLetter('O');
+    case Key::S: return kLetter('S');
+    case Key::F3: return kFunction(3);
+    case Key::F11: return kFunction(11);
+  }
+  return -1;
+}
 
-// 0: the size stays the UI's, so the code scales with it.
+bool pressed(Key key, bool repeat) {
+  const int index = keyIndex(key);
+  return index >= 0 && ImGui::IsKeyPressed(index, repeat);
+}
+
+bool ctrlPressed(Key key) {
+  const ImGuiIO& io = ImGui::GetIO();
+  return io.KeyCtrl && !io.KeyShift && !io.KeyAlt && !io.KeySuper && pressed(key, false);
+}
+
 void pushFont(ImFont* font) {
-  if (font != nullptr) ImGui::PushFont(font, 0.0f);
+  if (font != nullptr) ImGui::PushFont(font);
 }
 
 void popFont(ImFont* font) {
   if (font != nullptr) ImGui::PopFont();
 }
 
+ImTextureID textureRef(unsigned glTexture) {
+  return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(glTexture));
+}
+
 bool beginChild(const char* id, ImVec2 size, bool border, ImGuiWindowFlags flags) {
-  return ImGui::BeginChild(id, size, border ? ImGuiChildFlags_Borders : ImGuiChildFlags_None, flags);
+  return ImGui::BeginChild(id, size, border, flags);
 }
 
 std::string clipboard() {
@@ -65,6 +78,6 @@ std::string clipboard() {
 
 void setClipboard(const std::string& text) { ImGui::SetClipboardText(text.c_str()); }
 
-void wantTextInput() { ImGui::GetCurrentContext()->PlatformImeData.WantTextInput = true; }
+void wantTextInput() { ImGui::CaptureKeyboardFromApp(true); }
 
 }  // namespace ps::ui::compat

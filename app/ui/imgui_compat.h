@@ -1,9 +1,10 @@
 #pragma once
-// The ImGui calls of the code editor and its diff view that differ between
-// Dear ImGui 1.92 (vendored in third_party/imgui) and 1.86 (Debian's, which
-// the project moves to next): keys, fonts, child windows, the clipboard and
-// the input queue's ordering. Everything else those views call exists in
-// both, so moving to 1.86 rewrites imgui_compat.cpp and nothing else.
+// The ImGui calls that Dear ImGui 1.86 (Debian's libimgui-dev) spells in a
+// way the UI should not repeat: keys, the code font, child windows, the
+// clipboard. 1.86 names only the keys its own widgets use (arrows, Enter,
+// A, C, V, X, Y, Z, ...), indexed through io.KeyMap; for the rest the UI
+// would have to write the window system's numbers, and that is done here,
+// once.
 #include <string>
 
 #include <imgui.h>
@@ -12,25 +13,38 @@ namespace ps::ui::compat {
 
 enum class Key {
   Left, Right, Up, Down, PageUp, PageDown, Home, End, Backspace, Delete, Enter, KeypadEnter, Tab, Escape,
-  A, C, F, V, X, Y, Z, F3
+  A, C, F, G, O, S, V, X, Y, Z, F3, F11
 };
 
-// Pressed this frame, or repeating while held.
-bool pressed(Key key);
+// The index into io.KeysDown that the window bridge sets for the key
+// (window/glfw_imgui_keys.h); tests check it against GLFW's numbers.
+int keyIndex(Key key);
+
+// Pressed this frame, or repeating while held (repeat false: only the
+// press).
+bool pressed(Key key, bool repeat = true);
+
+// Ctrl with the key, and no other modifier, pressed this frame.
+bool ctrlPressed(Key key);
 
 // The font at the size the UI uses now (null: the current font).
 void pushFont(ImFont* font);
 void popFont(ImFont* font);
 
+// An OpenGL texture's name as ImGui::Image takes it (1.86's ImTextureID is
+// a pointer; the OpenGL backend reads the name back out of it).
+ImTextureID textureRef(unsigned glTexture);
+
 // A child window with or without a border.
-bool beginChild(const char* id, ImVec2 size, bool border, ImGuiWindowFlags flags);
+bool beginChild(const char* id, ImVec2 size, bool border, ImGuiWindowFlags flags = 0);
 
 std::string clipboard();
 void setClipboard(const std::string& text);
 
-// For a text area that reads keys and characters itself: asks ImGui to hand
-// them over in the order they were typed (1.92 keeps a key and a character
-// that came in the same frame apart only while text input is wanted).
+// For a text area that reads keys and characters itself, as InputText
+// does: the keyboard is the UI's (io.WantCaptureKeyboard) from the next
+// frame on, so the Viewport's r, t and s do not fire while code is typed
+// with the pointer over the picture.
 void wantTextInput();
 
 }  // namespace ps::ui::compat

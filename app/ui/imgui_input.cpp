@@ -1,9 +1,6 @@
 #include "ui/imgui_input.h"
 
 #include <imgui.h>
-#if IMGUI_VERSION_NUM >= 18700
-#include <imgui_internal.h>
-#endif
 
 namespace ps::ui {
 
@@ -11,36 +8,8 @@ namespace {
 
 using platform::InputEvent;
 
-#if IMGUI_VERSION_NUM >= 18700
-
-void applyModifiers(ImGuiIO& io, const platform::Modifiers& m) {
-  // ImGui drops an event that repeats a key's last queued state, so these
-  // cost nothing when the modifiers have not changed.
-  io.AddKeyEvent(ImGuiMod_Ctrl, m.ctrl);
-  io.AddKeyEvent(ImGuiMod_Shift, m.shift);
-  io.AddKeyEvent(ImGuiMod_Alt, m.alt);
-  io.AddKeyEvent(ImGuiMod_Super, m.super);
-}
-
-void apply(ImGuiIO& io, const InputEvent& e) {
-  switch (e.type) {
-    case InputEvent::Type::Key:
-      applyModifiers(io, e.mods);
-      io.AddKeyEvent(ImGuiKey(e.code), e.down);
-      break;
-    case InputEvent::Type::Char: io.AddInputCharacter(unsigned(e.code)); break;
-    case InputEvent::Type::MouseButton:
-      applyModifiers(io, e.mods);
-      io.AddMouseButtonEvent(e.code, e.down);
-      break;
-    case InputEvent::Type::MousePos: io.AddMousePosEvent(e.x, e.y); break;
-    case InputEvent::Type::Wheel: io.AddMouseWheelEvent(e.x, e.y); break;
-    case InputEvent::Type::Focus: io.AddFocusEvent(e.down); break;
-  }
-}
-
-#else
-
+// ImGui 1.86 learns input as state, read at NewFrame: the keys and buttons
+// held, the pointer's place, the wheel turned since the last frame.
 void applyModifiers(ImGuiIO& io, const platform::Modifiers& m) {
   io.KeyCtrl = m.ctrl;
   io.KeyShift = m.shift;
@@ -70,8 +39,6 @@ void apply(ImGuiIO& io, const InputEvent& e) {
   }
 }
 
-#endif
-
 }  // namespace
 
 void applyInputEvents(const std::vector<InputEvent>& events) {
@@ -79,13 +46,6 @@ void applyInputEvents(const std::vector<InputEvent>& events) {
   for (const InputEvent& e : events) apply(io, e);
 }
 
-bool imguiHoldsInput() {
-  if (ImGui::GetDragDropPayload() != nullptr) return true;
-#if IMGUI_VERSION_NUM >= 18700
-  return !ImGui::GetCurrentContext()->InputEventsQueue.empty();
-#else
-  return false;
-#endif
-}
+bool imguiHoldsInput() { return ImGui::GetDragDropPayload() != nullptr; }
 
 }  // namespace ps::ui

@@ -26,7 +26,6 @@ ImGuiLayer::ImGuiLayer(std::unique_ptr<ImGuiPlatform> platform, bool userSetting
   // layout.json; ImGui's own settings file would keep nothing of use.
   io.IniFilename = nullptr;
   ImGui::StyleColorsDark();
-  loadFonts();
   baseStyle_ = ImGui::GetStyle();
 
   if (userSettings) {
@@ -43,6 +42,7 @@ ImGuiLayer::ImGuiLayer(std::unique_ptr<ImGuiPlatform> platform, bool userSetting
   contentScale_ = contentScaleForced_ ? **forced : platform_->contentScale();
   platform_->init();
   ImGui_ImplOpenGL3_Init("#version 330");
+  applyScale();  // the fonts, so that a missing one is said at once
   if (const char* report = std::getenv("PS_LAYOUT_REPORT")) reportFile_ = report;
   for (const auto& m : messages_) std::cerr << "ProgrammableShading: " << m << "\n";
 }
@@ -53,25 +53,34 @@ ImGuiLayer::~ImGuiLayer() {
   ImGui::DestroyContext();
 }
 
-void ImGuiLayer::loadFonts() {
+void ImGuiLayer::loadFonts(float scale) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  uiFont_ = codeFont_ = nullptr;
   // PS_FONT=builtin keeps ImGui's own 13-pixel font, whose fixed metrics the
   // GUI tests that click by pixel coordinates were measured with.
   const char* choice = std::getenv("PS_FONT");
-  if (choice != nullptr && std::string(choice) == "builtin") return;
-  ImGuiIO& io = ImGui::GetIO();
+  const bool builtin = choice != nullptr && std::string(choice) == "builtin";
+  // A missing font is said once, not at each change of scale.
+  const bool firstLoad = appliedScale_ == 0.0f;
   const auto load = [&](const FontRequest& request, float size) -> ImFont* {
     const auto file = findFont(request);
-    ImFont* font = file ? io.Fonts->AddFontFromFileTTF(file->string().c_str(), size) : nullptr;
-    if (!font) messages_.push_back(missingFontMessage(request));
+    ImFont* font = file ? io.Fonts->AddFontFromFileTTF(file->string().c_str(), size * scale) : nullptr;
+    if (!font && firstLoad) messages_.push_back(missingFontMessage(request));
     return font;
   };
-  // Without the UI font, ImGui adds its built-in one on the first frame,
-  // and a null codeFont means "the current font" to PushFont.
-  uiFont_ = load(uiFontRequest(), kUiFontSize);
-  if (!uiFont_) return;
-  codeFont_ = load(codeFontRequest(), kCodeFontSize);
+  // Without the UI font, the built-in one stands in, and a null codeFont
+  // means "the current font" to compat::pushFont.
+  if (!builtin) uiFont_ = load(uiFontRequest(), kUiFontSize);
+  if (uiFont_) {
+    codeFont_ = load(codeFontRequest(), kCodeFontSize);
+  } else {
+    ImFontConfig config;
+    config.SizePixels = 13.0f * scale;
+    io.Fonts->AddFontDefault(&config);
+  }
   io.FontDefault = uiFont_;
-  ImGui::GetStyle().FontSizeBase = kUiFontSize;
+  io.Fonts->Build();
 }
 
 void ImGuiLayer::setContentScale(float scale) {
@@ -95,7 +104,16 @@ void ImGuiLayer::applyScale() {
   ImGuiStyle& style = ImGui::GetStyle();
   style = baseStyle_;
   style.ScaleAllSizes(s);
-  style.FontScaleDpi = s;
+  // ImGui 1.86 draws glyphs from an atlas baked at one size: a new scale
+  // bakes a new one, so text stays sharp at 2x instead of being stretched.
+  // The first atlas goes up with the backend's other objects in its first
+  // NewFrame; a later one replaces the texture here, between frames.
+  const bool uploaded = ImGui::GetIO().Fonts->TexID != nullptr;
+  loadFonts(s);
+  if (uploaded) {
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+  }
   appliedScale_ = s;
 }
 

@@ -3,9 +3,9 @@
 // OpenGL 3 backend, owned together: created after the window's context is
 // current, destroyed before it goes.
 // The context also owns the fonts: Roboto for the UI and Cousine for code
-// (ui/font_files.h), drawn at the UI scale (ui/ui_scale.h). ImGui 1.92 draws
-// glyphs at whatever size a frame asks for, so a new scale only changes the
-// style's factors; no font atlas is rebuilt.
+// (ui/font_files.h), drawn at the UI scale (ui/ui_scale.h). ImGui 1.86 draws
+// glyphs from an atlas baked at one size, so a new scale scales the style
+// and bakes the fonts again at the new size.
 #include <memory>
 #include <string>
 #include <utility>
@@ -39,9 +39,10 @@ class ImGuiLayer {
   bool inputQueued() const;
 
   // The UI's font (the default) and the code editor's monospaced one, for
-  // ImGui::PushFont(codeFont(), 0.0f). When a file is missing (a message
-  // says so) or PS_FONT=builtin, ImGui's built-in font stands in and these
-  // are null, which PushFont takes as "keep the current font".
+  // compat::pushFont. When a file is missing (a message says so) or
+  // PS_FONT=builtin, ImGui's built-in font stands in and these are null,
+  // which pushFont takes as "keep the current font". Both change when the
+  // scale does: read them each frame, after beginFrame.
   ImFont* uiFont() const { return uiFont_; }
   ImFont* codeFont() const { return codeFont_; }
 
@@ -60,7 +61,7 @@ class ImGuiLayer {
   std::vector<std::string> takeMessages();
 
  private:
-  void loadFonts();
+  void loadFonts(float scale);
   void applyScale();
 
   std::unique_ptr<ImGuiPlatform> platform_;
@@ -71,7 +72,7 @@ class ImGuiLayer {
   UiScaleChoice choice_;
   float contentScale_ = 1.0f;
   bool contentScaleForced_ = false;
-  float appliedScale_ = 0.0f;  // what the style holds; 0: not yet applied
+  float appliedScale_ = 0.0f;  // what the style and fonts hold; 0: not yet applied
   std::vector<std::string> messages_;
   std::string reportFile_;  // PS_LAYOUT_REPORT (ui/layout_report.h); empty: none
   std::string lastReport_;

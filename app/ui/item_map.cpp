@@ -1,8 +1,11 @@
 #include "ui/item_map.h"
 
+#include <imgui_internal.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <utility>
 
 #include "watch/atomic_write.h"
 
@@ -10,15 +13,20 @@ namespace ps::ui {
 
 namespace {
 
-void appendLine(std::string& out, const char* kind, const char* name, const ImRect& r, const char* window) {
+std::string lineOf(const char* kind, const char* name, const ImRect& r, const char* window) {
   char numbers[96];
   std::snprintf(numbers, sizeof numbers, "\t%.0f %.0f %.0f %.0f\t", r.Min.x, r.Min.y, r.Max.x, r.Max.y);
-  out += kind;
+  std::string out = kind;
   out += '\t';
   for (const char* c = name; *c != '\0'; ++c) out += (*c == '\n' || *c == '\t') ? ' ' : *c;
   out += numbers;
   out += window;
   out += '\n';
+  return out;
+}
+
+std::string keyOf(const char* label, const ImGuiWindow* window) {
+  return std::string(window != nullptr ? window->Name : "") + '\t' + label;
 }
 
 }  // namespace
@@ -30,23 +38,35 @@ std::unique_ptr<ItemMap> ItemMap::fromEnvironment() {
 }
 
 ItemMap::ItemMap(std::filesystem::path file) : file_(std::move(file)) {
-  ImGuiContext* ctx = ImGui::GetCurrentContext();
-  IM_ASSERT(ctx != nullptr && ctx->TestEngine == nullptr);
-  ctx->TestEngine = static_cast<PsItemHook*>(this);
-  ctx->TestEngineHookItems = true;
+  ImGuiIO& io = ImGui::GetIO();
+  IM_ASSERT(io.UserData == nullptr);
+  io.UserData = static_cast<ItemRecorder*>(this);
 }
 
 ItemMap::~ItemMap() {
-  if (ImGuiContext* ctx = ImGui::GetCurrentContext(); ctx != nullptr && ctx->TestEngine == this) {
-    ctx->TestEngine = nullptr;
-    ctx->TestEngineHookItems = false;
-  }
+  if (ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().UserData == static_cast<ItemRecorder*>(this))
+    ImGui::GetIO().UserData = nullptr;
 }
 
-void ItemMap::onItem(ImGuiID, const char* label, const ImRect& rect, const ImGuiWindow* window) {
+void ItemMap::recordLastItem(const char* label) {
+  const ImGuiWindow* window = ImGui::GetCurrentWindowRead();
+  const ImRect rect(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
   // Items scrolled or clipped out of their window are not where a click lands.
   if (window != nullptr && !window->ClipRect.Overlaps(rect)) return;
-  appendLine(frame_, "item", label, rect, window != nullptr ? window->Name : "");
+  std::string line = lineOf("item", label, rect, window != nullptr ? window->Name : "");
+  frame_ += line;
+  lines_[keyOf(label, window)] = std::move(line);
+}
+
+void ItemMap::recordAgain(const char* label) {
+  // The popup is the current window now; the item was in its parent.
+  const ImGuiWindow* popup = ImGui::GetCurrentWindowRead();
+  const ImGuiWindow* window = popup != nullptr ? popup->ParentWindow : nullptr;
+  const std::string key = keyOf(label, window);
+  const auto last = lastLines_.find(key);
+  if (last == lastLines_.end()) return;
+  frame_ += last->second;
+  lines_[key] = last->second;
 }
 
 void ItemMap::state(const std::string& key, const std::string& value) {
@@ -56,8 +76,9 @@ void ItemMap::state(const std::string& key, const std::string& value) {
 void ItemMap::endFrame() {
   for (const ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
     if (!w->WasActive || w->Hidden) continue;
-    appendLine(frame_, "window", w->Name, ImRect(w->Pos, ImVec2(w->Pos.x + w->Size.x, w->Pos.y + w->Size.y)), "");
+    frame_ += lineOf("window", w->Name, ImRect(w->Pos, ImVec2(w->Pos.x + w->Size.x, w->Pos.y + w->Size.y)), "");
   }
+  lastLines_ = std::exchange(lines_, {});
   if (frame_ != written_) {
     if (auto ok = live::writeFileAtomically(file_, frame_); !ok) std::cerr << "ProgrammableShading: " << ok.error() << "\n";
     written_ = frame_;

@@ -7,14 +7,15 @@
 // no label shows (an editor tab's state) go in too, so a test can wait for
 // exactly what it needs instead of sleeping.
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 
-#include <ps_item_hook.h>
+#include "ui/item_record.h"
 
 namespace ps::ui {
 
-class ItemMap final : public PsItemHook {
+class ItemMap final : public ItemRecorder {
  public:
   // The map PS_UI_MAP asks for, attached to the current ImGui context; null
   // when the variable is unset or empty.
@@ -24,7 +25,8 @@ class ItemMap final : public PsItemHook {
   ItemMap(const ItemMap&) = delete;
   ItemMap& operator=(const ItemMap&) = delete;
 
-  void onItem(ImGuiID id, const char* label, const ImRect& rect, const ImGuiWindow* window) override;
+  void recordLastItem(const char* label) override;
+  void recordAgain(const char* label) override;
   // A fact about the program's state this frame that no widget shows as a
   // label (an editor tab's dirty and conflict flags), as "state KEY VALUE".
   void state(const std::string& key, const std::string& value);
@@ -35,6 +37,9 @@ class ItemMap final : public PsItemHook {
   std::filesystem::path file_;
   std::string frame_;    // this frame's lines so far
   std::string written_;  // what the file holds
+  // Each item's line by its label and window, this frame and the last (for
+  // recordAgain).
+  std::map<std::string, std::string> lines_, lastLines_;
 };
 
 }  // namespace ps::ui

@@ -49,7 +49,7 @@ nlohmann::json describeTabs(ImGuiContext& g) {
     const bool clipped = bar->WidthAllTabsIdeal > bar->BarRect.GetWidth() + kSlack;
     for (ImGuiTabItem& tab : bar->Tabs) {
       const float x = bar->BarRect.Min.x + tab.Offset - bar->ScrollingAnim + tab.Width * 0.5f;
-      tabs.push_back({{"label", ImGui::TabBarGetTabName(bar, &tab)}, {"center", pair(ImVec2(x, y))},
+      tabs.push_back({{"label", bar->GetTabName(&tab)}, {"center", pair(ImVec2(x, y))},
                       {"selected", bar->SelectedTabId == tab.ID}, {"clipped", clipped}});
     }
   }

@@ -7,6 +7,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "ui/item_record.h"
 #include "ui/panel_window.h"
 #include "ui/log_rows.h"
 
@@ -65,7 +66,7 @@ void drawDiagnostics(Workspace& ws) {
     ImGui::TableNextColumn();
     ImGui::PushID(int(i));
     // A row-wide selectable makes the whole row the click target.
-    if (ImGui::Selectable("##row", false, ImGuiSelectableFlags_SpanAllColumns) && !d.file.empty()) {
+    if (item::Selectable("##row", false, ImGuiSelectableFlags_SpanAllColumns) && !d.file.empty()) {
       std::string why;
       if (ws.openAt(d.file, d.line, d.column, &why) == nullptr) ws.imageErrors.push_back(why);
     }
@@ -92,7 +93,7 @@ void drawDiagnostics(Workspace& ws) {
     ImGui::TableNextColumn();
     if (row.object) {
       ImGui::PushID(int(kMaxRows + i));
-      if (ImGui::Selectable("##object", false, ImGuiSelectableFlags_SpanAllColumns)) ws.selectObject = *row.object;
+      if (item::Selectable("##object", false, ImGuiSelectableFlags_SpanAllColumns)) ws.selectObject = *row.object;
       ImGui::PopID();
       ImGui::SameLine();
     }
@@ -107,7 +108,7 @@ void drawDiagnostics(Workspace& ws) {
 
 void drawLogPanel(Workspace& ws, bool& showRaw) {
   if (ImGui::Begin(panel::kLog, nullptr, kPanelWindowFlags)) {
-    ImGui::Checkbox("Driver's raw text", &showRaw);
+    item::Checkbox("Driver's raw text", &showRaw);
     if (const std::string n = counts(ws.scene->shaders().lastOutcome().diagnostics); !n.empty()) {
       ImGui::SameLine();
       ImGui::TextDisabled("%s", n.c_str());
@@ -115,10 +116,10 @@ void drawLogPanel(Workspace& ws, bool& showRaw) {
     std::string raw = ws.scene->shaders().lastOutcome().rawLog;
     if (showRaw) {
       ImGui::SameLine();
-      if (ImGui::SmallButton("Copy")) ImGui::SetClipboardText(raw.c_str());
+      if (item::SmallButton("Copy")) ImGui::SetClipboardText(raw.c_str());
       if (raw.empty()) raw = "(the driver said nothing)";
       // Read-only but selectable, so part of it can be copied with Ctrl+C.
-      ImGui::InputTextMultiline("##raw", &raw, ImGui::GetContentRegionAvail(), ImGuiInputTextFlags_ReadOnly);
+      item::InputTextMultiline("##raw", &raw, ImGui::GetContentRegionAvail(), ImGuiInputTextFlags_ReadOnly);
     } else {
       drawDiagnostics(ws);
     }

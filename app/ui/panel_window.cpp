@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "ui/item_record.h"
 #include "ui/layout_file.h"
 #include "ui/splitter_bar.h"
 
@@ -24,10 +25,10 @@ std::string areaLabel(const PanelLayout& layout, Area a) {
 bool moveMenu(PanelLayout& layout, Panel p) {
   bool moved = false;
   if (!ImGui::BeginPopupContextItem()) return false;
-  if (ImGui::BeginMenu("Move to")) {
+  if (item::BeginMenu("Move to")) {
     const Area here = areaOf(layout, p);
     for (std::size_t i = 0; i < kAreaCount; ++i)
-      if (Area(i) != here && ImGui::MenuItem(areaLabel(layout, Area(i)).c_str())) moved = movePanel(layout, p, Area(i));
+      if (Area(i) != here && item::MenuItem(areaLabel(layout, Area(i)).c_str())) moved = movePanel(layout, p, Area(i));
     ImGui::EndMenu();
   }
   ImGui::EndPopup();
@@ -144,7 +145,7 @@ bool PanelWindows::drawTabStrip(Area area) {
     for (std::size_t i = 0; i < a.panels.size(); ++i) {
       const Panel p = a.panels[i];
       const bool select = selectionToShow_[std::size_t(area)] && i == a.selected;
-      const bool tabOpen = ImGui::BeginTabItem(panelName(p), nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);
+      const bool tabOpen = item::BeginTabItem(panelName(p), nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);
       if (ImGui::IsItemClicked(ImGuiMouseButton_Left)) clicked = p;
       tabsChanged = moveMenu(layout_, p) || dragAndDrop(layout_, p, area);
       if (tabOpen) ImGui::EndTabItem();

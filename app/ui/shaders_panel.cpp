@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/data_paths.h"
+#include "ui/item_record.h"
 #include "ui/panel_window.h"
 
 namespace ps::ui {
@@ -32,7 +33,7 @@ bool drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
     ImGui::TextColored(ImVec4(0.45f, 0.9f, 0.45f, 1.0f), "ok");
   }
   ImGui::SameLine();
-  if (ImGui::SmallButton("Edit")) {
+  if (item::SmallButton("Edit")) {
     std::string why;
     if (!ws.open(file, &why)) field.error = why;
   }
@@ -46,12 +47,12 @@ bool drawStage(Workspace& ws, const char* label, bool vertex, PathField& field) 
   const ImGuiStyle& style = ImGui::GetStyle();
   const float buttons = ImGui::CalcTextSize("Open").x + ImGui::CalcTextSize("...").x + 4.0f * style.FramePadding.x;
   ImGui::SetNextItemWidth(-(buttons + 2.0f * style.ItemSpacing.x));
-  const bool entered = ImGui::InputText("##path", &field.text, ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool entered = item::InputText("##path", &field.text, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  const bool browse = ImGui::Button("...");
+  const bool browse = item::Button("...");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Choose the %s shader in the Open dialog", label);
   ImGui::SameLine();
-  if (ImGui::Button("Open") || entered) {
+  if (item::Button("Open") || entered) {
     // The command line's rule, without its data directories: the name is
     // taken as typed, and a directory is called one.
     auto found = cli::resolveDataPath(field.text, {});
@@ -102,7 +103,7 @@ void drawObjectList(Workspace& ws) {
   for (std::size_t i = 0; i < ws.objects.size(); ++i) {
     const auto& row = ws.objects[i];
     ImGui::PushID(int(i));
-    if (ImGui::Selectable(row.name.c_str(), i == ws.selectedObject, ImGuiSelectableFlags_AllowOverlap))
+    if (item::Selectable(row.name.c_str(), i == ws.selectedObject, ImGuiSelectableFlags_AllowItemOverlap))
       ws.selectObject = i;
     if (!row.builds) {
       ImGui::SameLine();
@@ -128,7 +129,7 @@ ShadersPanelRequest drawShadersPanel(Workspace& ws) {
     if (drawStage(ws, "fragment", false, ws.stageFields[1])) request = ShadersPanelRequest::BrowseFragment;
     ImGui::Separator();
     drawLastReload(ws);
-    if (ImGui::Button("Reload")) ws.reloader->rebuildNow("reload button");
+    if (item::Button("Reload")) ws.reloader->rebuildNow("reload button");
     ImGui::SameLine();
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("watching: %s", ws.watcherMode.c_str());

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/item_record.h"
+
 namespace ps::ui {
 
 namespace {
@@ -41,7 +43,7 @@ bool drawSplitterBar(const Splitter& s, float uiScale, PanelLayout& layout) {
                                  ImGuiWindowFlags_NoScrollWithMouse;
   bool ended = false;
   if (ImGui::Begin(splitName(s.split), nullptr, flags)) {
-    ImGui::InvisibleButton("##bar", size);
+    item::InvisibleButton("##bar", size);
     const bool active = ImGui::IsItemActive();
     const bool hovered = ImGui::IsItemHovered();
     if (active || hovered) ImGui::SetMouseCursor(s.vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);

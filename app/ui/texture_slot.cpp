@@ -4,6 +4,9 @@
 
 #include <algorithm>
 
+#include "ui/imgui_compat.h"
+#include "ui/item_record.h"
+
 namespace ps::ui {
 
 namespace {
@@ -42,7 +45,7 @@ void drawTextureSlot(Workspace& ws, const live::UniformEntry& e, DropTargets* dr
   const float side = 3.0f * ImGui::GetFrameHeightWithSpacing();
   if (slot != nullptr && slot->texture) {
     // GL's rows are bottom first: the thumbnail flips them back.
-    ImGui::Image(ImTextureID(slot->texture.id()), ImVec2(side, side), ImVec2(0, 1), ImVec2(1, 0));
+    ImGui::Image(compat::textureRef(slot->texture.id()), ImVec2(side, side), ImVec2(0, 1), ImVec2(1, 0));
   } else {
     ImGui::Dummy(ImVec2(side, side));
     ImGui::GetWindowDrawList()->AddRect(topLeft, ImVec2(topLeft.x + side, topLeft.y + side),
@@ -58,9 +61,9 @@ void drawTextureSlot(Workspace& ws, const live::UniformEntry& e, DropTargets* dr
   } else {
     ImGui::TextDisabled("no image: the shader reads black");
   }
-  if (ImGui::SmallButton("Open...")) ws.textureBrowse = e.name;
+  if (item::SmallButton("Open...")) ws.textureBrowse = e.name;
   ImGui::SameLine();
-  if (ImGui::SmallButton("Clear") && slot != nullptr) ws.reloader->clearUserTexture(e.name);
+  if (item::SmallButton("Clear") && slot != nullptr) ws.reloader->clearUserTexture(e.name);
   ImGui::SameLine();
   const std::string details = slot != nullptr ? imageText(*slot) : std::string();
   ImGui::TextDisabled("%s%s%s", details.c_str(), details.empty() ? "" : "; ",

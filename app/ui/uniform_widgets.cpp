@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "ui/item_record.h"
+
 namespace ps::ui {
 
 namespace {
@@ -32,12 +34,12 @@ bool floats(const live::UniformEntry& e, const char* label, std::vector<double>&
   bool changed = false;
   const auto& a = e.annotation;
   if (e.widget == WidgetKind::Color && (n == 3 || n == 4)) {
-    changed = n == 3 ? ImGui::ColorEdit3(label, f.data(), ImGuiColorEditFlags_Float)
-                     : ImGui::ColorEdit4(label, f.data(), ImGuiColorEditFlags_Float);
+    changed = n == 3 ? item::ColorEdit3(label, f.data(), ImGuiColorEditFlags_Float)
+                     : item::ColorEdit4(label, f.data(), ImGuiColorEditFlags_Float);
   } else if ((e.widget == WidgetKind::Slider || e.widget == WidgetKind::LogSlider) && a.range && n <= 4) {
     const ImGuiSliderFlags flags = e.widget == WidgetKind::LogSlider ? ImGuiSliderFlags_Logarithmic : 0;
     const float lo = float(a.range->first), hi = float(a.range->second);
-    changed = ImGui::SliderScalarN(label, ImGuiDataType_Float, f.data(), n, &lo, &hi, "%.3f", flags);
+    changed = item::SliderScalarN(label, ImGuiDataType_Float, f.data(), n, &lo, &hi, "%.3f", flags);
   } else {
     // A matrix shows one column per line (GL stores them column by column).
     const bool matrix = e.typeName.rfind("mat", 0) == 0;
@@ -45,7 +47,7 @@ bool floats(const live::UniformEntry& e, const char* label, std::vector<double>&
     const float speed = a.step ? float(*a.step) : 0.01f;
     for (int row = 0; row * perRow < n; ++row) {
       const std::string rowLabel = row == 0 ? std::string(label) : "##row" + std::to_string(row) + label;
-      changed |= ImGui::DragScalarN(rowLabel.c_str(), ImGuiDataType_Float, f.data() + row * perRow,
+      changed |= item::DragScalarN(rowLabel.c_str(), ImGuiDataType_Float, f.data() + row * perRow,
                                     std::min(perRow, n - row * perRow), speed, nullptr, nullptr, "%.3f");
     }
   }
@@ -59,11 +61,11 @@ bool integers(const live::UniformEntry& e, const char* label, std::vector<double
   bool changed = false;
   if (e.annotation.range && n <= 4) {
     int lo = int(e.annotation.range->first), hi = int(e.annotation.range->second);
-    changed = ImGui::SliderScalarN(label, ImGuiDataType_S32, values.data(), n, &lo, &hi);
+    changed = item::SliderScalarN(label, ImGuiDataType_S32, values.data(), n, &lo, &hi);
   } else {
     const float speed = e.annotation.step ? float(*e.annotation.step) : 0.2f;
     int lo = e.kind == ScalarKind::Uint ? 0 : INT32_MIN / 2;
-    changed = ImGui::DragScalarN(label, ImGuiDataType_S32, values.data(), n, speed, &lo, nullptr);
+    changed = item::DragScalarN(label, ImGuiDataType_S32, values.data(), n, speed, &lo, nullptr);
   }
   if (changed) store(v, first, values);
   return changed;
@@ -75,7 +77,7 @@ bool booleans(const live::UniformEntry& e, const char* label, std::vector<double
     bool b = std::size_t(first + i) < v.size() && v[std::size_t(first + i)] != 0.0;
     if (i > 0) ImGui::SameLine();
     const std::string id = e.components == 1 ? std::string(label) : "##" + std::to_string(i) + label;
-    if (ImGui::Checkbox(id.c_str(), &b)) {
+    if (item::Checkbox(id.c_str(), &b)) {
       store(v, first + i, std::vector<int>{b ? 1 : 0});
       changed = true;
     }

@@ -8,6 +8,8 @@
 #include <string>
 #include <utility>
 
+#include "ui/imgui_compat.h"
+#include "ui/item_record.h"
 #include "uniforms/preset.h"
 #include "watch/content_hash.h"
 #include "ui/panel_window.h"
@@ -51,7 +53,7 @@ bool drawEntry(live::UniformTable& table, const live::UniformEntry& e, const Tex
     }
     if (changed) (void)table.set(e.name, values);  // widgets keep the arity, so this cannot fail
     ImGui::SameLine();
-    if (ImGui::SmallButton("reset") && !e.isDefault()) changed |= table.resetToDefault(e.name).ok();
+    if (item::SmallButton("reset") && !e.isDefault()) changed |= table.resetToDefault(e.name).ok();
   }
   if (!e.active) {
     ImGui::EndDisabled();
@@ -68,15 +70,15 @@ bool drawPresets(Workspace& ws) {
   auto& shaders = ws.scene->shaders();
   if (ws.presetField.text.empty()) ws.presetField.text = live::presetPathFor(shaders.sources().fragment).string();
   ImGui::SetNextItemWidth(-120.0f);
-  ImGui::InputText("##preset", &ws.presetField.text);
+  item::InputText("##preset", &ws.presetField.text);
   ImGui::SameLine();
   bool changed = false;
-  if (ImGui::Button("Save")) {
+  if (item::Button("Save")) {
     auto saved = live::savePreset(ws.presetField.text, shaders.uniforms(), ws.scene->textureChoices());
     ws.presetField.error = saved ? "saved " + ws.presetField.text : saved.error();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Load")) {
+  if (item::Button("Load")) {
     const auto loaded = live::loadPreset(ws.presetField.text, shaders.uniforms());
     ws.presetField.error.clear();
     for (const auto& p : loaded.problems) ws.presetField.error += p + "\n";
@@ -107,7 +109,7 @@ void drawProbeConversion(Workspace& ws) {
     ImGui::TextDisabled("making a mirror-ball probe...");
     return;
   }
-  if (ImGui::SmallButton("Make a mirror-ball probe")) {
+  if (item::SmallButton("Make a mirror-ball probe")) {
     const auto source = ws.scene->texturePath(live::TextureSlot::LightProbe);
     if (auto started = ws.probeConversion.start(source, ws.wake); !started) ws.textureFields[1].error = started.error();
   }
@@ -129,15 +131,15 @@ void drawTextures(Workspace& ws, DropTargets* drops) {
     const unsigned id = slot == live::TextureSlot::NormalMap ? textures.normalMap.id() : textures.lightProbe.id();
     // As tall as the label, the field and a line of error, at any UI scale.
     const float side = 2.5f * ImGui::GetFrameHeightWithSpacing();
-    ImGui::Image(ImTextureID(id), ImVec2(side, side), ImVec2(0, 1), ImVec2(1, 0));
+    ImGui::Image(compat::textureRef(id), ImVec2(side, side), ImVec2(0, 1), ImVec2(1, 0));
     ImGui::SameLine();
     ImGui::BeginGroup();
     ImGui::TextUnformatted(label);
     if (field.text.empty()) field.text = ws.scene->texturePath(slot).string();
     ImGui::SetNextItemWidth(-60.0f);
-    const bool entered = ImGui::InputText("##file", &field.text, ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool entered = item::InputText("##file", &field.text, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    if (ImGui::Button("Load") || entered) loadTextureField(ws, i, field.text);
+    if (item::Button("Load") || entered) loadTextureField(ws, i, field.text);
     if (!field.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", field.error.c_str());
     // The thumbnail is the placeholder in both of these cases; say why.
     const live::TextureState state = ws.scene->textureState(slot);
@@ -167,7 +169,7 @@ bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, boo
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
   bool timeShown = false;
   for (const std::string& group : table.groups()) {
-    if (!ImGui::CollapsingHeader(group.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) continue;
+    if (!item::CollapsingHeader(group.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) continue;
     if (group == live::kGroupTime) {
       changed |= drawTimeControls(time, shaderUsesTime);
       timeShown = true;
@@ -178,7 +180,7 @@ bool drawUniformControls(live::UniformTable& table, live::TimeControl& time, boo
   }
   // The clock is there even for a shader that ignores it, so it can be
   // paused before switching to one that animates.
-  if (!timeShown && ImGui::CollapsingHeader(live::kGroupTime)) changed |= drawTimeControls(time, shaderUsesTime);
+  if (!timeShown && item::CollapsingHeader(live::kGroupTime)) changed |= drawTimeControls(time, shaderUsesTime);
   ImGui::PopItemWidth();
   return changed;
 }
@@ -214,8 +216,8 @@ bool drawUniformsPanel(Workspace& ws, live::TimeControl& time, DropTargets* drop
                                    });
     if (fixedFunction != nullptr && shaders.program().readsFixedFunctionState())
       changed |= drawFixedFunctionState(*fixedFunction);
-    if (ImGui::CollapsingHeader("Textures")) drawTextures(ws, drops);
-    if (ImGui::CollapsingHeader("Presets")) changed |= drawPresets(ws);
+    if (item::CollapsingHeader("Textures")) drawTextures(ws, drops);
+    if (item::CollapsingHeader("Presets")) changed |= drawPresets(ws);
   }
   ImGui::End();
   return changed;

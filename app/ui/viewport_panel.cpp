@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "ui/imgui_compat.h"
 #include "ui/panel_window.h"
 
 namespace ps::ui {
@@ -61,7 +62,7 @@ ViewportFrame drawViewportPanel(const ViewportView& view) {
       // Before the first scene frame there is no picture: the panel's own
       // background shows, not an unbound texture.
       if (view.textureId != 0)
-        ImGui::Image(ImTextureID(view.textureId), size, ImVec2(0, 1), ImVec2(1, 0));
+        ImGui::Image(compat::textureRef(view.textureId), size, ImVec2(0, 1), ImVec2(1, 0));
       else
         ImGui::Dummy(size);
       out.minX = origin.x;

@@ -2,11 +2,13 @@
 // null backend: a disk change to a clean buffer replaces only the lines that
 // differ, as one undoable edit, with the cursor kept on its line; typing
 // reaches the buffer through draw(); marks go on the lines named; goTo
-// clamps to the text. Typing is fed through ImGui's input queue, keys and
-// characters in the order they came even within one frame; an undo from
-// the toolbar (outside the frame) reaches the caller on the next draw.
+// clamps to the text. Typing is fed through the IDE's input queue
+// (null_imgui.h), keys and characters in the order they came even when
+// they came together; an undo from the toolbar (outside the frame) reaches
+// the caller on the next draw.
 #include <gtest/gtest.h>
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <cfloat>
@@ -15,6 +17,7 @@
 #include <functional>
 #include <string>
 
+#include "null_imgui.h"
 #include "temp_dir.h"
 #include "ui/code_editor.h"
 #include "watch/editor_buffer.h"
@@ -27,22 +30,10 @@ using ps::ui::CodeEditor;
 
 class CodeEditorTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    context_ = ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.LogFilename = nullptr;
-    io.DisplaySize = ImVec2(800, 600);
-    io.DeltaTime = 1.0f / 60.0f;
-    io.BackendFlags |= ImGuiBackendFlags_RendererHasTextures;
-    io.AddMousePosEvent(-FLT_MAX, -FLT_MAX);
-  }
-  void TearDown() override { ImGui::DestroyContext(context_); }
-
   // One frame with the editor filling a window; true when it reported an
   // edit. `first` runs in the frame before the editor draws.
   bool frame(CodeEditor& editor, const std::function<void()>& first = {}) {
-    ImGui::NewFrame();
+    imgui_.newFrame();
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(ImGui::GetIO().DisplaySize);
     ImGui::Begin("test", nullptr, ImGuiWindowFlags_NoSavedSettings);
@@ -53,13 +44,6 @@ class CodeEditorTest : public ::testing::Test {
     return changed;
   }
 
-  void key(ImGuiKey k, bool ctrl = false) {
-    ImGuiIO& io = ImGui::GetIO();
-    if (ctrl) io.AddKeyEvent(ImGuiMod_Ctrl, true);
-    io.AddKeyEvent(k, true);
-    io.AddKeyEvent(k, false);
-    if (ctrl) io.AddKeyEvent(ImGuiMod_Ctrl, false);
-  }
   // The editor on buffer's text, with the cursor at line:column and the keyboard.
   void openAt(CodeEditor& editor, const EditorBuffer& buffer, int line, int column) {
     editor.follow(buffer);
@@ -81,7 +65,7 @@ class CodeEditorTest : public ::testing::Test {
     return std::move(*b);
   }
 
-  ImGuiContext* context_ = nullptr;
+  ps::test::NullImGui imgui_;
   ps::test::TempDir dir_{"ps_code_editor"};
 };
 
@@ -153,7 +137,7 @@ TEST_F(CodeEditorTest, TypingReachesTheCallerAndFollowDoesNotUndoIt) {
   editor.goTo(1, 1);
   frame(editor);  // takes the focus
   frame(editor);
-  ImGui::GetIO().AddInputCharactersUTF8("// hi ");
+  imgui_.type("// hi ");
   bool changed = false;
   for (int i = 0; i < 3; ++i) changed = frame(editor) || changed;
   ASSERT_TRUE(changed) << "typed text was not reported";
@@ -198,25 +182,25 @@ TEST_F(CodeEditorTest, KeysAutoIndentAndUndo) {
   auto buffer = bufferWith("void main() {\n}\n");
   CodeEditor editor;
   openAt(editor, buffer, 1, 14);
-  key(ImGuiKey_Enter);
-  ImGui::GetIO().AddInputCharactersUTF8("x;");
+  imgui_.tap(GLFW_KEY_ENTER);
+  imgui_.type("x;");
   EXPECT_TRUE(drain(editor));
   EXPECT_EQ(editor.text(), "void main() {\n    x;\n}\n");
-  key(ImGuiKey_Z, true);
+  imgui_.tap(GLFW_KEY_Z, true);
   drain(editor);
   EXPECT_EQ(editor.text(), "void main() {\n}\n") << "Ctrl+Z takes the line back";
 }
 
-// Characters and then a key that came in one frame: the key must act after
-// the characters (the input queue hands them over in order only while the
-// editor says it wants text).
+// Characters and then a key that came together: the key must act after the
+// characters (the input queue ends a frame before a key pressed after a
+// character, and the editor reads a frame's keys first).
 TEST_F(CodeEditorTest, CharactersThenABackspaceInOneFrameKeepTheirOrder) {
   auto buffer = bufferWith("end");
   CodeEditor editor;
   openAt(editor, buffer, 1, 1);
-  ImGui::GetIO().AddInputCharactersUTF8("ab");
-  key(ImGuiKey_Backspace);
-  ImGui::GetIO().AddInputCharactersUTF8("c");
+  imgui_.type("ab");
+  imgui_.tap(GLFW_KEY_BACKSPACE);
+  imgui_.type("c");
   drain(editor);
   EXPECT_EQ(editor.text(), "acend");
 }
@@ -225,7 +209,7 @@ TEST_F(CodeEditorTest, AnUndoOutsideTheFrameIsReportedByTheNextDraw) {
   auto buffer = bufferWith("a");
   CodeEditor editor;
   openAt(editor, buffer, 1, 2);
-  ImGui::GetIO().AddInputCharactersUTF8("bc");
+  imgui_.type("bc");
   ASSERT_TRUE(drain(editor));
   buffer.setText(editor.text());
   ASSERT_TRUE(editor.canUndo());
@@ -242,9 +226,9 @@ TEST_F(CodeEditorTest, TheKeyboardComesTheFrameAfterGoTo) {
   CodeEditor editor;
   editor.follow(buffer);
   drain(editor);  // the editor has not got the keyboard
-  ImGui::GetIO().AddKeyEvent(ImGuiKey_Enter, true);
+  imgui_.key(GLFW_KEY_ENTER, true);
   frame(editor, [&] { editor.goTo(2, 1); });
-  ImGui::GetIO().AddKeyEvent(ImGuiKey_Enter, false);
+  imgui_.key(GLFW_KEY_ENTER, false);
   drain(editor);
   EXPECT_EQ(editor.text(), "a\nb\nc\n");
   EXPECT_EQ(editor.cursor().line, 2);

@@ -4,12 +4,14 @@
 // and Escape closes it without choosing anything.
 #include <gtest/gtest.h>
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_internal.h>
 
 #include <optional>
 #include <string>
 
+#include "null_imgui.h"
 #include "temp_dir.h"
 #include "ui/file_dialog.h"
 #include "ui/layout_report.h"
@@ -18,30 +20,12 @@ namespace {
 
 using namespace ps;
 
-class NullImGui {
- public:
-  NullImGui() {
-    context_ = ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.DisplaySize = ImVec2(800, 600);
-    io.BackendFlags |= ImGuiBackendFlags_RendererHasTextures;  // ImGui 1.92 rasterises glyphs as frames ask; none is drawn here
-  }
-  ~NullImGui() { ImGui::DestroyContext(context_); }
-  NullImGui(const NullImGui&) = delete;
-  NullImGui& operator=(const NullImGui&) = delete;
-
-  std::optional<std::filesystem::path> frame(ui::FileDialog& dialog) {
-    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-    ImGui::NewFrame();
-    auto chosen = dialog.draw();
-    ImGui::Render();
-    return chosen;
-  }
-
- private:
-  ImGuiContext* context_ = nullptr;
-};
+std::optional<std::filesystem::path> frame(test::NullImGui& imgui, ui::FileDialog& dialog) {
+  imgui.newFrame();
+  auto chosen = dialog.draw();
+  ImGui::Render();
+  return chosen;
+}
 
 bool dialogShown() {
   for (const ImGuiWindow* w : ImGui::GetCurrentContext()->Windows)
@@ -50,11 +34,11 @@ bool dialogShown() {
 }
 
 TEST(FileDialog, AMissingFolderKeepsTheDialogOpenAndEscapeClosesIt) {
-  NullImGui imgui;
+  test::NullImGui imgui;
   ps::test::TempDir dir("file_dialog");
   ui::FileDialog dialog;
   dialog.startOpen(dir / "no-such-folder", ui::kShaderFilter);
-  for (int i = 0; i < 3; ++i) EXPECT_FALSE(imgui.frame(dialog).has_value());
+  for (int i = 0; i < 3; ++i) EXPECT_FALSE(frame(imgui, dialog).has_value());
   EXPECT_TRUE(dialog.open());
   EXPECT_TRUE(dialogShown());
   // At 800x600 the dialog fits the window, and nothing in it is cut off.
@@ -63,22 +47,22 @@ TEST(FileDialog, AMissingFolderKeepsTheDialogOpenAndEscapeClosesIt) {
   EXPECT_EQ(report.find("\"clippedX\": true"), std::string::npos) << report;
   EXPECT_EQ(report.find("\"offscreen\": true"), std::string::npos) << report;
 
-  ImGui::GetIO().AddKeyEvent(ImGuiKey_Escape, true);
-  EXPECT_FALSE(imgui.frame(dialog).has_value());
-  ImGui::GetIO().AddKeyEvent(ImGuiKey_Escape, false);
-  imgui.frame(dialog);
+  imgui.key(GLFW_KEY_ESCAPE, true);
+  EXPECT_FALSE(frame(imgui, dialog).has_value());
+  imgui.key(GLFW_KEY_ESCAPE, false);
+  frame(imgui, dialog);
   EXPECT_FALSE(dialog.open());
-  imgui.frame(dialog);
+  frame(imgui, dialog);
   EXPECT_FALSE(dialogShown());
 }
 
 TEST(FileDialog, SaveAsOpensInTheSameDialogWithItsOwnTitle) {
-  NullImGui imgui;
+  test::NullImGui imgui;
   ps::test::TempDir dir("file_dialog");
   dir.write("", "a.frag", "x");
   ui::FileDialog dialog;
   dialog.startSaveAs(dir.path(), ui::kShaderFilter, {"New fragment shader", "my.frag", ".frag", "Use it", true});
-  for (int i = 0; i < 3; ++i) EXPECT_FALSE(imgui.frame(dialog).has_value());
+  for (int i = 0; i < 3; ++i) EXPECT_FALSE(frame(imgui, dialog).has_value());
   EXPECT_TRUE(dialog.saving());
   EXPECT_TRUE(dialog.checkbox());
   EXPECT_NE(ImGui::FindWindowByName("New fragment shader###psFileDialog"), nullptr);

@@ -1,18 +1,19 @@
 // What ImGui sees of queued input (platform/input_queue.h handed over by
 // ui/imgui_input.h, with the bridge's key numbers, window/glfw_imgui_keys.h):
 // a tap shorter than a frame, a quick chord and a click that moved on, each
-// as the user meant it. Built twice: into unit_tests against the vendored
-// ImGui 1.92, and into tests/imgui186 against Debian's 1.86, which learns
-// input as state and would lose all three without the queue.
+// as the user meant it. ImGui 1.86 learns input as state and would lose all
+// three without the queue.
 #include <gtest/gtest.h>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <utility>
 #include <vector>
 
 #include "platform/glfw_input_event.h"
 #include "platform/input_queue.h"
+#include "ui/imgui_compat.h"
 #include "ui/imgui_input.h"
 #include "window/glfw_imgui_keys.h"
 
@@ -28,13 +29,9 @@ class ImGuiInputTest : public ::testing::Test {
     io.IniFilename = nullptr;
     io.DisplaySize = ImVec2(640.0f, 480.0f);
     io.DeltaTime = 1.0f / 60.0f;
-#if IMGUI_VERSION_NUM >= 18700
-    io.BackendFlags |= ImGuiBackendFlags_RendererHasTextures;
-#else
     unsigned char* pixels = nullptr;
     int w = 0, h = 0;
     io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-#endif
     ps::window::mapImGuiKeys(io);
   }
   void TearDown() override { ImGui::DestroyContext(context_); }
@@ -73,14 +70,11 @@ class ImGuiInputTest : public ::testing::Test {
   static bool pressed(int glfwKey) { return ImGui::IsKeyPressed(keyOf(glfwKey), false); }
   static bool down(int glfwKey) { return ImGui::IsKeyDown(keyOf(glfwKey)); }
 
+  static int keyOf(int glfwKey) { return ps::window::imguiKeyCode(glfwKey); }
+
   ps::platform::InputQueue queue_;
 
  private:
-#if IMGUI_VERSION_NUM >= 18700
-  static ImGuiKey keyOf(int glfwKey) { return ImGuiKey(ps::window::imguiKeyCode(glfwKey)); }
-#else
-  static int keyOf(int glfwKey) { return ps::window::imguiKeyCode(glfwKey); }
-#endif
   ImGuiContext* context_ = nullptr;
 };
 
@@ -146,5 +140,30 @@ TEST_F(ImGuiInputTest, WithoutTheQueueATapInOneFrameIsLost) {
   frame([] { EXPECT_FALSE(pressed(GLFW_KEY_A)); }, true);
 }
 #endif
+
+// The keys the UI asks for by name (ui/imgui_compat.h) are the ones the
+// bridge sets: ImGui's named keys through io.KeyMap, the rest by GLFW's
+// number, which compat writes without GLFW's header.
+TEST_F(ImGuiInputTest, TheUisKeysAreTheBridgesKeys) {
+  using ps::ui::compat::Key;
+  const std::pair<Key, int> keys[] = {
+      {Key::Left, GLFW_KEY_LEFT},     {Key::Right, GLFW_KEY_RIGHT},   {Key::Up, GLFW_KEY_UP},
+      {Key::Down, GLFW_KEY_DOWN},     {Key::PageUp, GLFW_KEY_PAGE_UP}, {Key::PageDown, GLFW_KEY_PAGE_DOWN},
+      {Key::Home, GLFW_KEY_HOME},     {Key::End, GLFW_KEY_END},       {Key::Backspace, GLFW_KEY_BACKSPACE},
+      {Key::Delete, GLFW_KEY_DELETE}, {Key::Enter, GLFW_KEY_ENTER},   {Key::KeypadEnter, GLFW_KEY_KP_ENTER},
+      {Key::Tab, GLFW_KEY_TAB},       {Key::Escape, GLFW_KEY_ESCAPE}, {Key::A, GLFW_KEY_A},
+      {Key::C, GLFW_KEY_C},           {Key::F, GLFW_KEY_F},           {Key::G, GLFW_KEY_G},
+      {Key::O, GLFW_KEY_O},           {Key::S, GLFW_KEY_S},           {Key::V, GLFW_KEY_V},
+      {Key::X, GLFW_KEY_X},           {Key::Y, GLFW_KEY_Y},           {Key::Z, GLFW_KEY_Z},
+      {Key::F3, GLFW_KEY_F3},         {Key::F11, GLFW_KEY_F11}};
+  for (const auto& [key, glfwKey] : keys) EXPECT_EQ(ps::ui::compat::keyIndex(key), keyOf(glfwKey)) << glfwKey;
+  // And Ctrl+S through the queue is compat's Ctrl+S.
+  push(ps::platform::glfwKeyEvent(GLFW_KEY_LEFT_CONTROL, true, GLFW_MOD_CONTROL));
+  push(ps::platform::glfwKeyEvent(GLFW_KEY_S, true, GLFW_MOD_CONTROL));
+  frame([] {
+    EXPECT_TRUE(ps::ui::compat::ctrlPressed(Key::S));
+    EXPECT_FALSE(ps::ui::compat::ctrlPressed(Key::O));
+  });
+}
 
 }  // namespace

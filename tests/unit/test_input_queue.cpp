@@ -62,6 +62,16 @@ TEST(InputQueue, FastTypingKeepsEveryEventInOrderAtAboutAFramePerKey) {
   EXPECT_EQ(f.size(), 201u);
 }
 
+TEST(InputQueue, AKeyPressedAfterATypedCharacterWaitsForTheNextFrame) {
+  constexpr int kBackspace = 259;
+  // Rolled over: A down, Backspace down before A is let go.
+  InputQueue q = queueOf({key(kA, true), character('a'), key(kBackspace, true), key(kA, false)});
+  const auto f = frames(q);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0], (std::vector<InputEvent>{key(kA, true), character('a')}));
+  EXPECT_EQ(f[1], (std::vector<InputEvent>{key(kBackspace, true), key(kA, false)}));
+}
+
 TEST(InputQueue, ACtrlReleasedBeforeItsKeyWaitsForTheNextFrame) {
   const Modifiers ctrl{true, false, false, false};
   // xdotool's order for ctrl+s: Ctrl down, S down, Ctrl up, S up.

@@ -3,10 +3,10 @@
 // A synthetic table covers every widget kind (colour, slider, log slider,
 // drag, checkbox, int slider, matrix, sampler, array, app-fed read-only,
 // declared-but-unused, hidden); the tests check that frames build without
-// ImGui asserting (the library is built with its asserts on), that the draw
-// data is not empty, that a @hidden uniform draws nothing, and that clicks
-// fed through ImGui's input queue (io.AddMousePosEvent, io.AddMouseButtonEvent)
-// reach the TimeControl and the table.
+// ImGui asserting (Debian builds its library with the asserts on), that
+// the draw data is not empty, that a @hidden uniform draws nothing, and
+// that clicks fed through the IDE's input queue (null_imgui.h) reach the
+// TimeControl and the table.
 #include <gtest/gtest.h>
 
 #include <imgui.h>
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "gl/gl.h"
+#include "null_imgui.h"
 #include "live/time_control.h"
 #include "uniforms/uniform_annotations.h"
 #include "uniforms/uniform_reflection.h"
@@ -106,30 +107,13 @@ struct FrameResult {
 // time. No renderer ever sees the draw data.
 class UniformsPanelSmoke : public ::testing::Test {
  protected:
-  void SetUp() override {
-    context_ = ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // no imgui.ini in the working directory
-    io.LogFilename = nullptr;
-    io.DisplaySize = ImVec2(kDisplayWidth, kDisplayHeight);
-    io.DeltaTime = 1.0f / 60.0f;
-    // ImGui 1.92 rasterises glyphs as frames ask for them and hands the
-    // atlas to a renderer that says it takes texture updates; none runs
-    // here, so the updates are left unconsumed and nothing is drawn.
-    io.BackendFlags |= ImGuiBackendFlags_RendererHasTextures;
-    io.AddMousePosEvent(-FLT_MAX, -FLT_MAX);
-  }
-  void TearDown() override {
-    if (context_ != nullptr) ImGui::DestroyContext(context_);
-  }
 
   // One frame: the panel's body in a window "test" that fills the display.
   // inFrame, if set, runs inside the window after the panel (for IDs).
   FrameResult frame(live::UniformTable& table, live::TimeControl& time, bool logText = false,
                     const std::function<void()>& inFrame = {}) {
     FrameResult r;
-    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-    ImGui::NewFrame();
+    imgui_.newFrame();
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(ImGui::GetIO().DisplaySize);
     ImGui::Begin("test", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings);
@@ -166,13 +150,13 @@ class UniformsPanelSmoke : public ::testing::Test {
   // Finding the widget this way depends on nothing but its ID, not on where
   // the panel happens to lay it out.
   std::optional<ImVec2> findItem(live::UniformTable& table, live::TimeControl& time, ImGuiID id) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.AddMouseButtonEvent(0, false);
+    imgui_.mouseButton(0, false);
+    frame(table, time);  // the release has a frame of its own: the moves below go one a frame
     // Steps well under the smallest widget (a SmallButton is one line of
     // text, 13 pixels, high).
     for (float y = 2.0f; y < kDisplayHeight; y += 5.0f) {
       for (float x = 4.0f; x < kDisplayWidth; x += 10.0f) {
-        io.AddMousePosEvent(x, y);
+        imgui_.mouseAt(x, y);
         frame(table, time);
         if (GImGui->HoveredId == id) return ImVec2(x, y);
       }
@@ -183,19 +167,18 @@ class UniformsPanelSmoke : public ::testing::Test {
   // Press and release the left button at p, a frame each, then a frame of
   // rest with the mouse away. Returns whether any frame reported a change.
   bool click(live::UniformTable& table, live::TimeControl& time, ImVec2 p) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.AddMousePosEvent(p.x, p.y);
+    imgui_.mouseAt(p.x, p.y);
     bool changed = frame(table, time).changed;
-    io.AddMouseButtonEvent(0, true);
+    imgui_.mouseButton(0, true);
     changed |= frame(table, time).changed;
-    io.AddMouseButtonEvent(0, false);
+    imgui_.mouseButton(0, false);
     changed |= frame(table, time).changed;
-    io.AddMousePosEvent(-FLT_MAX, -FLT_MAX);
+    imgui_.mouseAway();
     changed |= frame(table, time).changed;
     return changed;
   }
 
-  ImGuiContext* context_ = nullptr;
+  test::NullImGui imgui_{ImVec2(kDisplayWidth, kDisplayHeight)};
 };
 
 TEST_F(UniformsPanelSmoke, TheSyntheticTableCoversEveryWidgetKind) {
