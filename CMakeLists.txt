@@ -11,7 +11,8 @@ endif()
 include(GNUInstallDirs)
 
 # Every dependency comes from Debian's archive (setup.sh installs them by
-# package name); the teapot's patches are data (third_party/teapot).
+# package name); the teapot's patches are data, with a note on where they
+# came from (assets/teapot/README.md).
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(GLEW REQUIRED)
 find_package(glfw3 3.3 REQUIRED)

@@ -2,7 +2,7 @@
 # library: images arrive as ps::render::Image, already decoded.
 
 # The teapot's patch data is compiled in, so a binary carries its own teapot.
-set(PS_TEAPOT_BPT_FILE ${PROJECT_SOURCE_DIR}/third_party/teapot/teapot.bpt)
+set(PS_TEAPOT_BPT_FILE ${PROJECT_SOURCE_DIR}/assets/teapot/teapot.bpt)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PS_TEAPOT_BPT_FILE})
 file(READ ${PS_TEAPOT_BPT_FILE} PS_TEAPOT_BPT_TEXT)
 configure_file(teapot_bpt_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/teapot_bpt_text.cpp @ONLY)

@@ -3,7 +3,7 @@
 
 namespace ps::render {
 
-// The Newell teapot in BPT text form, compiled in from third_party/teapot.
+// The Newell teapot in BPT text form, compiled in from assets/teapot.
 std::string_view teapotBptText();
 
 }  // namespace ps::render

@@ -77,7 +77,7 @@ TEST(Bpt, ParsesTheTeapot) {
 }
 
 TEST(Bpt, CompiledInTextMatchesTheFile) {
-  std::ifstream file(PS_SOURCE_DIR "/third_party/teapot/teapot.bpt", std::ios::binary);
+  std::ifstream file(PS_SOURCE_DIR "/assets/teapot/teapot.bpt", std::ios::binary);
   ASSERT_TRUE(file) << "cannot open the teapot file";
   std::ostringstream contents;
   contents << file.rdbuf();
