@@ -1,13 +1,27 @@
 #!/usr/bin/env bash
 # Applies each deliberate bug in tests/mutations/*.patch, one at a time, to a
 # scratch copy of the working tree, builds it, runs the suite and reports the
-# mutants the suite did not notice. Run it before a release (it builds once per
-# patch: with ccache, about a minute each on 2 cores), not in CI.
+# mutants the suite did not notice. Run it before a release, not in CI.
 #
 #   tests/mutations/run.sh [--gui] [PATCH...]
 #
 # Without --gui the suite is the unit and GL tiers; with it, the GUI tier too
 # (under xvfb-run). Exit status: 0 when every mutant was caught, 1 otherwise.
+#
+# What keeps it to a minute or two a mutant on 2 cores:
+# - The scratch copy's build shares the compiler cache with yours: it lies in
+#   the copy at the same depth below a folder that is ccache's base_dir, the
+#   copy being made beside the repository, so each object's key is the same
+#   relative command (CCACHE_NOHASHDIR: the debug info's folder is left out
+#   of the key). Only what a patch touches is compiled.
+# - Only the test binaries are built, not the program and the benchmarks.
+# - A patch may name, on its second line, the tests expected to catch it
+#   ("Caught by: gl_tests ShaderInputs.*"); those run first, and a failure
+#   there is enough. Otherwise, or when they pass, each tier runs with
+#   --gtest_fail_fast, unit first: the first failing test ends it.
+# A mutant counts as caught only when a test failed; one that survives its
+# named tests is judged by the whole suite, so a wrong hint costs time, never
+# a verdict.
 set -uo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -22,56 +36,82 @@ for arg in "$@"; do
 done
 ((${#patches[@]})) || patches=("$here"/*.patch)
 
-scratch=$(mktemp -d "${TMPDIR:-/tmp}/ps-mutations-XXXXXX")
-trap 'git -C "$repo" worktree remove --force "$scratch/tree" >/dev/null 2>&1; rm -rf "$scratch"' EXIT
+scratch=$(mktemp -d "$(dirname "$repo")/.ps-mutations-XXXXXX") || {
+  echo "cannot make a scratch folder beside $repo"; exit 2; }
+tree=$scratch/$(basename "$repo")
+trap 'git -C "$repo" worktree remove --force "$tree" >/dev/null 2>&1; rm -rf "$scratch"' EXIT
 # The working tree as it is, uncommitted changes included, so a mutant is
 # judged against the code being released.
-git -C "$repo" worktree add --detach -q "$scratch/tree" HEAD
+git -C "$repo" worktree add --detach -q "$tree" HEAD
 git -C "$repo" diff HEAD >"$scratch/uncommitted.diff"
-tree=$scratch/tree
 reset() {
   git -C "$tree" checkout -q -- .
   if [[ -s $scratch/uncommitted.diff ]]; then git -C "$tree" apply "$scratch/uncommitted.diff"; fi
 }
 reset
-build=$scratch/build
+build=$tree/build
 launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$repo")} CCACHE_NOHASHDIR=true
+fi
 cmake -S "$tree" -B "$build" -G Ninja "${launcher[@]}" >"$scratch/configure.log" 2>&1 || {
   echo "cannot configure the scratch copy; see $scratch/configure.log"; exit 2; }
+targets=(tests/unit/unit_tests tests/gl/gl_tests)
+((gui)) && targets+=(tests/gui/gui_tests app/ProgrammableShading)
+
+# One binary, with an optional filter; fails when a test failed.
+run_tests() {
+  local log=$1 binary=$2 filter=${3:-*} limit=600
+  case $binary in
+    gui_tests)
+      timeout 1800 xvfb-run -a -s '-screen 0 1920x1200x24' "$build/tests/gui/gui_tests" --gtest_fail_fast \
+        --gtest_filter="$filter" >>"$log" 2>&1 ;;
+    *) CI=true timeout $limit "$build/tests/${binary%_tests}/$binary" --gtest_fail_fast --gtest_filter="$filter" \
+      >>"$log" 2>&1 ;;
+  esac
+}
 
 suite() {
   local log=$1
-  timeout 300 "$build/tests/unit/unit_tests" >"$log" 2>&1 || return 1
-  CI=true timeout 600 "$build/tests/gl/gl_tests" >>"$log" 2>&1 || return 1
-  if ((gui)); then
-    timeout 1800 xvfb-run -a -s '-screen 0 1920x1200x24' "$build/tests/gui/gui_tests" >>"$log" 2>&1 || return 1
-  fi
+  run_tests "$log" unit_tests || return 1
+  run_tests "$log" gl_tests || return 1
+  if ((gui)); then run_tests "$log" gui_tests || return 1; fi
   return 0
 }
 
 echo "baseline (no mutation)"
-ninja -C "$build" >"$scratch/build.log" 2>&1 || { echo "the unmutated copy does not build"; exit 2; }
+ninja -C "$build" "${targets[@]}" >"$scratch/build.log" 2>&1 || { echo "the unmutated copy does not build"; exit 2; }
 suite "$scratch/baseline.log" || { echo "the suite fails without any mutation; see $scratch/baseline.log"; exit 2; }
 
 survivors=()
 for patch in "${patches[@]}"; do
   name=$(basename "$patch" .patch)
+  start=$SECONDS
   reset
   if ! git -C "$tree" apply "$patch" 2>"$scratch/$name.apply"; then
     echo "  $name: does not apply any more (update it)"
     survivors+=("$name (stale)")
     continue
   fi
-  if ! ninja -C "$build" >"$scratch/$name.build" 2>&1; then
+  if ! ninja -C "$build" "${targets[@]}" >"$scratch/$name.build" 2>&1; then
     echo "  $name: does not build (a mutant must compile to test the suite)"
     survivors+=("$name (no build)")
-  elif suite "$scratch/$name.log"; then
+    continue
+  fi
+  log=$scratch/$name.log
+  : >"$log"
+  caught=0
+  hinted="" filter=""
+  read -r _ _ hinted filter < <(sed -n '2{/^Caught by: /p}' "$patch")
+  if [[ -n ${hinted:-} ]] && ! run_tests "$log" "$hinted" "${filter:-*}"; then caught=1; fi
+  if ((!caught)) && ! suite "$log"; then caught=1; fi
+  if ((caught)); then
+    failed=$(grep -m1 '^\[  FAILED  \] [A-Za-z]' "$log" | sed 's/^\[  FAILED  \] //; s/ (.*//')
+    echo "  $name: caught by ${failed:-a test that did not finish (see the log)} ($((SECONDS - start)) s)"
+  else
     echo "  $name: SURVIVED: $(head -1 "$patch")"
     survivors+=("$name")
-  else
-    failed=$(grep -c '^\[  FAILED  \] [A-Za-z]' "$scratch/$name.log")
-    echo "  $name: caught ($((failed / 2)) failing tests)"
   fi
 done
 reset

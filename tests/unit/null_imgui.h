@@ -41,37 +41,22 @@ class NullImGui {
     key(glfwKey, false, ctrl);
   }
   void key(int glfwKey, bool down, bool ctrl = false) {
-    platform::InputEvent e;
-    e.type = platform::InputEvent::Type::Key;
-    e.code = window::imguiKeyCode(glfwKey);
-    e.down = down;
+    platform::InputEvent e = event(platform::InputEvent::Type::Key, window::imguiKeyCode(glfwKey), down);
     e.mods.ctrl = ctrl;
     queue_.push(e);
   }
   // Typed text, a character event per byte (ASCII only).
   void type(const std::string& text) {
-    for (const char c : text) {
-      platform::InputEvent e;
-      e.type = platform::InputEvent::Type::Char;
-      e.code = static_cast<unsigned char>(c);
-      queue_.push(e);
-    }
+    for (const char c : text) queue_.push(event(platform::InputEvent::Type::Char, static_cast<unsigned char>(c)));
   }
   void mouseAt(float x, float y) {
-    platform::InputEvent e;
-    e.type = platform::InputEvent::Type::MousePos;
+    platform::InputEvent e = event(platform::InputEvent::Type::MousePos);
     e.x = x;
     e.y = y;
     queue_.push(e);
   }
   void mouseAway() { mouseAt(-FLT_MAX, -FLT_MAX); }
-  void mouseButton(int button, bool down) {
-    platform::InputEvent e;
-    e.type = platform::InputEvent::Type::MouseButton;
-    e.code = button;
-    e.down = down;
-    queue_.push(e);
-  }
+  void mouseButton(int button, bool down) { queue_.push(event(platform::InputEvent::Type::MouseButton, button, down)); }
 
   // ImGui::NewFrame with this frame's share of the input.
   void newFrame() {
@@ -79,9 +64,16 @@ class NullImGui {
     ui::applyInputEvents(queue_.takeFrame());
     ImGui::NewFrame();
   }
-  bool inputWaiting() const { return !queue_.empty(); }
 
  private:
+  static platform::InputEvent event(platform::InputEvent::Type type, int code = 0, bool down = false) {
+    platform::InputEvent e;
+    e.type = type;
+    e.code = code;
+    e.down = down;
+    return e;
+  }
+
   ImGuiContext* context_ = nullptr;
   platform::InputQueue queue_;
 };
