@@ -9,11 +9,12 @@
 # (under xvfb-run). Exit status: 0 when every mutant was caught, 1 otherwise.
 #
 # What keeps it to a minute or two a mutant on 2 cores:
-# - The scratch copy's build shares the compiler cache with yours: it lies in
-#   the copy at the same depth below a folder that is ccache's base_dir, the
-#   copy being made beside the repository, so each object's key is the same
-#   relative command (CCACHE_NOHASHDIR: the debug info's folder is left out
-#   of the key). Only what a patch touches is compiled.
+# - The scratch copy's build hits the compiler cache: the copy is made beside
+#   the repository with its build inside, and ccache's base_dir is the folder
+#   above, so each object's key is a relative command that is the same from
+#   run to run (CCACHE_NOHASHDIR leaves the debug info's folder out of the
+#   key; a build of yours with hash_dir = false shares the entries too). The
+#   first run compiles everything once; after that only what a patch touches.
 # - Only the test binaries are built, not the program and the benchmarks.
 # - A patch may name, on its second line, the tests expected to catch it
 #   ("Caught by: gl_tests ShaderInputs.*"); those run first, and a failure
@@ -38,8 +39,14 @@ done
 
 scratch=$(mktemp -d "$(dirname "$repo")/.ps-mutations-XXXXXX") || {
   echo "cannot make a scratch folder beside $repo"; exit 2; }
+# Readable by all, as a clone is: a GL test runs the program as nobody.
+chmod 755 "$scratch"
 tree=$scratch/$(basename "$repo")
-trap 'git -C "$repo" worktree remove --force "$tree" >/dev/null 2>&1; rm -rf "$scratch"' EXIT
+# The logs outlive the scratch copy, for a look at what failed.
+logs=${TMPDIR:-/tmp}/ps-mutations-logs
+rm -rf "$logs"
+mkdir -p "$logs"
+trap 'cp "$scratch"/*.log "$logs"/ 2>/dev/null; git -C "$repo" worktree remove --force "$tree" >/dev/null 2>&1; rm -rf "$scratch"' EXIT
 # The working tree as it is, uncommitted changes included, so a mutant is
 # judged against the code being released.
 git -C "$repo" worktree add --detach -q "$tree" HEAD
@@ -82,7 +89,12 @@ suite() {
 
 echo "baseline (no mutation)"
 ninja -C "$build" "${targets[@]}" >"$scratch/build.log" 2>&1 || { echo "the unmutated copy does not build"; exit 2; }
-suite "$scratch/baseline.log" || { echo "the suite fails without any mutation; see $scratch/baseline.log"; exit 2; }
+if ! suite "$scratch/baseline.log"; then
+  echo "the suite fails without any mutation (log: $logs/baseline.log):"
+  grep '^\[  FAILED  \] [A-Za-z]' "$scratch/baseline.log" | head -5
+  tail -5 "$scratch/baseline.log"
+  exit 2
+fi
 
 survivors=()
 for patch in "${patches[@]}"; do
@@ -99,7 +111,7 @@ for patch in "${patches[@]}"; do
     survivors+=("$name (no build)")
     continue
   fi
-  log=$scratch/$name.log
+  log=$scratch/$name.log  # kept in $logs
   : >"$log"
   caught=0
   hinted="" filter=""
