@@ -4,7 +4,7 @@
 # travelling one links this and no GLFW or OpenImageIO (tests/layers).
 add_library(ps_ide_bench STATIC ide_frames.cpp)
 ps_layer(ps_ide_bench ide_bench)
-target_link_libraries(ps_ide_bench PUBLIC ps_bench ps_ui ps_platform_egl)
+target_link_libraries(ps_ide_bench PUBLIC ps_bench ps_ui ps_commands ps_platform_egl)
 
 # The travelling binary (README, "Reload latency on a GPU"): `bench reload`
 # and `bench frames` with GL, EGL, GLEW, tinyobjloader, ImGui compiled in,

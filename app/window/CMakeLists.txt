@@ -3,4 +3,4 @@
 # draws headless too (platform/offscreen_window.h).
 add_library(ps_window STATIC window_command.cpp glfw_imgui_platform.cpp glfw_imgui_keys.cpp)
 ps_layer(ps_window window)
-target_link_libraries(ps_window PUBLIC ps_ui ps_platform_glfw)
+target_link_libraries(ps_window PUBLIC ps_ui ps_commands ps_platform_glfw)
