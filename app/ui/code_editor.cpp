@@ -107,7 +107,7 @@ void CodeEditor::State::drawChild(const char* id, ImVec2 size) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   ImGui::PushStyleColor(ImGuiCol_ChildBg, palette::kBackground);
   // No nav inputs: Tab, the arrows and Page keys belong to the code.
-  compat::beginChild(id, size, true, ImGuiWindowFlags_HorizontalScrollbar | ImGuiWindowFlags_NoNavInputs);
+  ImGui::BeginChild(id, size, true, ImGuiWindowFlags_HorizontalScrollbar | ImGuiWindowFlags_NoNavInputs);
   // The keyboard comes with the next frame: this frame's keys were for
   // whatever asked for the focus (the Go to line field's Enter).
   const bool focused = ImGui::IsWindowFocused();

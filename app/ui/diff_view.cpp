@@ -87,7 +87,7 @@ struct DiffView::State {
 // in view are drawn.
 void DiffView::State::drawRows() {
   ImGui::PushStyleColor(ImGuiCol_ChildBg, palette::kBackground);
-  compat::beginChild("##diff", ImGui::GetContentRegionAvail(), true, 0);
+  ImGui::BeginChild("##diff", ImGui::GetContentRegionAvail(), true);
   const ImVec2 window = ImGui::GetWindowPos(), size = ImGui::GetContentRegionAvail();
   const float height = std::floor(ImGui::GetFontSize() * 1.3f), half = std::floor(size.x * 0.5f);
   const float gutter = ImGui::CalcTextSize("0").x * float(digits(int(rows.size())) + 2);

@@ -67,10 +67,6 @@ ImTextureID textureRef(unsigned glTexture) {
   return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(glTexture));
 }
 
-bool beginChild(const char* id, ImVec2 size, bool border, ImGuiWindowFlags flags) {
-  return ImGui::BeginChild(id, size, border, flags);
-}
-
 std::string clipboard() {
   const char* text = ImGui::GetClipboardText();
   return text != nullptr ? text : "";

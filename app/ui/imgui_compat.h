@@ -1,6 +1,6 @@
 #pragma once
 // The ImGui calls that Dear ImGui 1.86 (Debian's libimgui-dev) spells in a
-// way the UI should not repeat: keys, the code font, child windows, the
+// way the UI should not repeat: keys, the code font, texture names, the
 // clipboard. 1.86 names only the keys its own widgets use (arrows, Enter,
 // A, C, V, X, Y, Z, ...), indexed through io.KeyMap; for the rest the UI
 // would have to write the window system's numbers, and that is done here,
@@ -34,9 +34,6 @@ void popFont(ImFont* font);
 // An OpenGL texture's name as ImGui::Image takes it (1.86's ImTextureID is
 // a pointer; the OpenGL backend reads the name back out of it).
 ImTextureID textureRef(unsigned glTexture);
-
-// A child window with or without a border.
-bool beginChild(const char* id, ImVec2 size, bool border, ImGuiWindowFlags flags = 0);
 
 std::string clipboard();
 void setClipboard(const std::string& text);
